@@ -1,0 +1,20 @@
+# Two entry points, each doing its own set-up on a fresh machine:
+#   make repro   install the project into .venv, then `dvc repro` the pipeline
+#   make test    install the project into .venv, then run the test suite
+VENV ?= .venv
+BIN := $(VENV)/bin
+
+.PHONY: install repro test
+
+install: $(VENV)/.installed
+
+$(VENV)/.installed: pyproject.toml
+	python3 -m venv $(VENV)
+	$(BIN)/python -m pip install -q -e ".[dev]" > $(VENV)/pip.log 2>&1 || { tail -n 40 $(VENV)/pip.log; exit 1; }
+	touch $@
+
+repro: install
+	$(BIN)/dvc repro
+
+test: install
+	$(BIN)/python -m pytest

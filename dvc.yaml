@@ -1,0 +1,28 @@
+# Every figure is a stage: papermill executes its notebook with parameters from params.yaml.
+# `dvc repro` rebuilds what changed; outputs are cached under .dvc/cache.
+stages:
+  scenario:
+    cmd: >-
+      mkdir -p results/notebooks && papermill notebooks/scenario.ipynb results/notebooks/scenario.ipynb -k python3 --cwd notebooks
+      --no-progress-bar
+      -p params_path ../params.yaml
+      -p grid_n ${notebooks.scenario.grid_n}
+      -p altitude_m ${notebooks.scenario.altitude_m}
+      -p out_png ../figures/scenario.png
+    deps:
+      - notebooks/scenario.ipynb
+      - aisle/config.py
+      - aisle/channel.py
+      - aisle/noma.py
+      - aisle/energy.py
+      - aisle/association.py
+      - aisle/maps.py
+      - aisle/plots.py
+    params:
+      - scenario
+      - channel
+      - energy
+      - notebooks.scenario
+    outs:
+      - figures/scenario.png
+      - results/notebooks/scenario.ipynb

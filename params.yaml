@@ -1,0 +1,58 @@
+# AISLE workbench parameters. Values and their sources: docs/model.md and ../shared/SPEC.md §1.
+# Units are named in the keys; dBm and dB appear only here, the code works in SI (W, m, s).
+# Validate with `aisle params check params.yaml`.
+
+scenario:
+  area_m: [500.0, 500.0]        # x and y span [0, area_m[k]]
+  n_users: 3                    # N
+  users_seed: 7                 # users uniform in the area, z = 0, drawn from this seed
+  users_xyz_m: null             # or an explicit list [[x, y, z], ...] (then n_users must match)
+  irs_xyz_m: [[250.0, 250.0, 30.0], [250.0, 0.0, 30.0]]
+  rows: 100                     # J_b, rows of each IRS (segmented among its users)
+  cols: 100                     # J_I, columns of each IRS
+  carrier_hz: 2.4e9             # f_c
+  spacing_wavelengths: 0.5      # D_b = D_I, in carrier wavelengths
+  start_xyz_m: [0.0, 0.0, 100.0]  # L_0 (C5)
+  z_min_m: 50.0                 # C6
+  z_max_m: 150.0                # C6
+  v_max_mps: 20.0               # C4
+  slot_s: 1.0                   # tau
+  slots: 200                    # T
+  p_max_dbm: 20.0               # C10
+  noise_dbm: -80.0              # sigma^2
+
+channel:
+  beta: 1.0e-5                  # path gain at 1 m (linear)
+  amplitude: 0.9                # IRS amplitude A
+  rician_ug_db: 10.0            # gamma_UG
+  rician_rg_db: 10.0            # gamma_RG
+  pathloss_exp_ug: 2.5          # xi_UG
+  pathloss_exp_rg: 2.5          # xi_RG
+
+energy:
+  model: paper                  # paper (eq. 15, speed floor v_min_mps) | exact (Zeng et al. 2019)
+  eta: 1.0                      # power-amplifier factor
+  v_min_mps: 5.0                # speed floor of the paper model
+  p0_w: 79.86                   # blade profile power
+  pi_w: 88.63                   # induced power in hover
+  u_tip_mps: 120.0              # rotor tip speed
+  v0_mps: 4.03                  # mean rotor induced velocity in hover
+  d0: 0.6                       # fuselage drag ratio
+  rho_kgpm3: 1.225              # air density
+  solidity: 0.05                # rotor solidity
+  rotor_area_m2: 0.503          # rotor disc area
+
+noma:
+  min_rate_bps_hz: 0.0          # per-user rate floor (0 = the paper)
+
+metrics:
+  r_min_bps_hz: 1.0             # effective-throughput threshold R_min
+
+learning:
+  expert_sizes: [2000, 3000, 4000, 5000, 6000]
+  batch: 32                     # half expert, half online
+
+notebooks:
+  scenario:
+    grid_n: 41                  # heat-map grid points per axis
+    altitude_m: 100.0           # heat-map altitude
