@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 
 import numpy as np
@@ -9,7 +10,7 @@ import numpy as np
 from .channel import irs_load
 from .config import Scenario
 
-__all__ = ["all_associations"]
+__all__ = ["all_associations", "traverse", "Traversal"]
 
 
 def all_associations(scenario: Scenario) -> np.ndarray:
@@ -26,3 +27,45 @@ def all_associations(scenario: Scenario) -> np.ndarray:
     grid = np.array(list(itertools.product(range(scenario.n_irs), repeat=scenario.n_users)), dtype=int)
     keep = np.all(irs_load(grid, scenario.n_irs) <= scenario.rows, axis=-1)
     return grid[keep]
+
+
+@dataclasses.dataclass
+class Traversal:
+    """Outcome of :func:`traverse`: every association's slot record and the best one.
+
+    Attributes
+    ----------
+    best : int
+        Index into ``assocs`` of the highest-EE association.
+    assocs : int ndarray, shape (K, N)
+    records : list of SlotRecord
+    """
+
+    best: int
+    assocs: np.ndarray
+    records: list
+
+    @property
+    def best_assoc(self) -> np.ndarray:
+        return self.assocs[self.best]
+
+    @property
+    def best_record(self):
+        return self.records[self.best]
+
+
+def traverse(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None,
+             **slot_kwargs) -> Traversal:
+    """The expert (traversal) step: run the slot for every association allowed by C1-C3 and keep
+    the best EE (SPEC §7). ``slot_kwargs`` go to :func:`aisle.slot.run_slot`.
+
+    Returns
+    -------
+    Traversal
+    """
+    from .slot import run_slot
+
+    assocs = all_associations(scenario)
+    records = [run_slot(scenario, uav_xyz, prev_velocity, a, **slot_kwargs) for a in assocs]
+    best = int(np.argmax([r.ee for r in records]))
+    return Traversal(best=best, assocs=assocs, records=records)

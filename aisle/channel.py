@@ -19,7 +19,7 @@ import numpy as np
 from .config import Scenario
 
 __all__ = [
-    "irs_load", "rows_per_user", "GainCoefficients", "gain_coefficients", "link_distances",
+    "irs_load", "rows_per_user", "GainCoefficients", "gain_coefficients", "gain_terms", "link_distances",
     "composite_gain", "gain_parts", "composite_gain_explicit", "steering_vector",
 ]
 
@@ -150,6 +150,11 @@ def gain_parts(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray) -> tu
     """The three terms of eq. (12): direct, reflected and cross, each of shape (..., N) (W/W)."""
     coef = gain_coefficients(scenario, assoc)
     d_ug, d_ur = link_distances(scenario, uav_xyz, assoc)
+    return gain_terms(coef, d_ug, d_ur)
+
+
+def gain_terms(coef: GainCoefficients, d_ug: np.ndarray, d_ur: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eq. (24) at given distances: a/G^xi, b/R^2, d/(G^(xi/2) R), each of shape (..., N)."""
     xi = coef.xi
     return coef.a / d_ug ** xi, coef.b / d_ur ** 2, coef.d / (d_ug ** (xi / 2.0) * d_ur)
 

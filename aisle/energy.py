@@ -8,6 +8,8 @@ Zeng's induced term, finite at hover. Only horizontal speed enters, as in the pa
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from .config import Scenario
@@ -70,7 +72,12 @@ def flight_power(scenario: Scenario, velocity_xy: np.ndarray, model: str | None 
 
 
 def min_power_speed(scenario: Scenario, model: str | None = None) -> float:
-    """Speed that minimises the flight power (m/s), by a bounded scalar search."""
+    """Speed that minimises the flight power (m/s), by a bounded scalar search (cached)."""
+    return _min_power_speed(scenario, model or scenario.energy_model)
+
+
+@lru_cache(maxsize=256)
+def _min_power_speed(scenario: Scenario, model: str) -> float:
     from scipy.optimize import minimize_scalar
 
     lo = scenario.v_min_mps if (model or scenario.energy_model) == "paper" else 0.0

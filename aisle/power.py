@@ -1,0 +1,419 @@
+"""P3: SIC decoding order and power allocation at a fixed UAV position (eqs. 33-38, SPEC §6).
+
+P3 maximises the sum rate (its denominator is fixed by C10). Three methods:
+
+``penalty_sca``
+    The paper's method: w relaxed to [0, 1], a penalty zeta (w - w^2) drives it to binary; each
+    step solves a convex restriction (DC split of each rate, the subtracted logarithm linearised;
+    z = w p handled exactly by McCormick bounds; w^2 linearised), so the penalised objective never
+    decreases. Transitivity cuts w_ij + w_jk + w_ki <= 2 keep w a total order.
+``fixed_order``
+    Powers for a given order (DC programming), started from the best vertex of the feasible
+    polytope; used by FSD and by the oracle.
+``exact``
+    Every order, each with its fixed-order optimum: the oracle. With ``min_rate = 0`` it returns the
+    degraded-broadcast optimum, all power to the strongest user (placed first in the order).
+
+Inside, gains are in SNR units at full power (gamma_i = g_i p_max / sigma^2) and powers are
+fractions of p_max (q = p / p_max), so every solver sees numbers of order one.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import math
+from functools import lru_cache
+
+import cvxpy as cp
+import numpy as np
+
+from .config import Scenario
+from .noma import order_by_gain, order_to_w, rates
+from .solvers import CompiledConic, SolveStats, solve
+
+__all__ = ["P3Result", "solve_p3", "project_to_order", "ZETAS"]
+
+#: Penalty schedule of the paper's method (SPEC §6).
+ZETAS = (0.0, 0.01, 0.1, 1.0, 10.0)
+LN2 = math.log(2.0)
+
+
+@dataclasses.dataclass
+class P3Result:
+    """Outcome of :func:`solve_p3`.
+
+    Attributes
+    ----------
+    powers_w : ndarray, shape (N,)
+        Transmit powers p_i (W); they sum to p_max and do not increase along ``order`` (C9-C11).
+    order : int ndarray, shape (N,)
+        Decoding order (see :mod:`aisle.noma`).
+    rates_bps_hz : ndarray, shape (N,)
+        Rates of eq. (13) (bit/s/Hz).
+    sum_rate : float
+        Their sum (bit/s/Hz).
+    method : str
+    min_rate_bps_hz : float
+        The floor asked for.
+    min_rate_met : bool
+        False when no power split met the floor: the result is then the best split without it.
+    stats : SolveStats
+        Subproblem solves, rejections, time.
+    history : list of float
+        The method's objective after each accepted step, in nats (penalised for penalty_sca, the
+        sum rate for fixed_order); never decreasing within one penalty level.
+    history_zeta : list of float
+        The penalty level of each history entry (penalty_sca only).
+    """
+
+    powers_w: np.ndarray
+    order: np.ndarray
+    rates_bps_hz: np.ndarray
+    sum_rate: float
+    method: str
+    min_rate_bps_hz: float
+    min_rate_met: bool
+    stats: SolveStats
+    history: list = dataclasses.field(default_factory=list)
+    history_zeta: list = dataclasses.field(default_factory=list)
+
+
+# ------------------------------------------------------------------------------------------
+# helpers
+# ------------------------------------------------------------------------------------------
+def _pava_nonincreasing(y: np.ndarray) -> np.ndarray:
+    """Euclidean projection onto nonincreasing sequences (pool adjacent violators); keeps the sum."""
+    blocks: list[list[float]] = []     # [sum, count]
+    for v in y:
+        blocks.append([float(v), 1.0])
+        while len(blocks) > 1 and blocks[-2][0] / blocks[-2][1] < blocks[-1][0] / blocks[-1][1]:
+            s, c = blocks.pop()
+            blocks[-1][0] += s
+            blocks[-1][1] += c
+    return np.concatenate([np.full(int(c), s / c) for s, c in blocks])
+
+
+def project_to_order(q: np.ndarray, order: np.ndarray) -> np.ndarray:
+    """Nearest power split (fractions summing to 1, >= 0) that does not increase along ``order``."""
+    q_o = _pava_nonincreasing(np.maximum(np.asarray(q, float)[order], 0.0))
+    q_o = np.maximum(q_o, 0.0)
+    q_o /= q_o.sum()
+    out = np.empty_like(q_o)
+    out[order] = q_o
+    return out
+
+
+def _sum_rate_nats(gam: np.ndarray, q: np.ndarray, order: np.ndarray) -> float:
+    return float(rates(gam, q, order, 1.0).sum() * LN2)
+
+
+def _meets_min_rate(gam, q, order, r_min, slack=1e-7) -> bool:
+    return r_min <= 0 or bool(np.all(rates(gam, q, order, 1.0) >= r_min - slack))
+
+
+def _ordered_vertices(gam_o: np.ndarray, r_min: float) -> np.ndarray:
+    """Vertices of {q >= 0, sum q = 1, q nonincreasing, rate floors} in order positions.
+
+    Inequalities (rows of A q >= b): q_k - q_{k+1} >= 0 (k < N), q_N >= 0, and for r_min > 0 the
+    floors gamma_k S_k + 1 >= 2^r (gamma_k S_{k+1} + 1), linear in the tail sums S.
+    """
+    n = gam_o.size
+    rows, rhs = [], []
+    for k in range(n - 1):
+        a = np.zeros(n); a[k], a[k + 1] = 1.0, -1.0
+        rows.append(a); rhs.append(0.0)
+    a = np.zeros(n); a[-1] = 1.0
+    rows.append(a); rhs.append(0.0)
+    if r_min > 0:
+        f = 2.0 ** r_min
+        for k in range(n):
+            a = np.zeros(n)
+            a[k:] += gam_o[k]          # gamma_k S_k
+            a[k + 1:] -= f * gam_o[k]  # - f gamma_k S_{k+1}
+            rows.append(a); rhs.append(f - 1.0)
+    a_mat, b = np.array(rows), np.array(rhs)
+    combos = np.array(list(itertools.combinations(range(len(rows)), n - 1)), dtype=int).reshape(-1, n - 1)
+    systems = np.concatenate([a_mat[combos], np.ones((len(combos), 1, n))], axis=1)     # (C, n, n)
+    rhs_all = np.concatenate([b[combos], np.ones((len(combos), 1))], axis=1)
+    det = np.linalg.det(systems)
+    ok = np.abs(det) > 1e-12
+    if not np.any(ok):
+        return np.zeros((0, n))
+    verts = np.linalg.solve(systems[ok], rhs_all[ok][..., None])[..., 0]
+    feasible = np.all(verts @ a_mat.T >= b - 1e-9, axis=1)
+    return verts[feasible]
+
+
+# ------------------------------------------------------------------------------------------
+# fixed order: DC programming over tail sums, one compiled problem per N
+# ------------------------------------------------------------------------------------------
+class _FixedOrderProblem:
+    """max sum_k log(gam_k S_k + 1) - sum_k log(gam_k S_{k+1} + 1), the second sum linearised.
+
+    Variables are the powers q in order positions; S = U q are tail sums.
+    """
+
+    def __init__(self, n: int, with_floor: bool):
+        self.n = n
+        q = cp.Variable(n, name="q")
+        upper = np.triu(np.ones((n, n)))
+        s = upper @ q
+        s_next = upper[1:] @ q                              # S_2 .. S_N
+        self.gam = cp.Parameter(n, nonneg=True, name="gam")
+        self.slope = cp.Parameter(n - 1, nonneg=True, name="slope")
+        obj = cp.sum(cp.log(cp.multiply(self.gam, s) + 1.0)) - self.slope @ s_next
+        cons = [cp.sum(q) == 1.0, q[:-1] >= q[1:], q[-1] >= 0]
+        if with_floor:
+            self.f = cp.Parameter(nonneg=True, name="f")
+            self.fgam = cp.Parameter(n, nonneg=True, name="fgam")
+            s_after = cp.hstack([s_next, np.zeros(1)])
+            cons.append(cp.multiply(self.gam, s) + 1.0 >= cp.multiply(self.fgam, s_after) + self.f)
+        self.compiled = CompiledConic(cp.Problem(cp.Maximize(obj), cons), {"q": q})
+
+    def run(self, gam_o, q0_o, r_min, stats, max_iter=20, tol=1e-9):
+        """DC iterations from the feasible q0 (order positions). Returns (q, history in nats)."""
+        order = np.arange(self.n)
+        cc = self.compiled
+        cc.set(gam=gam_o)
+        if r_min > 0:
+            f = 2.0 ** r_min
+            cc.set(f=f, fgam=f * gam_o)
+        q = q0_o
+        best = _sum_rate_nats(gam_o, q, order)
+        history = [best]
+        for _ in range(max_iter):
+            s_next = np.cumsum(q[::-1])[::-1][1:]
+            cc.set(slope=gam_o[:-1] / (gam_o[:-1] * s_next + 1.0))
+            sol = solve(cc, stats)
+            if sol is None:
+                break
+            cand = np.clip(sol["q"], 0.0, None)
+            cand = project_to_order(cand, order)
+            if r_min > 0 and not _meets_min_rate(gam_o, cand, order, r_min):
+                break
+            val = _sum_rate_nats(gam_o, cand, order)
+            if val < best - 1e-12:
+                break
+            gain = val - best
+            q, best = cand, val
+            history.append(best)
+            if gain <= tol * max(1.0, abs(best)):
+                break
+        return q, history
+
+
+@lru_cache(maxsize=None)
+def _fixed_order_problem(n: int, with_floor: bool) -> _FixedOrderProblem:
+    return _FixedOrderProblem(n, with_floor)
+
+
+def _fixed_order(gam, order, r_min, stats):
+    """Best power split for one order. Returns (q, met_floor, history)."""
+    n = gam.size
+    gam_o = gam[order]
+    if n == 1:
+        q = np.ones(1)
+        return q, _meets_min_rate(gam, q, order, r_min), [_sum_rate_nats(gam, q, order)]
+    verts = _ordered_vertices(gam_o, r_min)
+    met = True
+    if len(verts) == 0:                      # the floor cannot be met with this order
+        met, r_min = False, 0.0
+        verts = _ordered_vertices(gam_o, 0.0)
+    values = np.array([_sum_rate_nats(gam_o, v, np.arange(n)) for v in verts])
+    q0 = verts[int(np.argmax(values))]
+    q_o, history = _fixed_order_problem(n, r_min > 0).run(gam_o, q0, r_min, stats)
+    q = np.empty(n)
+    q[order] = q_o
+    return q, met, history
+
+
+# ------------------------------------------------------------------------------------------
+# penalty SCA over (p, w), one compiled problem per N (and per floor on/off)
+# ------------------------------------------------------------------------------------------
+class _PenaltyProblem:
+    """One convex restriction of P3'' (eq. 36) at an expansion point (SPEC §6).
+
+    z[j, i] stands for w[j, i] p_j (McCormick, exact at binary w); interference at i is
+    sum_j z[j, i]; C9 reads p_j >= z[i, j].
+    """
+
+    def __init__(self, n: int, with_floor: bool):
+        self.n = n
+        p = cp.Variable(n, name="p")
+        w = cp.Variable((n, n), name="w")
+        z = cp.Variable((n, n), name="z")
+        eye = np.eye(n)
+        ones_row = np.ones((1, n))
+        p_rows = cp.reshape(p, (n, 1), order="C") @ ones_row      # [j, i] -> p_j
+        p_cols = p_rows.T                                         # [i, j] -> p_j
+        interference = cp.sum(z, axis=0)                          # I_i = sum_j z[j, i]
+        self.gam = cp.Parameter(n, nonneg=True, name="gam")
+        self.slope = cp.Parameter(n, nonneg=True, name="slope")   # gam_i / (gam_i I0_i + 1)
+        self.pen = cp.Parameter((n, n), name="pen")               # zeta (1 - 2 w0)
+        useful = cp.log(cp.multiply(self.gam, interference + p) + 1.0)
+        obj = cp.sum(useful) - self.slope @ interference - cp.sum(cp.multiply(self.pen, w))
+        cons = [
+            cp.sum(p) == 1.0, p >= 0, z >= 0,
+            w >= 0, w <= 1 - eye, w + w.T == 1 - eye,             # C19, C8 (diagonal 0)
+            z <= w, z <= p_rows, z >= p_rows + w - 1.0,           # McCormick, p in [0, 1]
+            cp.multiply(eye, z) == 0,
+            p_cols >= z,                                          # C9: p_j >= w_ij p_i
+        ]
+        for i, j, k in itertools.permutations(range(n), 3):
+            if i < j and i < k:                                   # each 3-cycle once per direction
+                cons.append(w[i, j] + w[j, k] + w[k, i] <= 2.0)
+        if with_floor:
+            self.floor = cp.Parameter(n, name="floor")            # r ln2 + log(gam I0 + 1) - slope I0
+            cons.append(useful >= cp.multiply(self.slope, interference) + self.floor)
+        self.compiled = CompiledConic(cp.Problem(cp.Maximize(obj), cons), {"p": p, "w": w, "z": z})
+
+
+@lru_cache(maxsize=None)
+def _penalty_problem(n: int, with_floor: bool) -> _PenaltyProblem:
+    return _PenaltyProblem(n, with_floor)
+
+
+def _penalised_objective(gam, p, w, z, zeta) -> float:
+    """P3'' in the lifted variables (interference from z), nats."""
+    off = ~np.eye(gam.size, dtype=bool)
+    interference = z.sum(axis=0)
+    rate = np.log(gam * (interference + p) + 1.0) - np.log(gam * interference + 1.0)
+    return float(rate.sum() - zeta * np.sum((w - w ** 2)[off]))
+
+
+def _order_from_w(w: np.ndarray) -> np.ndarray:
+    """Order from a (near-)binary w: users sorted by how many users they come after."""
+    off = ~np.eye(w.shape[0], dtype=bool)
+    position = (np.clip(w, 0.0, 1.0) * off).sum(axis=1)     # row j: users j comes after
+    return np.argsort(position, kind="stable")
+
+
+def _penalty_sca(gam, order0, q0, r_min, stats, zetas=ZETAS, max_inner=8, tol=1e-7):
+    n = gam.size
+    w = order_to_w(order0).astype(float)
+    p = q0.copy()
+    z = w * p[:, None]
+    floor_on = r_min > 0
+    prob = _penalty_problem(n, floor_on)
+    cc = prob.compiled
+    cc.set(gam=gam)
+    history, history_zeta = [], []
+    for zeta in zetas:
+        current = _penalised_objective(gam, p, w, z, zeta)
+        history.append(current); history_zeta.append(zeta)
+        for _ in range(max_inner):
+            interference = z.sum(axis=0)
+            slope = gam / (gam * interference + 1.0)
+            cc.set(slope=slope, pen=zeta * (1.0 - 2.0 * w))
+            if floor_on:
+                cc.set(floor=r_min * LN2 + np.log(gam * interference + 1.0) - slope * interference)
+            sol = solve(cc, stats)
+            if sol is None:
+                break
+            p_new, w_new, z_new = np.clip(sol["p"], 0, None), np.clip(sol["w"], 0, 1), np.clip(sol["z"], 0, None)
+            val = _penalised_objective(gam, p_new, w_new, z_new, zeta)
+            if val < current - 1e-9 * max(1.0, abs(current)):
+                break                                   # no ascent: keep the last point
+            gain = val - current
+            p, w, z, current = p_new, w_new, z_new, val
+            history.append(current); history_zeta.append(zeta)
+            if gain <= tol * max(1.0, abs(current)):
+                break
+        off = ~np.eye(n, dtype=bool)
+        if zeta > 0 and np.max(np.abs(w - np.rint(w))[off], initial=0.0) < 1e-6:
+            break                                       # binary: higher penalties change nothing
+    order = _order_from_w(w)
+    return order, project_to_order(p, order), history, history_zeta
+
+
+# ------------------------------------------------------------------------------------------
+# public entry point
+# ------------------------------------------------------------------------------------------
+def solve_p3(scenario: Scenario, gains_w: np.ndarray, method: str = "penalty_sca",
+             order: np.ndarray | None = None, min_rate: float | None = None,
+             init: tuple[np.ndarray, np.ndarray] | None = None, zetas: tuple = ZETAS) -> P3Result:
+    """Solve P3 at one UAV position.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        ``p_max_w``, ``noise_w`` and the default rate floor ``min_rate_bps_hz``.
+    gains_w : ndarray, shape (N,)
+        Channel power gains |Q_i|^2 (W/W).
+    method : {"penalty_sca", "fixed_order", "exact"}
+    order : int ndarray, shape (N,), optional
+        The order for ``fixed_order`` (default: ascending gains).
+    min_rate : float, optional
+        Per-user rate floor (bit/s/Hz); default ``scenario.min_rate_bps_hz``.
+    init : (order, powers_w), optional
+        Starting point of ``penalty_sca`` (default: the paper's, ascending gains, equal powers).
+    zetas : tuple of float
+        Penalty levels of ``penalty_sca``. From a binary warm start, the last level alone keeps w
+        binary and re-optimises the powers (what :func:`aisle.slot.run_slot` does after its
+        first round).
+
+    Returns
+    -------
+    P3Result
+    """
+    gains = np.asarray(gains_w, dtype=float)
+    n = gains.size
+    if gains.ndim != 1 or n == 0 or not np.all(np.isfinite(gains)) or np.any(gains <= 0):
+        raise ValueError(f"gains_w: must be a 1-D array of positive finite gains (got {gains!r})")
+    r_min = scenario.min_rate_bps_hz if min_rate is None else float(min_rate)
+    if r_min < 0 or not math.isfinite(r_min):
+        raise ValueError(f"min_rate: must be >= 0 (got {min_rate!r})")
+    gam = gains * scenario.p_max_w / scenario.noise_w
+    stats = SolveStats()
+    history, history_zeta = [], []
+    if method == "fixed_order":
+        order = order_by_gain(gains) if order is None else np.asarray(order, dtype=int)
+        if sorted(order.tolist()) != list(range(n)):
+            raise ValueError(f"order: must be a permutation of 0..{n - 1} (got {order.tolist()})")
+        q, met, history = _fixed_order(gam, order, r_min, stats)
+    elif method == "exact":
+        best = None
+        for perm in itertools.permutations(range(n)):
+            perm = np.array(perm)
+            q_k, met_k, _ = _fixed_order(gam, perm, r_min, stats)
+            key = (met_k, _sum_rate_nats(gam, q_k, perm))
+            if best is None or key > best[0]:
+                best = (key, perm, q_k)
+        (met, _), order, q = best
+    elif method == "penalty_sca":
+        order0, q0 = (order_by_gain(gains), np.full(n, 1.0 / n)) if init is None else (
+            np.asarray(init[0], dtype=int), project_to_order(np.asarray(init[1], float) / scenario.p_max_w, np.asarray(init[0], dtype=int)))
+        met = _meets_min_rate(gam, q0, order0, r_min)
+        if not met:                      # phase 1: start from a split that meets the floor, if any
+            start = _floor_start(gam, r_min)
+            if start is not None:
+                (order0, q0), met = start, True
+        order, q, history, history_zeta = _penalty_sca(gam, order0, q0, r_min if met else 0.0, stats, zetas)
+        # never return worse than the starting point (which is feasible)
+        cands = [(order, q), (order0, q0)]
+        scored = [(_meets_min_rate(gam, qq, oo, r_min), _sum_rate_nats(gam, qq, oo), i) for i, (oo, qq) in enumerate(cands)]
+        pick = max(scored)
+        order, q = cands[pick[2]]
+        met = pick[0]
+    else:
+        raise ValueError(f"method: unknown P3 method {method!r}; choose penalty_sca, fixed_order or exact")
+    r = rates(gam, q, order, 1.0)
+    return P3Result(powers_w=q * scenario.p_max_w, order=np.asarray(order, dtype=int), rates_bps_hz=r,
+                    sum_rate=float(r.sum()), method=method, min_rate_bps_hz=r_min,
+                    min_rate_met=bool(met and _meets_min_rate(gam, q, order, r_min)), stats=stats,
+                    history=history, history_zeta=history_zeta)
+
+
+def _floor_start(gam: np.ndarray, r_min: float):
+    """Best (order, q) among the vertices that meet the floor over all orders, or None."""
+    best = None
+    for perm in itertools.permutations(range(gam.size)):
+        perm = np.array(perm)
+        for v in _ordered_vertices(gam[perm], r_min):
+            q = np.empty_like(v)
+            q[perm] = v
+            val = _sum_rate_nats(gam, q, perm)
+            if best is None or val > best[0]:
+                best = (val, perm, q)
+    return None if best is None else (best[1], best[2])

@@ -1,0 +1,142 @@
+"""One slot end to end: P2 and P3 alternating for a given association (SPEC §7, Theorem 4).
+
+Start from the paper's initial point (order by ascending gain at L[t], equal powers), then
+alternate P2 (position) and P3 (order and powers, warm-started from the current ones; after the
+first round the penalty method starts at its last level, its w being binary already) until the
+slot's EE gains less than ``tol``, P3 returns its input unchanged (a fixed point of the
+alternation), or ``rounds`` rounds have run. Each half-step never lowers the
+EE, so neither does the whole. Every scheme of the project is built on :func:`run_slot`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+import numpy as np
+
+from .channel import composite_gain
+from .config import Scenario
+from .energy import transmit_power
+from .noma import order_by_gain, rates
+from .power import ZETAS, solve_p3
+from .solvers import SolveStats
+from .trajectory import solve_p2
+
+__all__ = ["SlotRecord", "run_slot"]
+
+
+@dataclasses.dataclass
+class SlotRecord:
+    """Everything one slot produced. Units: m, m/s, W, bit/s/Hz, bit/J/Hz, s.
+
+    Attributes
+    ----------
+    position : ndarray, shape (3,)
+        The slot's UAV position L[t+1].
+    velocity_xy : ndarray, shape (2,)
+    assoc : int ndarray, shape (N,)
+    order : int ndarray, shape (N,)
+    powers_w : ndarray, shape (N,)
+    gains_w : ndarray, shape (N,)
+        |Q_i|^2 at ``position``.
+    rates_bps_hz : ndarray, shape (N,)
+    sum_rate : float
+    flight_power_w, transmit_power_w : float
+    ee : float
+        sum_rate / (flight + transmit power).
+    rounds : int
+        P2/P3 rounds run.
+    p2_solves, p3_solves : int
+        Convex subproblems solved.
+    rejected : int
+        Subproblem steps rejected (solver trouble); the last feasible point was kept.
+    statuses : dict
+        Outcome counts of all subproblem solves.
+    min_rate_met : bool
+    wall_s : float
+    """
+
+    position: np.ndarray
+    velocity_xy: np.ndarray
+    assoc: np.ndarray
+    order: np.ndarray
+    powers_w: np.ndarray
+    gains_w: np.ndarray
+    rates_bps_hz: np.ndarray
+    sum_rate: float
+    flight_power_w: float
+    transmit_power_w: float
+    ee: float
+    rounds: int
+    p2_solves: int
+    p3_solves: int
+    rejected: int
+    statuses: dict
+    min_rate_met: bool
+    wall_s: float
+
+
+def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None,
+             assoc: np.ndarray, p3_method: str = "penalty_sca", order: np.ndarray | None = None,
+             rounds: int = 3, tol: float = 1e-4) -> SlotRecord:
+    """Run one slot for a fixed association.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    uav_xyz : ndarray, shape (3,)
+        L[t] (m).
+    prev_velocity : ndarray, shape (2,), or None
+        The last slot's horizontal velocity (m/s), a starting candidate for P2.
+    assoc : int ndarray, shape (N,)
+    p3_method : {"penalty_sca", "fixed_order", "exact"}
+    order : int ndarray, shape (N,), optional
+        A decoding order to keep (FSD); with ``p3_method="fixed_order"`` only powers change.
+    rounds : int
+        Most P2/P3 rounds.
+    tol : float
+        Stop when a round gains less than ``tol`` relative EE.
+
+    Returns
+    -------
+    SlotRecord
+    """
+    t0 = time.perf_counter()
+    uav = np.asarray(uav_xyz, dtype=float)
+    assoc = np.asarray(assoc)
+    n = scenario.n_users
+    cur_order = order_by_gain(composite_gain(scenario, uav, assoc)) if order is None else np.asarray(order)
+    powers = np.full(n, scenario.p_max_w / n)
+    p2_stats, p3_stats = SolveStats(), SolveStats()
+    position, ee, met, done = None, -np.inf, True, 0
+    p_fly = None
+    for done in range(1, rounds + 1):
+        # the first round's powers are provisional: a coarse P2 is enough there
+        p2 = solve_p2(scenario, uav, prev_velocity, assoc, powers, cur_order, warm_xyz=position,
+                      tol=max(tol, 1e-3) if done == 1 and rounds > 1 else tol)
+        p2_stats.merge(p2.stats)
+        gains = composite_gain(scenario, p2.position, assoc)
+        p3 = solve_p3(scenario, gains, p3_method, order=cur_order if p3_method == "fixed_order" else None,
+                      init=(cur_order, powers), zetas=ZETAS if done == 1 else ZETAS[-1:])
+        p3_stats.merge(p3.stats)
+        new_ee = p3.sum_rate / (p2.flight_power_w + float(transmit_power(scenario, p3.powers_w)))
+        if new_ee < ee:                  # cannot happen in exact arithmetic; keep the better point
+            break
+        gain = new_ee - ee
+        settled = (np.array_equal(p3.order, cur_order)
+                   and np.max(np.abs(p3.powers_w - powers)) <= 1e-6 * scenario.p_max_w)
+        position, p_fly, ee, met = p2.position, p2.flight_power_w, new_ee, p3.min_rate_met
+        cur_order, powers = p3.order, p3.powers_w
+        if gain <= tol * ee or settled:      # settled: P3 kept its input, so P2 would too
+            break
+    gains = composite_gain(scenario, position, assoc)
+    r = rates(gains, powers, cur_order, scenario.noise_w)
+    statuses = dict(p2_stats.statuses + p3_stats.statuses)
+    return SlotRecord(position=position, velocity_xy=(position[:2] - uav[:2]) / scenario.slot_s,
+                      assoc=assoc.copy(), order=np.asarray(cur_order).copy(), powers_w=powers.copy(),
+                      gains_w=gains, rates_bps_hz=r, sum_rate=float(r.sum()), flight_power_w=float(p_fly),
+                      transmit_power_w=float(transmit_power(scenario, powers)), ee=float(ee), rounds=done,
+                      p2_solves=p2_stats.solves, p3_solves=p3_stats.solves,
+                      rejected=p2_stats.rejected + p3_stats.rejected, statuses=statuses,
+                      min_rate_met=bool(met), wall_s=time.perf_counter() - t0)

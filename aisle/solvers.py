@@ -1,0 +1,260 @@
+"""Compiled DPP problems and one guarded way to re-solve them with Clarabel.
+
+:class:`CompiledConic` takes a DPP cvxpy problem built once. cvxpy canonicalises it a single time;
+the map from Parameter values to Clarabel's problem data (P, q, A, b) is affine, so it is recorded
+once as matrices, and a re-solve is a matrix-vector product plus ``clarabel.DefaultSolver.update``
+on a solver kept alive between solves (the sparsity pattern never changes). This removes cvxpy's
+per-solve parameter mapping, which on these tiny problems costs as much as Clarabel itself
+(docs/benchmarks.md). ``CompiledConic.solve_with_cvxpy`` is the plain cvxpy path, used by the
+benchmark for comparison and by the tests as the reference.
+
+Every subproblem of the project goes through :func:`solve`. A status other than optimal, an
+exception, or a non-finite value rejects the step: :func:`solve` returns None and the caller keeps
+its last feasible point. :class:`SolveStats` counts solves, rejections and time.
+"""
+
+from __future__ import annotations
+
+import collections
+import dataclasses
+import time
+import warnings
+from typing import Mapping
+
+import cvxpy as cp
+import numpy as np
+import scipy.sparse as sp
+
+__all__ = ["SolveStats", "CompiledConic", "solve"]
+
+_CONSTANT_ID = -1     # cvxpy's id of the constant column in the parameter vector
+
+
+@dataclasses.dataclass
+class SolveStats:
+    """Counts of subproblem solves.
+
+    Attributes
+    ----------
+    solves : int
+        Calls to the solver.
+    rejected : int
+        Steps rejected (bad status, exception, non-finite value, or no ascent).
+    statuses : Counter
+        Outcomes seen (``"exception:<type>"`` for exceptions, ``"nan"`` for non-finite values).
+    wall_s : float
+        Wall time inside :func:`solve` (s), parameter mapping included.
+    solver_s : float
+        Time inside Clarabel's solve call (s); the rest of ``wall_s`` is parameter mapping.
+    """
+
+    solves: int = 0
+    rejected: int = 0
+    statuses: collections.Counter = dataclasses.field(default_factory=collections.Counter)
+    wall_s: float = 0.0
+    solver_s: float = 0.0
+
+    def merge(self, other: "SolveStats") -> None:
+        self.solves += other.solves
+        self.rejected += other.rejected
+        self.statuses.update(other.statuses)
+        self.wall_s += other.wall_s
+        self.solver_s += other.solver_s
+
+    def reject(self, why: str) -> None:
+        self.rejected += 1
+        self.statuses[why] += 1
+
+
+class CompiledConic:
+    """A DPP cvxpy problem compiled once, re-solved by Clarabel with updated data.
+
+    Parameters
+    ----------
+    problem : cvxpy.Problem
+        DPP-compliant (asserted); its Variables must carry no attributes (nonneg etc.; write
+        those as constraints) so that cvxpy keeps them as they are.
+    variables : mapping of name -> cvxpy.Variable
+        What :meth:`run` reads back.
+    """
+
+    def __init__(self, problem: cp.Problem, variables: Mapping[str, cp.Variable]):
+        assert problem.is_dpp(), "problem must be DPP"
+        for v in problem.variables():
+            if any(v.attributes.get(k) for k in ("nonneg", "nonpos", "pos", "neg", "integer", "boolean")):
+                raise ValueError(f"variable {v.name()}: attributes are not supported; use constraints")
+        self.problem = problem
+        self.variables = dict(variables)
+        self.params = {p.name(): p for p in problem.parameters()}
+        if len(self.params) != len(problem.parameters()):
+            raise ValueError("parameter names must be unique")
+        self._pending: dict[str, np.ndarray] = {}
+        self._compiled = False
+        self._solver = None
+        self.values: dict[str, np.ndarray] = {}
+        self.solve_time_s = 0.0
+
+    def set(self, **values) -> None:
+        """Give Parameters new values by name (no cvxpy validation on the fast path)."""
+        for name, value in values.items():
+            if name not in self.params:
+                raise KeyError(f"no parameter {name!r}")
+            value = np.asarray(value, dtype=float)
+            if value.shape != self.params[name].shape:
+                raise ValueError(f"parameter {name!r}: shape {value.shape}, expected {self.params[name].shape}")
+            if self._compiled:
+                col, size = self._cols[name]
+                self._theta[col:col + size] = value.ravel(order="F")
+            self._pending[name] = value
+
+    def _push_to_cvxpy(self) -> None:
+        for name, value in self._pending.items():
+            self.params[name].value = value if value.shape else float(value)
+
+    # --------------------------------------------------------------- compilation
+    def _compile(self) -> None:
+        import clarabel
+        from cvxpy.reductions.solvers.conic_solvers.clarabel_conif import dims_to_solver_cones
+
+        missing = sorted(set(self.params) - set(self._pending))
+        if missing:
+            raise ValueError(f"parameters without a value: {missing}")
+        self._push_to_cvxpy()
+        data, _, _ = self.problem.get_problem_data(cp.CLARABEL)
+        pp = data[cp.settings.PARAM_PROB]
+        self._cones = dims_to_solver_cones(data["dims"])
+        self._layout = [(pp.id_to_param[pid], col, pp.param_id_to_size[pid])
+                        for pid, col in pp.param_id_to_col.items() if pid != _CONSTANT_ID]
+        self._theta = np.zeros(pp.total_param_size + 1)
+        self._theta[pp.param_id_to_col[_CONSTANT_ID]] = 1.0
+        self._cols = {p.name(): (col, size) for p, col, size in self._layout}
+        for p, col, size in self._layout:
+            self._theta[col:col + size] = np.ravel(self._pending[p.name()], order="F")
+        self._has_p = pp.P is not None
+
+        def probe(col: int | None):
+            """Problem data at one unit parameter entry (col) or at the constant alone (None)."""
+            values = {p.id: np.zeros(p.shape) for p, _, _ in self._layout}
+            for p, c0, size in self._layout:
+                if col is not None and c0 <= col < c0 + size:
+                    flat = np.zeros(size)
+                    flat[col - c0] = 1.0
+                    values[p.id] = flat.reshape(p.shape, order="F") if p.shape else flat[0]
+            out = pp.apply_parameters(id_to_param_value=values, zero_offset=col is not None,
+                                      keep_zeros=True, quad_obj=self._has_p)
+            if self._has_p:
+                p_mat, q, _, a_mat, b = out
+                p_mat = sp.csc_matrix(sp.triu(p_mat, format="csc"))
+            else:
+                q, _, a_mat, b = out
+                p_mat = sp.csc_matrix((q.size, q.size))
+            a_mat = sp.csc_matrix(-a_mat)      # Clarabel: A x + s = b, s in the cones
+            p_mat.sort_indices(); a_mat.sort_indices()
+            return p_mat, np.asarray(q, float).ravel(), a_mat, np.asarray(b, float).ravel()
+
+        p0, q0, a0, b0 = probe(None)
+        n_theta = self._theta.size
+        const_col = pp.param_id_to_col[_CONSTANT_ID]
+        self._mp = np.zeros((p0.nnz, n_theta)); self._mq = np.zeros((q0.size, n_theta))
+        self._ma = np.zeros((a0.nnz, n_theta)); self._mb = np.zeros((b0.size, n_theta))
+        for col in range(n_theta):
+            if col == const_col:
+                pj, qj, aj, bj = p0, q0, a0, b0
+            else:
+                pj, qj, aj, bj = probe(col)
+            if not (np.array_equal(pj.indices, p0.indices) and np.array_equal(pj.indptr, p0.indptr)
+                    and np.array_equal(aj.indices, a0.indices) and np.array_equal(aj.indptr, a0.indptr)):
+                raise RuntimeError("problem data sparsity changed with the parameters")
+            self._mp[:, col], self._mq[:, col] = pj.data, qj
+            self._ma[:, col], self._mb[:, col] = aj.data, bj
+        self._p_pattern, self._a_pattern = p0, a0
+        self._var_cols = {name: (pp.var_id_to_col[v.id], v.size, v.shape) for name, v in self.variables.items()}
+        settings = clarabel.DefaultSettings()
+        settings.verbose = False
+        settings.presolve_enable = False       # keeps the data-update path open
+        self._settings = settings
+        self._clarabel = clarabel
+        self._compiled = True
+
+
+    # --------------------------------------------------------------- solving
+    def run(self) -> str:
+        """Solve at the current Parameter values; returns a cvxpy status string.
+
+        On "optimal", :attr:`values` holds the variables' values.
+        """
+        if not self._compiled:
+            self._compile()
+        theta = self._theta
+        p_data, q, a_data, b = self._mp @ theta, self._mq @ theta, self._ma @ theta, self._mb @ theta
+        if self._solver is None:
+            p_mat = self._p_pattern.copy(); p_mat.data = p_data
+            a_mat = self._a_pattern.copy(); a_mat.data = a_data
+            self._solver = self._clarabel.DefaultSolver(p_mat, q, a_mat, b, self._cones, self._settings)
+        else:
+            self._solver.update(P=p_data, q=q, A=a_data, b=b)
+        t0 = time.perf_counter()
+        sol = self._solver.solve()
+        self.solve_time_s = time.perf_counter() - t0
+        status = str(sol.status)
+        if status != "Solved":
+            return {"AlmostSolved": cp.OPTIMAL_INACCURATE, "PrimalInfeasible": cp.INFEASIBLE,
+                    "DualInfeasible": cp.UNBOUNDED}.get(status, cp.SOLVER_ERROR)
+        x = np.asarray(sol.x, float)
+        self.values = {name: x[c:c + size].reshape(shape, order="F") for name, (c, size, shape) in self._var_cols.items()}
+        return cp.OPTIMAL
+
+    def solve_with_cvxpy(self) -> str:
+        """The reference path: ``problem.solve`` through cvxpy (values read back the same way)."""
+        self._push_to_cvxpy()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            self.problem.solve(solver=cp.CLARABEL)
+        stats = self.problem.solver_stats
+        self.solve_time_s = float(stats.solve_time or 0.0) if stats is not None else 0.0
+        if self.problem.status == cp.OPTIMAL:
+            self.values = {name: np.asarray(v.value, float) for name, v in self.variables.items()}
+        return self.problem.status
+
+
+#: How :func:`solve` calls the solver: "fast" (CompiledConic.run) or "cvxpy" (problem.solve).
+PATH = {"mode": "fast"}
+
+
+def _call_solver(compiled: CompiledConic) -> str:
+    """Solve and return the status (tests patch this to inject failures)."""
+    if PATH["mode"] == "cvxpy":
+        return compiled.solve_with_cvxpy()
+    return compiled.run()
+
+
+def solve(compiled: CompiledConic, stats: SolveStats) -> dict | None:
+    """Re-solve at the current Parameter values; the variables' values, or None if rejected.
+
+    Parameters
+    ----------
+    compiled : CompiledConic
+    stats : SolveStats
+        Updated in place.
+
+    Returns
+    -------
+    dict of name -> ndarray, or None
+    """
+    stats.solves += 1
+    t0 = time.perf_counter()
+    try:
+        status = _call_solver(compiled)
+    except Exception as exc:   # solver trouble never crashes a run
+        status = f"exception:{type(exc).__name__}"
+    stats.wall_s += time.perf_counter() - t0
+    stats.solver_s += compiled.solve_time_s
+    if status != cp.OPTIMAL:
+        stats.reject(status)
+        return None
+    values = {name: np.array(val, dtype=float) for name, val in compiled.values.items()}
+    if not all(np.all(np.isfinite(v)) for v in values.values()):
+        stats.reject("nan")
+        return None
+    stats.statuses[status] += 1
+    return values
