@@ -1,0 +1,76 @@
+"""A slot end to end and the traversal (expert) step."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from aisle.association import all_associations, traverse
+from aisle.channel import composite_gain
+from aisle.energy import flight_power, transmit_power
+from aisle.noma import rates
+from aisle.slot import run_slot
+from aisle.verify import verify
+
+
+def one_slot_report(scenario, uav, rec):
+    """C1-C11 for a one-slot run that starts at ``uav`` (so C5 reads L[0] = uav)."""
+    return verify(scenario.replace(start_xyz=uav), np.vstack([uav, rec.position]), rec.assoc[None],
+                  rec.order[None], rec.powers_w[None])
+
+
+def test_record_is_consistent_and_feasible(scenario):
+    rng = np.random.default_rng(0)
+    for model in ("paper", "exact"):
+        s = scenario.replace(energy_model=model)
+        for _ in range(4):
+            uav = np.array([*rng.uniform(0, 500, 2), rng.uniform(50, 150)])
+            rec = run_slot(s, uav, rng.uniform(-10, 10, 2), rng.integers(0, 2, 3))
+            assert one_slot_report(s, uav, rec).ok
+            gains = composite_gain(s, rec.position, rec.assoc)
+            np.testing.assert_allclose(rec.gains_w, gains)
+            r = rates(gains, rec.powers_w, rec.order, s.noise_w)
+            fly = float(flight_power(s, rec.velocity_xy))
+            assert rec.sum_rate == pytest.approx(r.sum())
+            assert rec.flight_power_w == pytest.approx(fly)
+            assert rec.ee == pytest.approx(r.sum() / (fly + float(transmit_power(s, rec.powers_w))), rel=1e-9)
+            assert rec.rounds >= 1 and rec.p2_solves >= 1 and rec.p3_solves >= 1
+
+
+def test_alternation_beats_its_starting_point(scenario):
+    """The slot's EE is at least that of P2 alone at the paper's initial order and powers."""
+    from aisle.noma import order_by_gain
+    from aisle.trajectory import solve_p2
+
+    uav = np.array([300.0, 100.0, 120.0])
+    assoc = np.array([1, 1, 0])
+    order = order_by_gain(composite_gain(scenario, uav, assoc))
+    p2 = solve_p2(scenario, uav, None, assoc, np.full(3, scenario.p_max_w / 3), order)
+    rec = run_slot(scenario, uav, None, assoc)
+    assert rec.ee >= p2.ee
+
+
+def test_fixed_order_slot_keeps_its_order(scenario):
+    order = np.array([2, 0, 1])
+    rec = run_slot(scenario, scenario.start_xyz, None, np.array([0, 0, 1]), p3_method="fixed_order", order=order)
+    np.testing.assert_array_equal(rec.order, order)
+    assert one_slot_report(scenario, scenario.start_xyz, rec).ok
+
+
+def test_traverse_keeps_the_best(scenario):
+    uav = np.array([250.0, 300.0, 100.0])
+    tr = traverse(scenario, uav, None)
+    np.testing.assert_array_equal(tr.assocs, all_associations(scenario))
+    ees = [r.ee for r in tr.records]
+    assert tr.best_record.ee == max(ees)
+    np.testing.assert_array_equal(tr.best_assoc, tr.best_record.assoc)
+    assert len(set(np.round(ees, 12))) > 1          # associations do differ
+
+
+def test_same_inputs_same_numbers(scenario):
+    uav = np.array([50.0, 400.0, 70.0])
+    a = run_slot(scenario, uav, np.array([5.0, 5.0]), np.array([1, 0, 1]))
+    b = run_slot(scenario, uav, np.array([5.0, 5.0]), np.array([1, 0, 1]))
+    np.testing.assert_array_equal(a.position, b.position)
+    np.testing.assert_array_equal(a.powers_w, b.powers_w)
+    assert a.ee == b.ee

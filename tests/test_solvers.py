@@ -1,0 +1,97 @@
+"""The compiled fast path against cvxpy, and solver trouble never breaking a run."""
+
+from __future__ import annotations
+
+import cvxpy as cp
+import numpy as np
+import pytest
+
+import aisle.solvers as solvers
+from aisle.association import traverse
+from aisle.channel import composite_gain
+from aisle.noma import order_by_gain
+from aisle.power import solve_p3
+from aisle.slot import run_slot
+from aisle.trajectory import solve_p2
+from aisle.verify import verify
+
+
+def test_fast_path_equals_cvxpy(scenario, monkeypatch):
+    """Same subproblems through CompiledConic.run and through problem.solve give the same answers."""
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        uav = np.array([*rng.uniform(0, 500, 2), rng.uniform(50, 150)])
+        assoc = rng.integers(0, 2, 3)
+        gains = composite_gain(scenario, uav, assoc)
+        order = order_by_gain(gains)
+        powers = np.full(3, scenario.p_max_w / 3)
+        out = {}
+        for mode in ("fast", "cvxpy"):
+            monkeypatch.setitem(solvers.PATH, "mode", mode)
+            one = solve_p2(scenario, uav, None, assoc, powers, order, max_iter=1)   # one subproblem
+            p2 = solve_p2(scenario, uav, None, assoc, powers, order)
+            p3 = solve_p3(scenario, gains, "penalty_sca")
+            fo = solve_p3(scenario, gains, "fixed_order")
+            out[mode] = (one.position, p2.ee, p3.powers_w, fo.powers_w, one.ee)
+        # the subproblem's optimum is flat to the solver's tolerance along some directions:
+        # positions agree to a millimetre, objective values much closer
+        np.testing.assert_allclose(out["fast"][0], out["cvxpy"][0], atol=1e-3)      # metres
+        assert out["fast"][4] == pytest.approx(out["cvxpy"][4], rel=1e-6)
+        assert out["fast"][1] == pytest.approx(out["cvxpy"][1], rel=1e-6)
+        np.testing.assert_allclose(out["fast"][2], out["cvxpy"][2], atol=1e-6 * scenario.p_max_w)
+        np.testing.assert_allclose(out["fast"][3], out["cvxpy"][3], atol=1e-6 * scenario.p_max_w)
+
+
+def test_compiled_problem_rejects_variable_attributes():
+    x = cp.Variable(2, nonneg=True)
+    a = cp.Parameter(2)
+    with pytest.raises(ValueError, match="attributes"):
+        solvers.CompiledConic(cp.Problem(cp.Minimize(a @ x), [cp.sum(x) == 1]), {"x": x})
+
+
+def _failing(kind, every=1):
+    """A _call_solver that fails on every ``every``-th call in the given way."""
+    real = solvers._call_solver
+    count = {"n": 0}
+
+    def call(compiled):
+        count["n"] += 1
+        if count["n"] % every:
+            return real(compiled)
+        if kind == "exception":
+            raise ArithmeticError("injected")
+        if kind == "inaccurate":
+            real(compiled)
+            return cp.OPTIMAL_INACCURATE
+        if kind == "infeasible":
+            return cp.INFEASIBLE
+        status = real(compiled)                 # "nan": a solve that returns garbage
+        compiled.values = {k: np.full_like(v, np.nan) for k, v in compiled.values.items()}
+        return status
+
+    return call
+
+
+@pytest.mark.parametrize("kind", ["exception", "inaccurate", "infeasible", "nan"])
+@pytest.mark.parametrize("every", [1, 2])
+def test_injected_failures_keep_the_slot_feasible(scenario, monkeypatch, kind, every):
+    monkeypatch.setattr(solvers, "_call_solver", _failing(kind, every))
+    uav = np.array([120.0, 330.0, 90.0])
+    rec = run_slot(scenario, uav, np.array([8.0, -3.0]), np.array([0, 1, 0]))
+    assert rec.rejected > 0
+    values = [rec.ee, rec.sum_rate, rec.flight_power_w, *rec.position, *rec.powers_w]
+    assert np.all(np.isfinite(values))
+    rep = verify(scenario.replace(start_xyz=uav), np.vstack([uav, rec.position]), rec.assoc[None],
+                 rec.order[None], rec.powers_w[None])
+    assert rep.ok, str(rep)
+    assert sum(v for k, v in rec.statuses.items() if k != cp.OPTIMAL) == rec.rejected
+
+
+def test_all_solves_failing_keeps_the_start(scenario, monkeypatch):
+    """Nothing solves: P2 keeps its best starting candidate, P3 the paper's initial point."""
+    monkeypatch.setattr(solvers, "_call_solver", _failing("exception"))
+    tr = traverse(scenario, scenario.start_xyz, None)
+    for rec in tr.records:
+        assert rec.ee > 0 and np.isfinite(rec.ee)
+        np.testing.assert_allclose(rec.powers_w, scenario.p_max_w / 3)
+        assert rec.rejected == rec.p2_solves + rec.p3_solves
