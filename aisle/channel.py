@@ -159,7 +159,8 @@ def gain_terms(coef: GainCoefficients, d_ug: np.ndarray, d_ur: np.ndarray) -> tu
     return coef.a / d_ug ** xi, coef.b / d_ur ** 2, coef.d / (d_ug ** (xi / 2.0) * d_ur)
 
 
-def composite_gain(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray) -> np.ndarray:
+def composite_gain(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray,
+                   coef: GainCoefficients | None = None) -> np.ndarray:
     """Composite LoS channel power gain |Q_i|^2 with optimal IRS phases, eq. (12).
 
     Batched: ``uav_xyz`` (..., 3) and ``assoc`` (N,) or (..., N) broadcast, so a grid of
@@ -172,13 +173,17 @@ def composite_gain(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray) -
         UAV positions (m).
     assoc : int ndarray, shape (N,) or (..., N)
         IRS index of each user.
+    coef : GainCoefficients, optional
+        :func:`gain_coefficients` of ``assoc`` if already at hand (they do not depend on the
+        position; solvers compute them once per slot).
 
     Returns
     -------
     ndarray, shape (..., N)
         |Q_i|^2 (linear power gain, W/W).
     """
-    direct, reflected, cross = gain_parts(scenario, uav_xyz, assoc)
+    coef = gain_coefficients(scenario, assoc) if coef is None else coef
+    direct, reflected, cross = gain_terms(coef, *link_distances(scenario, uav_xyz, assoc))
     return direct + reflected + cross
 
 

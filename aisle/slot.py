@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from .channel import composite_gain
+from .channel import composite_gain, gain_coefficients
 from .config import Scenario
 from .energy import transmit_power
 from .noma import order_by_gain, rates
@@ -55,6 +55,9 @@ class SlotRecord:
         Outcome counts of all subproblem solves.
     min_rate_met : bool
     wall_s : float
+        Wall time of the slot (s).
+    solve_wall_s, clarabel_s : float
+        Of which inside the subproblem solve calls, and inside Clarabel itself (s).
     """
 
     position: np.ndarray
@@ -75,6 +78,8 @@ class SlotRecord:
     statuses: dict
     min_rate_met: bool
     wall_s: float
+    solve_wall_s: float
+    clarabel_s: float
 
 
 def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None,
@@ -106,7 +111,8 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
     uav = np.asarray(uav_xyz, dtype=float)
     assoc = np.asarray(assoc)
     n = scenario.n_users
-    cur_order = order_by_gain(composite_gain(scenario, uav, assoc)) if order is None else np.asarray(order)
+    coef = gain_coefficients(scenario, assoc)
+    cur_order = order_by_gain(composite_gain(scenario, uav, assoc, coef)) if order is None else np.asarray(order)
     powers = np.full(n, scenario.p_max_w / n)
     p2_stats, p3_stats = SolveStats(), SolveStats()
     position, ee, met, done = None, -np.inf, True, 0
@@ -114,9 +120,9 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
     for done in range(1, rounds + 1):
         # the first round's powers are provisional: a coarse P2 is enough there
         p2 = solve_p2(scenario, uav, prev_velocity, assoc, powers, cur_order, warm_xyz=position,
-                      tol=max(tol, 1e-3) if done == 1 and rounds > 1 else tol)
+                      tol=max(tol, 1e-3) if done == 1 and rounds > 1 else tol, coef=coef)
         p2_stats.merge(p2.stats)
-        gains = composite_gain(scenario, p2.position, assoc)
+        gains = composite_gain(scenario, p2.position, assoc, coef)
         p3 = solve_p3(scenario, gains, p3_method, order=cur_order if p3_method == "fixed_order" else None,
                       init=(cur_order, powers), zetas=ZETAS if done == 1 else ZETAS[-1:])
         p3_stats.merge(p3.stats)
@@ -130,7 +136,7 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
         cur_order, powers = p3.order, p3.powers_w
         if gain <= tol * ee or settled:      # settled: P3 kept its input, so P2 would too
             break
-    gains = composite_gain(scenario, position, assoc)
+    gains = composite_gain(scenario, position, assoc, coef)
     r = rates(gains, powers, cur_order, scenario.noise_w)
     statuses = dict(p2_stats.statuses + p3_stats.statuses)
     return SlotRecord(position=position, velocity_xy=(position[:2] - uav[:2]) / scenario.slot_s,
@@ -139,4 +145,5 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
                       transmit_power_w=float(transmit_power(scenario, powers)), ee=float(ee), rounds=done,
                       p2_solves=p2_stats.solves, p3_solves=p3_stats.solves,
                       rejected=p2_stats.rejected + p3_stats.rejected, statuses=statuses,
-                      min_rate_met=bool(met), wall_s=time.perf_counter() - t0)
+                      min_rate_met=bool(met), wall_s=time.perf_counter() - t0,
+                      solve_wall_s=p2_stats.wall_s + p3_stats.wall_s, clarabel_s=p2_stats.solver_s + p3_stats.solver_s)

@@ -204,28 +204,36 @@ class CompiledConic:
         self.values = {name: x[c:c + size].reshape(shape, order="F") for name, (c, size, shape) in self._var_cols.items()}
         return cp.OPTIMAL
 
-    def solve_with_cvxpy(self) -> str:
-        """The reference path: ``problem.solve`` through cvxpy (values read back the same way)."""
+    def solve_with_cvxpy(self, rebuild: bool = False) -> str:
+        """The reference path: ``problem.solve`` through cvxpy (values read back the same way).
+
+        With ``rebuild=True`` a new Problem is made from the same objective and constraints, so
+        cvxpy canonicalises it from scratch: the cost of not compiling once.
+        """
         self._push_to_cvxpy()
+        problem = cp.Problem(self.problem.objective, self.problem.constraints) if rebuild else self.problem
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
-            self.problem.solve(solver=cp.CLARABEL)
-        stats = self.problem.solver_stats
+            problem.solve(solver=cp.CLARABEL)
+        stats = problem.solver_stats
         self.solve_time_s = float(stats.solve_time or 0.0) if stats is not None else 0.0
-        if self.problem.status == cp.OPTIMAL:
+        if problem.status == cp.OPTIMAL:
             self.values = {name: np.asarray(v.value, float) for name, v in self.variables.items()}
-        return self.problem.status
+        return problem.status
 
 
-#: How :func:`solve` calls the solver: "fast" (CompiledConic.run) or "cvxpy" (problem.solve).
+#: How :func:`solve` calls the solver: "fast" (CompiledConic.run), "cvxpy" (problem.solve with
+#: cvxpy's DPP cache) or "rebuild" (a new Problem every solve). The last two exist for the
+#: benchmark and the tests.
 PATH = {"mode": "fast"}
 
 
 def _call_solver(compiled: CompiledConic) -> str:
     """Solve and return the status (tests patch this to inject failures)."""
-    if PATH["mode"] == "cvxpy":
-        return compiled.solve_with_cvxpy()
-    return compiled.run()
+    mode = PATH["mode"]
+    if mode == "fast":
+        return compiled.run()
+    return compiled.solve_with_cvxpy(rebuild=mode == "rebuild")
 
 
 def solve(compiled: CompiledConic, stats: SolveStats) -> dict | None:

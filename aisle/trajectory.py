@@ -28,7 +28,7 @@ from functools import lru_cache
 import cvxpy as cp
 import numpy as np
 
-from .channel import GainCoefficients, gain_coefficients, gain_terms, link_distances
+from .channel import GainCoefficients, composite_gain, gain_coefficients, link_distances
 from .config import Scenario
 from .energy import flight_power, min_power_speed, transmit_power
 from .noma import rates
@@ -91,8 +91,7 @@ def slot_ee(scenario: Scenario, uav_xyz: np.ndarray, positions: np.ndarray, asso
     ee, sum_rate, flight_power_w : ndarray, shape (...)
     """
     positions = np.asarray(positions, float)
-    coef = gain_coefficients(scenario, assoc) if coef is None else coef
-    gains = sum(gain_terms(coef, *link_distances(scenario, positions, assoc)))
+    gains = composite_gain(scenario, positions, assoc, coef)
     sr = rates(gains, powers_w, order, scenario.noise_w).sum(axis=-1)
     vel = (positions[..., :2] - np.asarray(uav_xyz, float)[:2]) / scenario.slot_s
     p_fly = flight_power(scenario, vel)
@@ -205,7 +204,8 @@ def _project(scenario, uav, L):
 
 def solve_p2(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None,
              assoc: np.ndarray, powers_w: np.ndarray, order: np.ndarray,
-             max_iter: int = 30, tol: float = 1e-4, warm_xyz: np.ndarray | None = None) -> P2Result:
+             max_iter: int = 30, tol: float = 1e-4, warm_xyz: np.ndarray | None = None,
+             coef: GainCoefficients | None = None) -> P2Result:
     """Solve P2 for one slot.
 
     Parameters
@@ -224,6 +224,8 @@ def solve_p2(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
     warm_xyz : ndarray, shape (3,), optional
         A feasible slot position to add to the starting candidates (e.g. the last round's), so
         the result is at least as good as it.
+    coef : GainCoefficients, optional
+        :func:`aisle.channel.gain_coefficients` of ``assoc``, if already at hand.
 
     Returns
     -------
@@ -235,7 +237,7 @@ def solve_p2(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
     order = np.asarray(order)
     n, model = scenario.n_users, scenario.energy_model
     stats = SolveStats()
-    coef = gain_coefficients(scenario, assoc)
+    coef = gain_coefficients(scenario, assoc) if coef is None else coef
     cands = _initial_points(scenario, uav, prev_velocity)
     if warm_xyz is not None:
         cands = np.vstack([np.asarray(warm_xyz, dtype=float)[None, :], cands])
