@@ -26,3 +26,36 @@ stages:
     outs:
       - figures/scenario.png
       - results/notebooks/scenario.ipynb
+  slot_solvers:
+    cmd: >-
+      mkdir -p results/notebooks && papermill notebooks/slot_solvers.ipynb results/notebooks/slot_solvers.ipynb
+      -k python3 --cwd notebooks --no-progress-bar
+      -p params_path ../params.yaml
+      -p seed ${notebooks.slot_solvers.seed}
+      -p n_p2_states ${notebooks.slot_solvers.n_p2_states}
+      -p n_p3_states ${notebooks.slot_solvers.n_p3_states}
+      -p out_png ../figures/slot_solvers.png
+      -p out_csv ../figures/slot_solvers.csv
+    deps:
+      - notebooks/slot_solvers.ipynb
+      - aisle/config.py
+      - aisle/channel.py
+      - aisle/noma.py
+      - aisle/energy.py
+      - aisle/association.py
+      - aisle/solvers.py
+      - aisle/power.py
+      - aisle/trajectory.py
+      - aisle/slot.py
+      - aisle/studies.py
+      - aisle/plots.py
+    params:
+      - scenario
+      - channel
+      - energy
+      - noma
+      - notebooks.slot_solvers
+    outs:
+      - figures/slot_solvers.png
+      - figures/slot_solvers.csv
+      - results/notebooks/slot_solvers.ipynb

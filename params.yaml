@@ -56,3 +56,7 @@ notebooks:
   scenario:
     grid_n: 41                  # heat-map grid points per axis
     altitude_m: 100.0           # heat-map altitude
+  slot_solvers:
+    seed: 0
+    n_p2_states: 40             # random states, P2 vs dense search
+    n_p3_states: 200            # random gain vectors, P3 SCA vs exact

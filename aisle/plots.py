@@ -67,3 +67,65 @@ def scenario_figure(scenario: Scenario, amap: AltitudeMap, speeds_mps: np.ndarra
            ylim=(100, None))
     ax.legend(fontsize=8)
     return fig
+
+
+def slot_solvers_figure(traces: dict, p3_run, p3_exact, sweep, p2_gaps, p3_gaps):
+    """Four panels: P2's EE per convex step against the dense-search optimum (per energy model);
+    the penalty SCA's objective per step against the exact P3 optimum; the sum rate against the
+    rate floor; and the oracle gaps over random states.
+
+    Parameters
+    ----------
+    traces : dict model -> output of :func:`aisle.studies.p2_trace`
+    p3_run, p3_exact : P3Result
+    sweep : DataFrame from :func:`aisle.studies.min_rate_sweep`
+    p2_gaps, p3_gaps : DataFrames from :func:`aisle.studies.p2_gap_study` / ``p3_gap_study``
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8.5), constrained_layout=True)
+    ax = axes[0, 0]
+    for (model, tr), color in zip(traces.items(), ("tab:blue", "tab:orange")):
+        h = tr["history"]
+        ax.plot(np.arange(len(h)), h * 1e3, "o-", color=color, ms=3, label=f"P2 ({model} energy model)")
+        ax.axhline(tr["dense_ee"] * 1e3, color=color, ls="--", lw=1, label=f"dense search ({model})")
+    ax.set(xlabel="convex step (Dinkelbach + SCA)", ylabel="slot EE (mbit/J/Hz)",
+           title="P2 climbs to the dense-search optimum")
+    ax.legend(fontsize=7)
+
+    ax = axes[0, 1]
+    h = np.array(p3_run.history) / np.log(2)
+    z = np.array(p3_run.history_zeta)
+    steps = np.arange(len(h))
+    for k, zz in enumerate(dict.fromkeys(z)):          # one segment per penalty level
+        sel = z == zz
+        ax.plot(steps[sel], h[sel], "o-", ms=3, color=plt.cm.viridis(k / max(1, len(set(z)) - 1 or 1)),
+                label=f"penalised objective, ζ = {zz:g}")
+    ax.axhline(p3_exact.sum_rate, color="k", ls="--", lw=1, label="exact optimum (every order)")
+    ax.axhline(p3_run.sum_rate, color="tab:red", ls=":", lw=1.2, label="SCA result, sum rate")
+    ax.set(xlabel="convex step (each level restarts its objective)", ylabel="bit/s/Hz",
+           title="P3: penalty SCA from the paper's initial point")
+    ax.legend(fontsize=7)
+
+    ax = axes[1, 0]
+    for method, style in (("exact", "k--"), ("penalty_sca", "o-")):
+        d = sweep[sweep.method == method]
+        ok = d[d.floor_met]
+        ax.plot(ok.min_rate, ok.sum_rate, style, ms=4, label=f"{method}, floor met")
+        bad = d[~d.floor_met]
+        if method == "exact" and len(bad):
+            ax.plot(bad.min_rate, bad.sum_rate, "rx", ms=8, ls="none",
+                    label="no split meets the floor: reported, best split without it")
+    ax.set(xlabel="rate floor noma.min_rate (bit/s/Hz per user)", ylabel="sum rate (bit/s/Hz)",
+           title="What a per-user rate floor costs")
+    ax.legend(fontsize=7)
+
+    ax = axes[1, 1]
+    floor = 1e-10
+    bins = np.logspace(-10, -1, 28)
+    ax.hist(np.maximum(p3_gaps.gap, floor), bins=bins, alpha=0.7, label=f"P3 SCA vs exact ({len(p3_gaps)} gain vectors)")
+    ax.hist(np.maximum(p2_gaps.gap, floor), bins=bins, alpha=0.7, label=f"P2 vs dense search ({len(p2_gaps)} states)")
+    ax.set(xscale="log", xlabel="relative gap (values below 1e-10 shown at 1e-10)", ylabel="count",
+           title="Gaps to the oracles")
+    ax.legend(fontsize=7)
+    return fig

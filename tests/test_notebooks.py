@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 
+import pandas as pd
+
 import papermill as pm
 import pytest
 import yaml
@@ -40,3 +42,16 @@ def test_scenario_notebook_writes_its_figure(tmp_path):
                         kernel_name="python3", cwd=str(ROOT / "notebooks"), progress_bar=False)
     data = out_png.read_bytes()
     assert data.startswith(PNG_MAGIC) and len(data) > 10_000
+
+
+def test_slot_solvers_notebook_writes_figure_and_numbers(tmp_path):
+    out_png, out_csv = tmp_path / "slot_solvers.png", tmp_path / "slot_solvers.csv"
+    pm.execute_notebook(str(ROOT / "notebooks" / "slot_solvers.ipynb"), str(tmp_path / "slot_solvers.ipynb"),
+                        parameters=dict(params_path=str(PARAMS), n_p2_states=2, n_p3_states=3,
+                                        out_png=str(out_png), out_csv=str(out_csv)),
+                        kernel_name="python3", cwd=str(ROOT / "notebooks"), progress_bar=False)
+    assert out_png.read_bytes().startswith(PNG_MAGIC)
+    table = pd.read_csv(out_csv)
+    assert sorted(table.study.unique()) == ["p2_vs_dense", "p3_sca_vs_exact"]
+    assert (table.study == "p3_sca_vs_exact").sum() == 3
+    assert table.gap.max() < 0.005          # both solvers at their oracles on these states

@@ -5,26 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from aisle.channel import composite_gain
-from aisle.noma import order_by_gain
+from aisle.studies import random_p2_state
 from aisle.trajectory import _trajectory_problem, dense_search, slot_ee, solve_p2
 
 
 def random_state(scenario, rng, model):
     s = scenario.replace(energy_model=model)
-    uav = np.array([*rng.uniform(0, 500, 2), rng.uniform(s.z_min_m, s.z_max_m)])
-    assoc = rng.integers(0, s.n_irs, s.n_users)
-    order = order_by_gain(composite_gain(s, uav, assoc))
-    kind = rng.integers(3)
-    if kind == 0:
-        powers = np.full(s.n_users, s.p_max_w / s.n_users)
-    elif kind == 1:                         # degenerate: all power to the first of the order
-        powers = np.zeros(s.n_users); powers[order[0]] = s.p_max_w
-    else:                                   # random, non-increasing along the order
-        powers = np.empty(s.n_users)
-        powers[order] = np.sort(rng.dirichlet(np.ones(s.n_users)))[::-1] * s.p_max_w
-    velocity = rng.uniform(-20, 20, 2) if rng.random() < 0.7 else None
-    return s, uav, velocity, assoc, powers, order
+    uav, velocity, assoc, powers, order = random_p2_state(s, rng)
+    return s, uav, (velocity if rng.random() < 0.7 else None), assoc, powers, order
 
 
 @pytest.mark.parametrize("model", ["paper", "exact"])
