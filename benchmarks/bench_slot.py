@@ -89,7 +89,7 @@ def main(argv=None):
     results = {}
     for mode in args.modes.split(","):
         solvers.PATH["mode"] = mode
-        n_trav = max(4, args.states // (4 if mode == "fast" else 8))
+        n_trav = max(4, args.states // (2 if mode == "fast" else 8))
         results[mode] = {
             "p2": measure(p2, items), "p3": measure(p3, items),
             "p2_plus_p3_slot": measure(slot, items),
