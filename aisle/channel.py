@@ -136,14 +136,13 @@ def link_distances(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray) -
     d_ug, d_ur : ndarray, shape (..., N)
         Distances (m).
     """
-    uav = np.asarray(uav_xyz, dtype=float)[..., None, :]
-    d_ug = np.linalg.norm(uav - scenario.users_xyz, axis=-1)             # (..., N)
-    d_ur_all = np.linalg.norm(uav - scenario.irs_xyz, axis=-1)           # (..., S)
-    assoc = np.asarray(assoc)
-    shape = np.broadcast_shapes(d_ug.shape, assoc.shape)
-    d_ur = np.take_along_axis(np.broadcast_to(d_ur_all, shape[:-1] + d_ur_all.shape[-1:]),
-                              np.broadcast_to(assoc, shape), axis=-1)
-    return np.broadcast_to(d_ug, shape), d_ur
+    uav = np.asarray(uav_xyz, dtype=float)[..., None, :]                 # (..., 1, 3)
+    to_user = uav - scenario.users_xyz                                   # (..., N, 3)
+    to_irs = uav - scenario.irs_xyz[np.asarray(assoc)]
+    d_ug = np.sqrt(np.einsum("...k,...k->...", to_user, to_user))        # (..., N)
+    d_ur = np.sqrt(np.einsum("...k,...k->...", to_irs, to_irs))
+    d_ug, d_ur = np.broadcast_arrays(d_ug, d_ur)
+    return d_ug, d_ur
 
 
 def gain_parts(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -37,8 +37,15 @@ def rates(gains_w: np.ndarray, powers_w: np.ndarray, order: np.ndarray, noise_w:
     ndarray, shape (..., N)
         Rates in user index order (bit/s/Hz).
     """
-    g, p = np.broadcast_arrays(np.asarray(gains_w, float), np.asarray(powers_w, float))
-    order = np.broadcast_to(np.asarray(order), g.shape)
+    g, p, order = np.asarray(gains_w, float), np.asarray(powers_w, float), np.asarray(order)
+    if g.ndim == p.ndim == order.ndim == 1:      # one slot: plain indexing (the solvers' hot path)
+        g_o, p_o = g[order], p[order]
+        after = p_o.sum() - np.cumsum(p_o)
+        out = np.empty_like(g_o)
+        out[order] = np.log2(1.0 + p_o * g_o / (g_o * after + noise_w))
+        return out
+    g, p = np.broadcast_arrays(g, p)
+    order = np.broadcast_to(order, g.shape)
     g_o = np.take_along_axis(g, order, axis=-1)
     p_o = np.take_along_axis(p, order, axis=-1)
     after = np.flip(np.cumsum(np.flip(p_o, -1), axis=-1), -1) - p_o   # powers of later users

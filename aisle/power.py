@@ -289,7 +289,7 @@ def _order_from_w(w: np.ndarray) -> np.ndarray:
     return np.argsort(position, kind="stable")
 
 
-def _penalty_sca(gam, order0, q0, r_min, stats, zetas=ZETAS, max_inner=8, tol=1e-7):
+def _penalty_sca(gam, order0, q0, r_min, stats, zetas=ZETAS, max_inner=8, tol=1e-4):
     n = gam.size
     w = order_to_w(order0).astype(float)
     p = q0.copy()

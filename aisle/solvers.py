@@ -29,6 +29,11 @@ __all__ = ["SolveStats", "CompiledConic", "solve"]
 
 _CONSTANT_ID = -1     # cvxpy's id of the constant column in the parameter vector
 
+#: Clarabel tolerances for every subproblem, both paths. 1e-7 instead of the default 1e-8 saves
+#: about two interior-point iterations in twenty; the SCA loops accept a step only if the true
+#: objective rises, so the looser tolerance cannot mislead them.
+CLARABEL_OPTIONS = {"tol_gap_abs": 1e-7, "tol_gap_rel": 1e-7, "tol_feas": 1e-7}
+
 
 @dataclasses.dataclass
 class SolveStats:
@@ -172,6 +177,8 @@ class CompiledConic:
         settings = clarabel.DefaultSettings()
         settings.verbose = False
         settings.presolve_enable = False       # keeps the data-update path open
+        for name, value in CLARABEL_OPTIONS.items():
+            setattr(settings, name, value)
         self._settings = settings
         self._clarabel = clarabel
         self._compiled = True
@@ -214,7 +221,7 @@ class CompiledConic:
         problem = cp.Problem(self.problem.objective, self.problem.constraints) if rebuild else self.problem
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
-            problem.solve(solver=cp.CLARABEL)
+            problem.solve(solver=cp.CLARABEL, **CLARABEL_OPTIONS)
         stats = problem.solver_stats
         self.solve_time_s = float(stats.solve_time or 0.0) if stats is not None else 0.0
         if problem.status == cp.OPTIMAL:

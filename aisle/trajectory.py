@@ -174,19 +174,16 @@ def _initial_points(scenario, uav, prev_velocity):
     v_star = min_power_speed(scenario, model)
     tau, step = scenario.slot_s, scenario.max_step_m
     v_lo = scenario.v_min_mps if model == "paper" else 0.0
-    cands = []
-    pv = np.zeros(2) if prev_velocity is None else np.asarray(prev_velocity, float)
-    speed = float(np.linalg.norm(pv))
-    if speed > 0:
-        pv = pv * min(max(speed, v_lo), scenario.v_max_mps) / speed
-        cands.append(np.r_[uav[:2] + tau * pv, uav[2]])
     heads = np.linspace(0, 2 * np.pi, 16, endpoint=False)
     rho = min(v_star * tau, step)
     dz = math.sqrt(max(step ** 2 - rho ** 2, 0.0)) * (1 - 1e-9)
-    for h in heads:
-        for z in (uav[2] - dz, uav[2], uav[2] + dz):
-            cands.append(np.array([uav[0] + rho * math.cos(h), uav[1] + rho * math.sin(h), z]))
-    cands = np.array(cands)
+    ring = np.column_stack([uav[0] + rho * np.cos(heads), uav[1] + rho * np.sin(heads)])   # (16, 2)
+    cands = np.concatenate([np.column_stack([ring, np.full(16, uav[2] + d)]) for d in (-dz, 0.0, dz)])
+    pv = np.zeros(2) if prev_velocity is None else np.asarray(prev_velocity, float)
+    speed = float(np.hypot(pv[0], pv[1]))
+    if speed > 0:
+        pv = pv * min(max(speed, v_lo), scenario.v_max_mps) / speed
+        cands = np.vstack([np.r_[uav[:2] + tau * pv, uav[2]], cands])
     cands[:, 2] = np.clip(cands[:, 2], scenario.z_min_m, scenario.z_max_m)
     return cands
 

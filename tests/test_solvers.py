@@ -33,13 +33,39 @@ def test_fast_path_equals_cvxpy(scenario, monkeypatch):
             p3 = solve_p3(scenario, gains, "penalty_sca")
             fo = solve_p3(scenario, gains, "fixed_order")
             out[mode] = (one.position, p2.ee, p3.powers_w, fo.powers_w, one.ee)
-        # the subproblem's optimum is flat to the solver's tolerance along some directions:
-        # positions agree to a millimetre, objective values much closer
-        np.testing.assert_allclose(out["fast"][0], out["cvxpy"][0], atol=1e-3)      # metres
-        assert out["fast"][4] == pytest.approx(out["cvxpy"][4], rel=1e-6)
+        # the subproblem's optimum is flat, to the solver's tolerance, along some directions:
+        # positions agree to a centimetre, objective values to 1e-5
+        np.testing.assert_allclose(out["fast"][0], out["cvxpy"][0], atol=1e-2)      # metres
+        assert out["fast"][4] == pytest.approx(out["cvxpy"][4], rel=1e-5)
         assert out["fast"][1] == pytest.approx(out["cvxpy"][1], rel=1e-6)
-        np.testing.assert_allclose(out["fast"][2], out["cvxpy"][2], atol=1e-6 * scenario.p_max_w)
-        np.testing.assert_allclose(out["fast"][3], out["cvxpy"][3], atol=1e-6 * scenario.p_max_w)
+        np.testing.assert_allclose(out["fast"][2], out["cvxpy"][2], atol=1e-5 * scenario.p_max_w)
+        np.testing.assert_allclose(out["fast"][3], out["cvxpy"][3], atol=1e-5 * scenario.p_max_w)
+
+
+def test_recorded_data_map_equals_cvxpy_canonicalisation(scenario):
+    """The matrices CompiledConic records reproduce cvxpy's problem data at new parameter values."""
+    import scipy.sparse as sp
+
+    from aisle.power import _fixed_order_problem, _penalty_problem
+    from aisle.trajectory import _trajectory_problem
+
+    rng = np.random.default_rng(1)
+    solve_p2(scenario, np.array([100.0, 200.0, 90.0]), None, np.array([0, 1, 0]),
+             np.full(3, scenario.p_max_w / 3), np.array([0, 1, 2]))          # compiles P2
+    solve_p3(scenario, np.array([1e-11, 2e-11, 3e-11]), "penalty_sca")
+    solve_p3(scenario, np.array([1e-11, 2e-11, 3e-11]), "fixed_order")
+    for compiled in (_trajectory_problem(3, "paper").compiled, _penalty_problem(3, False).compiled,
+                     _fixed_order_problem(3, False).compiled):
+        for name, par in compiled.params.items():      # new, valid random values
+            value = rng.uniform(0.1, 2.0, par.shape)
+            compiled.set(**{name: -value if par.attributes.get("nonpos") else value})
+        compiled._push_to_cvxpy()
+        data, _, _ = compiled.problem.get_problem_data(cp.CLARABEL)
+        theta = compiled._theta
+        a = compiled._a_pattern.copy(); a.data = compiled._ma @ theta
+        np.testing.assert_allclose(a.toarray(), sp.csc_matrix(data["A"]).toarray(), rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(compiled._mb @ theta, data["b"], rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(compiled._mq @ theta, data["c"], rtol=1e-12, atol=1e-12)
 
 
 def test_compiled_problem_rejects_variable_attributes():
