@@ -160,15 +160,15 @@ class _FixedOrderProblem:
         upper = np.triu(np.ones((n, n)))
         s = upper @ q
         s_next = upper[1:] @ q                              # S_2 .. S_N
-        self.gam = cp.Parameter(n, nonneg=True, name="gam")
-        self.slope = cp.Parameter(n - 1, nonneg=True, name="slope")
-        obj = cp.sum(cp.log(cp.multiply(self.gam, s) + 1.0)) - self.slope @ s_next
+        gam = cp.Parameter(n, nonneg=True, name="gam")
+        slope = cp.Parameter(n - 1, nonneg=True, name="slope")
+        obj = cp.sum(cp.log(cp.multiply(gam, s) + 1.0)) - slope @ s_next
         cons = [cp.sum(q) == 1.0, q[:-1] >= q[1:], q[-1] >= 0]
         if with_floor:
-            self.f = cp.Parameter(nonneg=True, name="f")
-            self.fgam = cp.Parameter(n, nonneg=True, name="fgam")
+            f = cp.Parameter(nonneg=True, name="f")
+            fgam = cp.Parameter(n, nonneg=True, name="fgam")
             s_after = cp.hstack([s_next, np.zeros(1)])
-            cons.append(cp.multiply(self.gam, s) + 1.0 >= cp.multiply(self.fgam, s_after) + self.f)
+            cons.append(cp.multiply(gam, s) + 1.0 >= cp.multiply(fgam, s_after) + f)
         self.compiled = CompiledConic(cp.Problem(cp.Maximize(obj), cons), {"q": q})
 
     def run(self, gam_o, q0_o, r_min, stats, max_iter=20, tol=1e-9):
@@ -248,11 +248,11 @@ class _PenaltyProblem:
         p_rows = cp.reshape(p, (n, 1), order="C") @ ones_row      # [j, i] -> p_j
         p_cols = p_rows.T                                         # [i, j] -> p_j
         interference = cp.sum(z, axis=0)                          # I_i = sum_j z[j, i]
-        self.gam = cp.Parameter(n, nonneg=True, name="gam")
-        self.slope = cp.Parameter(n, nonneg=True, name="slope")   # gam_i / (gam_i I0_i + 1)
-        self.pen = cp.Parameter((n, n), name="pen")               # zeta (1 - 2 w0)
-        useful = cp.log(cp.multiply(self.gam, interference + p) + 1.0)
-        obj = cp.sum(useful) - self.slope @ interference - cp.sum(cp.multiply(self.pen, w))
+        gam = cp.Parameter(n, nonneg=True, name="gam")
+        slope = cp.Parameter(n, nonneg=True, name="slope")   # gam_i / (gam_i I0_i + 1)
+        pen = cp.Parameter((n, n), name="pen")               # zeta (1 - 2 w0)
+        useful = cp.log(cp.multiply(gam, interference + p) + 1.0)
+        obj = cp.sum(useful) - slope @ interference - cp.sum(cp.multiply(pen, w))
         cons = [
             cp.sum(p) == 1.0, p >= 0, z >= 0,
             w >= 0, w <= 1 - eye, w + w.T == 1 - eye,             # C19, C8 (diagonal 0)
@@ -264,8 +264,8 @@ class _PenaltyProblem:
             if i < j and i < k:                                   # each 3-cycle once per direction
                 cons.append(w[i, j] + w[j, k] + w[k, i] <= 2.0)
         if with_floor:
-            self.floor = cp.Parameter(n, name="floor")            # r ln2 + log(gam I0 + 1) - slope I0
-            cons.append(useful >= cp.multiply(self.slope, interference) + self.floor)
+            floor = cp.Parameter(n, name="floor")            # r ln2 + log(gam I0 + 1) - slope I0
+            cons.append(useful >= cp.multiply(slope, interference) + floor)
         self.compiled = CompiledConic(cp.Problem(cp.Maximize(obj), cons), {"p": p, "w": w, "z": z})
 
 

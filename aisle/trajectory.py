@@ -109,47 +109,47 @@ class _TrajectoryProblem:
         R = cp.Variable(n, name="R")
         H = cp.Variable(n, name="H")
         P = cp.Parameter
-        self.Lt = P(3, name="Lt")
-        self.users = P((n, 3), name="users")
-        self.irs = P((n, 3), name="irs")                   # each user's IRS
-        self.step = P(nonneg=True, name="step")
-        self.zmin = P(name="zmin")
-        self.zmax = P(name="zmax")
-        self.tau_l = P(nonneg=True, name="tau_l")          # tau / length scale
-        self.kB = P(n, name="kB")                          # tangent plane of the gain
-        self.fG = P(n, nonpos=True, name="fG")
-        self.fR = P(n, nonpos=True, name="fR")
-        self.interf = P(n, nonneg=True, name="interf")
-        self.slope = P(n, nonneg=True, name="slope")       # -d(rate)/dH at H0, nats
-        self.w_quad = P(nonneg=True, name="w_quad")        # varpi * 3 P0 / U^2 (normalised)
-        self.w_cube = P(nonneg=True, name="w_cube")        # varpi * d0 rho s A / 2
-        self.w_ind = P(nonneg=True, name="w_ind")          # varpi * Pi v0 (paper) or varpi * Pi (exact)
-        gain_lb = self.kB + cp.multiply(self.fG, G) + cp.multiply(self.fR, R)
+        Lt = P(3, name="Lt")
+        users = P((n, 3), name="users")
+        irs = P((n, 3), name="irs")                   # each user's IRS
+        step = P(nonneg=True, name="step")
+        zmin = P(name="zmin")
+        zmax = P(name="zmax")
+        tau_l = P(nonneg=True, name="tau_l")          # tau / length scale
+        kB = P(n, name="kB")                          # tangent plane of the gain
+        fG = P(n, nonpos=True, name="fG")
+        fR = P(n, nonpos=True, name="fR")
+        interf = P(n, nonneg=True, name="interf")
+        slope = P(n, nonneg=True, name="slope")       # -d(rate)/dH at H0, nats
+        w_quad = P(nonneg=True, name="w_quad")        # varpi * 3 P0 / U^2 (normalised)
+        w_cube = P(nonneg=True, name="w_cube")        # varpi * d0 rho s A / 2
+        w_ind = P(nonneg=True, name="w_ind")          # varpi * Pi v0 (paper) or varpi * Pi (exact)
+        gain_lb = kB + cp.multiply(fG, G) + cp.multiply(fR, R)
         cons = [
-            self.tau_l * v == L[:2] - self.Lt[:2],
-            cp.norm(L - self.Lt) <= self.step,                       # C4
-            L[2] >= self.zmin, L[2] <= self.zmax,                    # C6
-            cp.norm(L[None, :] - self.users, axis=1) <= G,           # C12
-            cp.norm(L[None, :] - self.irs, axis=1) <= R,             # C13
-            H >= self.interf + cp.inv_pos(gain_lb),                  # C16 with H's definition
+            tau_l * v == L[:2] - Lt[:2],
+            cp.norm(L - Lt) <= step,                       # C4
+            L[2] >= zmin, L[2] <= zmax,                    # C6
+            cp.norm(L[None, :] - users, axis=1) <= G,           # C12
+            cp.norm(L[None, :] - irs, axis=1) <= R,             # C13
+            H >= interf + cp.inv_pos(gain_lb),                  # C16 with H's definition
         ]
-        speed_cost = self.w_quad * cp.sum_squares(v) + self.w_cube * cp.power(cp.norm(v), 3)
+        speed_cost = w_quad * cp.sum_squares(v) + w_cube * cp.power(cp.norm(v), 3)
         if model == "paper":
             V = cp.Variable(name="V")
-            self.vmin = P(nonneg=True, name="vmin")
-            self.v0 = P(2, name="v0")                      # 2 v0 (linearisation of ||v||^2)
-            self.v0sq = P(nonneg=True, name="v0sq")
-            cons += [V >= self.vmin, cp.square(V) <= self.v0 @ v - self.v0sq]     # C18
-            induced = self.w_ind * cp.inv_pos(V)
+            vmin = P(nonneg=True, name="vmin")
+            v0 = P(2, name="v0")                      # 2 v0 (linearisation of ||v||^2)
+            v0sq = P(nonneg=True, name="v0sq")
+            cons += [V >= vmin, cp.square(V) <= v0 @ v - v0sq]     # C18
+            induced = w_ind * cp.inv_pos(V)
         else:
             y = cp.Variable(name="y")
-            self.two_y0 = P(nonneg=True, name="two_y0")
-            self.y0sq = P(nonneg=True, name="y0sq")
-            self.vlin = P(2, name="vlin")                  # 2 v0 / v_h^2
-            self.vsq = P(nonneg=True, name="vsq")          # ||v0||^2 / v_h^2
-            cons += [y >= 0, cp.power(y, -2) <= self.two_y0 * y - self.y0sq + self.vlin @ v - self.vsq]
-            induced = self.w_ind * y
-        obj = -self.slope @ H - speed_cost - induced
+            two_y0 = P(nonneg=True, name="two_y0")
+            y0sq = P(nonneg=True, name="y0sq")
+            vlin = P(2, name="vlin")                  # 2 v0 / v_h^2
+            vsq = P(nonneg=True, name="vsq")          # ||v0||^2 / v_h^2
+            cons += [y >= 0, cp.power(y, -2) <= two_y0 * y - y0sq + vlin @ v - vsq]
+            induced = w_ind * y
+        obj = -slope @ H - speed_cost - induced
         self.compiled = CompiledConic(cp.Problem(cp.Maximize(obj), cons), {"L": L})
 
 
