@@ -382,8 +382,13 @@ def solve_p3(scenario: Scenario, gains_w: np.ndarray, method: str = "penalty_sca
                 best = (key, perm, q_k)
         (met, _), order, q = best
     elif method == "penalty_sca":
-        order0, q0 = (order_by_gain(gains), np.full(n, 1.0 / n)) if init is None else (
-            np.asarray(init[0], dtype=int), project_to_order(np.asarray(init[1], float) / scenario.p_max_w, np.asarray(init[0], dtype=int)))
+        if init is None:
+            order0, q0 = order_by_gain(gains), np.full(n, 1.0 / n)
+        else:
+            order0 = np.asarray(init[0], dtype=int)
+            if sorted(order0.tolist()) != list(range(n)):
+                raise ValueError(f"init: order must be a permutation of 0..{n - 1} (got {order0.tolist()})")
+            q0 = project_to_order(np.asarray(init[1], float) / scenario.p_max_w, order0)
         met = _meets_min_rate(gam, q0, order0, r_min)
         if not met:                      # phase 1: start from a split that meets the floor, if any
             start = _floor_start(gam, r_min)

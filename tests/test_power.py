@@ -174,3 +174,5 @@ def test_bad_arguments(scenario):
         solve_p3(scenario, np.array([1e-11, -1.0, 1e-11]))
     with pytest.raises(ValueError, match="order"):
         solve_p3(scenario, np.ones(3) * 1e-11, "fixed_order", order=np.array([0, 0, 1]))
+    with pytest.raises(ValueError, match="init"):
+        solve_p3(scenario, np.ones(3) * 1e-11, init=(np.array([2, 2, 0]), np.full(3, 0.03)))
