@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["rates", "rates_w", "sum_rate", "order_to_w", "w_to_order", "c9_violation",
+__all__ = ["rates", "rates_w", "later_power", "sum_rate", "order_to_w", "w_to_order", "c9_violation",
            "order_by_gain"]
 
 
@@ -39,11 +39,7 @@ def rates(gains_w: np.ndarray, powers_w: np.ndarray, order: np.ndarray, noise_w:
     """
     g, p, order = np.asarray(gains_w, float), np.asarray(powers_w, float), np.asarray(order)
     if g.ndim == p.ndim == order.ndim == 1:      # one slot: plain indexing (the solvers' hot path)
-        g_o, p_o = g[order], p[order]
-        after = p_o.sum() - np.cumsum(p_o)
-        out = np.empty_like(g_o)
-        out[order] = np.log2(1.0 + p_o * g_o / (g_o * after + noise_w))
-        return out
+        return np.log2(1.0 + p * g / (g * later_power(p, order) + noise_w))
     g, p = np.broadcast_arrays(g, p)
     order = np.broadcast_to(order, g.shape)
     g_o = np.take_along_axis(g, order, axis=-1)
@@ -52,6 +48,25 @@ def rates(gains_w: np.ndarray, powers_w: np.ndarray, order: np.ndarray, noise_w:
     r_o = np.log2(1.0 + p_o * g_o / (g_o * after + noise_w))
     out = np.empty_like(r_o)
     np.put_along_axis(out, order, r_o, axis=-1)
+    return out
+
+
+def later_power(powers: np.ndarray, order: np.ndarray) -> np.ndarray:
+    """For each user, the summed power of the users after it in ``order``: the signals that stay
+    as interference at it (eq. 13), in the units of ``powers``.
+
+    Parameters
+    ----------
+    powers : ndarray, shape (N,)
+    order : int ndarray, shape (N,)
+
+    Returns
+    -------
+    ndarray, shape (N,), in user index order
+    """
+    p_o = np.asarray(powers, float)[order]
+    out = np.empty_like(p_o)
+    out[order] = p_o.sum() - np.cumsum(p_o)
     return out
 
 

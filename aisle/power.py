@@ -29,7 +29,7 @@ import cvxpy as cp
 import numpy as np
 
 from .config import Scenario
-from .noma import order_by_gain, order_to_w, rates
+from .noma import later_power, order_by_gain, order_to_w, rates
 from .solvers import CompiledConic, SolveStats, solve
 
 __all__ = ["P3Result", "solve_p3", "project_to_order", "ZETAS"]
@@ -183,7 +183,7 @@ class _FixedOrderProblem:
         best = _sum_rate_nats(gam_o, q, order)
         history = [best]
         for _ in range(max_iter):
-            s_next = np.cumsum(q[::-1])[::-1][1:]
+            s_next = later_power(q, order)[:-1]              # tail sums S_2 .. S_N
             cc.set(slope=gam_o[:-1] / (gam_o[:-1] * s_next + 1.0))
             sol = solve(cc, stats)
             if sol is None:

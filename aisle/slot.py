@@ -18,7 +18,7 @@ import numpy as np
 from .channel import composite_gain, gain_coefficients
 from .config import Scenario
 from .energy import transmit_power
-from .noma import order_by_gain, rates
+from .noma import order_by_gain
 from .power import ZETAS, solve_p3
 from .solvers import SolveStats
 from .trajectory import solve_p2
@@ -133,15 +133,14 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
         settled = (np.array_equal(p3.order, cur_order)
                    and np.max(np.abs(p3.powers_w - powers)) <= 1e-6 * scenario.p_max_w)
         position, p_fly, ee, met = p2.position, p2.flight_power_w, new_ee, p3.min_rate_met
-        cur_order, powers = p3.order, p3.powers_w
+        cur_order, powers, slot_gains, slot_rates = p3.order, p3.powers_w, gains, p3.rates_bps_hz
         if gain <= tol * ee or settled:      # settled: P3 kept its input, so P2 would too
             break
-    gains = composite_gain(scenario, position, assoc, coef)
-    r = rates(gains, powers, cur_order, scenario.noise_w)
     statuses = dict(p2_stats.statuses + p3_stats.statuses)
     return SlotRecord(position=position, velocity_xy=(position[:2] - uav[:2]) / scenario.slot_s,
                       assoc=assoc.copy(), order=np.asarray(cur_order).copy(), powers_w=powers.copy(),
-                      gains_w=gains, rates_bps_hz=r, sum_rate=float(r.sum()), flight_power_w=float(p_fly),
+                      gains_w=slot_gains, rates_bps_hz=slot_rates, sum_rate=float(slot_rates.sum()),
+                      flight_power_w=float(p_fly),
                       transmit_power_w=float(transmit_power(scenario, powers)), ee=float(ee), rounds=done,
                       p2_solves=p2_stats.solves, p3_solves=p3_stats.solves,
                       rejected=p2_stats.rejected + p3_stats.rejected, statuses=statuses,

@@ -31,7 +31,7 @@ import numpy as np
 from .channel import GainCoefficients, composite_gain, gain_coefficients, link_distances
 from .config import Scenario
 from .energy import flight_power, min_power_speed, transmit_power
-from .noma import rates
+from .noma import later_power, rates
 from .solvers import CompiledConic, SolveStats, solve
 
 __all__ = ["P2Result", "solve_p2", "slot_ee", "dense_search", "LENGTH_SCALE_M"]
@@ -247,9 +247,7 @@ def solve_p2(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
     ell = LENGTH_SCALE_M
     snr = scenario.p_max_w / scenario.noise_w
     q = powers / scenario.p_max_w
-    q_o = q[order]
-    interf = np.empty(n)
-    interf[order] = np.cumsum(q_o[::-1])[::-1] - q_o          # powers of later users
+    interf = later_power(q, order)
     p_ref = scenario.p0_w + scenario.pi_w
     cc = prob.compiled
     cc.set(Lt=uav / ell, users=scenario.users_xyz / ell, irs=scenario.irs_xyz[assoc] / ell,

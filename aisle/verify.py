@@ -167,12 +167,11 @@ def _as_w(decoding: np.ndarray, n: int, t_slots: int, out: list) -> np.ndarray |
         if not np.issubdtype(decoding.dtype, np.integer):
             out.append(Violation("C7", None, 1.0, "orders must hold integer user indices"))
             return None
-        bad = np.flatnonzero(~np.all(np.sort(decoding, axis=1) == np.arange(n), axis=1))
-        for t in bad:
+        is_perm = np.all(np.sort(decoding, axis=1) == np.arange(n), axis=1)
+        for t in np.flatnonzero(~is_perm):
             out.append(Violation("C8", int(t), 1.0, "order must be a permutation of the users"))
-        ok = np.where(np.all(np.sort(decoding, axis=1) == np.arange(n), axis=1)[:, None], decoding, np.arange(n))
-        w = order_to_w(ok).astype(float)
-        return w
+        # a non-permutation row is reported above and checked as the identity order below
+        return order_to_w(np.where(is_perm[:, None], decoding, np.arange(n))).astype(float)
     if decoding.shape == (t_slots, n, n):
         return decoding.astype(float)
     out.append(Violation("shape", None, float("nan"), f"decoding must be (T, N) or (T, N, N); got {decoding.shape}"))
