@@ -49,8 +49,38 @@ metrics:
   r_min_bps_hz: 1.0             # effective-throughput threshold R_min
 
 learning:
-  expert_sizes: [2000, 3000, 4000, 5000, 6000]
-  batch: 32                     # half expert, half online
+  expert_sizes: [2000, 3000, 4000, 5000, 6000]  # Fig. 4 sweep, state-action pairs
+  expert_pairs: 2000            # the dataset size a run uses: a prefix of the stored expert set
+  expert_seed: 0                # random starts of the expert (traversal) episodes
+  expert_dir: results/expert    # one expert file per scenario variant (aisle/learning/expert.py)
+  workers: 2                    # processes for expert generation; its numbers do not depend on it
+  episodes: 40                  # training episodes of every trained scheme
+  train_slots: null             # slots per training / expert episode (null: scenario.slots)
+  train_start_xyz_m: null       # where training episodes start (null: scenario.start_xyz_m)
+  time_feature: false           # append t/T to the state
+  gamma: 0.99                   # discount factor
+  batch: 32                     # minibatch; IQ-Learn: half expert, half online
+  hidden: [64, 64]              # Q-network hidden widths (ELU)
+  reward_scale: 2.0             # reward = slot EE (bit/J/Hz) x this; TPS: sum rate x this / P_min
+  checkpoint_every: 5           # episodes between checkpoints
+  iq:                           # IQ-Learn (AISLE, FSD)
+    loss: value_expert          # value_expert (expert half only) | value (over the mixed batch)
+    temperature: 0.01           # soft-Q temperature alpha, fixed
+    chi_c: 0.5                  # C of phi(x) = x - x^2/(4C), eq. (18)
+    lr: 1.0e-4                  # Adam
+    target: false               # bootstrap V(s') from a target network
+    target_update: 4            # updates between target copies (when target is on)
+    learn_start: null           # online transitions before learning (null: the expert size)
+    online_capacity: null       # online replay size (null: the expert size, a constant ER)
+  dqn:                          # DQN (TDQ) and double DQN (TPS)
+    lr: 1.0e-4                  # Adam
+    eps_start: 1.0              # epsilon-greedy, linear decay ...
+    eps_end: 0.05
+    eps_fraction: 0.5           # ... over this fraction of the training steps
+    target_update: 500          # updates between target copies
+    learn_start: 0              # online transitions before learning (replay holds the expert's)
+    grad_clip: 10.0             # largest gradient norm
+    climb_mps: 5.0              # vertical speed of the climb / descend moves
 
 notebooks:
   scenario:

@@ -1,16 +1,33 @@
-"""Command-line interface: ``aisle params check [PATH]``.
+"""Command-line interface.
 
-Exit codes: 0 success, 2 bad input (one line on stderr naming the key, no traceback).
+``aisle params check [PATH]``
+    Validate a params file.
+``aisle run --scheme NAME [--params PATH] [--set key=value ...] [--seed N] --out DIR [--resume] [--quiet]``
+    Run one scheme (train it if it learns, then one evaluation episode) and write ``DIR/slots.csv``,
+    ``DIR/training.csv`` and ``DIR/summary.json`` (schema: :mod:`aisle.results`).
+``aisle expert [--params PATH] [--set key=value ...] [--pairs N] [--quiet]``
+    Make (or extend) the expert file of a scenario so that it holds N pairs (default: the largest
+    of ``learning.expert_sizes``) and print its path.
+
+``--set`` values are read as YAML: numbers, strings, lists (``scenario.irs_xyz_m=[[250,250,30]]``).
+Exit codes: 0 success; 2 bad input (one line on stderr naming it, no traceback, nothing written);
+130 interrupted (a trained scheme resumes with ``--resume``).
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
+import json
 import sys
+from pathlib import Path
 
-from .config import ParamError, Scenario
+from .config import ParamError, Scenario, load_params, parse_override
 
-__all__ = ["main"]
+__all__ = ["main", "run_fingerprint"]
+
+#: learning keys that change how a run is computed but not its numbers.
+_NEUTRAL_LEARNING_KEYS = ("workers", "expert_dir", "expert_sizes", "checkpoint_every")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -19,25 +36,155 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _build_parser() -> argparse.ArgumentParser:
+    from .schemes import SCHEMES
+
     parser = _Parser(prog="aisle", description="AISLE workbench tools")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     params = sub.add_parser("params", help="parameter files")
     psub = params.add_subparsers(dest="action", required=True, parser_class=_Parser)
     check = psub.add_parser("check", help="validate a params file")
     check.add_argument("path", nargs="?", default="params.yaml", help="params file (default: params.yaml)")
+
+    run = sub.add_parser("run", help="run one scheme and write its result files")
+    run.add_argument("--scheme", required=True, help=f"one of {', '.join(SCHEMES)}")
+    _common(run)
+    run.add_argument("--seed", type=int, default=0, help="seed of every random choice of the run (default 0)")
+    run.add_argument("--out", required=True, help="output directory")
+    run.add_argument("--resume", action="store_true", help="continue training from DIR/checkpoint.pt")
+
+    expert = sub.add_parser("expert", help="make the expert file of a scenario")
+    _common(expert)
+    expert.add_argument("--pairs", type=int, default=None,
+                        help="pairs the file must hold (default: the largest learning.expert_sizes)")
     return parser
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--params", default="params.yaml", help="params file (default: params.yaml)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a parameter (dotted key, YAML value); repeatable")
+    p.add_argument("--quiet", action="store_true", help="no progress bars")
+
+
+def run_fingerprint(raw: dict, scheme: str, seed: int) -> str:
+    """Identifies a run's numbers: every parameter that can change them, the scheme and the seed."""
+    tree = {k: v for k, v in raw.items() if k != "notebooks"}
+    if isinstance(tree.get("learning"), dict):
+        tree["learning"] = {k: v for k, v in tree["learning"].items() if k not in _NEUTRAL_LEARNING_KEYS}
+    text = json.dumps({"params": tree, "scheme": scheme, "seed": seed}, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _load(args):
+    """Params with overrides -> (raw tree, Scenario, LearningConfig); ParamError on bad input."""
+    from .learning.config import LearningConfig
+
+    overrides = dict(parse_override(item) for item in args.overrides)
+    raw = load_params(args.params, overrides)
+    scenario = Scenario.from_dict(raw)
+    return raw, scenario, LearningConfig.from_dict(raw, scenario)
+
+
+def _fail(message: str) -> int:
+    print(f"aisle: {message}", file=sys.stderr)
+    return 2
+
+
+def _cmd_run(args) -> int:
+    from .learning.loop import CheckpointError, load_checkpoint
+    from .schemes import SCHEMES, run_scheme
+
+    if args.scheme not in SCHEMES:
+        return _fail(f"--scheme: unknown scheme {args.scheme!r}; choose one of {', '.join(SCHEMES)}")
+    try:
+        raw, scenario, lcfg = _load(args)
+    except ParamError as err:
+        return _fail(str(err))
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        return _fail(f"--out: {out} exists and is not a directory")
+    spec = SCHEMES[args.scheme]
+    fp = run_fingerprint(raw, args.scheme, args.seed)
+    if args.resume:
+        if not spec.trained:
+            return _fail(f"--resume: scheme {args.scheme!r} does not train, there is nothing to resume")
+        try:
+            load_checkpoint(out / "checkpoint.pt", fp)
+        except CheckpointError as err:
+            return _fail(f"--resume: {err}")
+    # input is good: from here on, files are written
+    out.mkdir(parents=True, exist_ok=True)
+    for name in ("slots.csv", "summary.json") + (() if args.resume else ("training.csv", "checkpoint.pt")):
+        (out / name).unlink(missing_ok=True)
+    try:
+        result = run_scheme(args.scheme, scenario, lcfg, args.seed, out_dir=out, resume=args.resume,
+                            fingerprint=fp, progress=not args.quiet)
+    except KeyboardInterrupt:
+        print("aisle: interrupted" + ("; continue with --resume" if spec.trained else ""), file=sys.stderr)
+        return 130
+    _write_run(out, args, raw, scenario, result)
+    if not args.quiet:
+        print(f"{args.scheme}: total EE {result.episode.total_ee:.6g} bit/J/Hz over {scenario.slots} slots -> {out}")
+    return 0
+
+
+def _write_run(out: Path, args, raw: dict, scenario: Scenario, result) -> None:
+    from . import __version__
+    from .learning.loop import LOG_COLUMNS
+    from .results import write_json, write_slots_csv, write_text
+
+    ep = result.episode
+    report = ep.verify(scenario)
+    if not result.log:
+        write_text(out / "training.csv", ",".join(LOG_COLUMNS) + "\n")
+    write_slots_csv(out / "slots.csv", scenario, ep)
+    write_json(out / "summary.json", {
+        "scheme": result.scheme, "seed": result.seed, "slots": ep.slots, "n_users": scenario.n_users,
+        "total_ee": ep.total_ee, "avg_effective_throughput": ep.effective_throughput(scenario),
+        "train_wall_s": result.train_wall_s, "converge_wall_s": result.converge_wall_s,
+        "converge_episode": result.converge_episode, "training_episodes": len(result.log),
+        "eval_wall_s": result.eval_wall_s, "solver_failures": ep.solver_failures,
+        "training_solver_failures": result.training_solver_failures,
+        "constraint_violations": len(report.violations), "constraint_report": str(report),
+        "expert": result.expert, "params": raw, "overrides": list(args.overrides),
+        "run_fingerprint": run_fingerprint(raw, result.scheme, result.seed), "aisle_version": __version__,
+    })
+
+
+def _cmd_expert(args) -> int:
+    from .learning.expert import load_or_generate
+
+    try:
+        raw, scenario, lcfg = _load(args)
+    except ParamError as err:
+        return _fail(str(err))
+    pairs = max(lcfg.expert_sizes) if args.pairs is None else args.pairs
+    if pairs < 1:
+        return _fail(f"--pairs: must be >= 1 (got {pairs})")
+    train_sc = lcfg.train_scenario(scenario)
+    data, path = load_or_generate(lcfg.expert_dir, train_sc, lcfg.expert_seed, pairs, lcfg.workers,
+                                  progress=not args.quiet)
+    print(f"{path}: {len(data)} pairs ({data.meta['episodes']} episodes of {train_sc.slots} slots)")
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
     args = _build_parser().parse_args(argv)
     if args.command == "params" and args.action == "check":
+        from .learning.config import LearningConfig
+
         try:
             scenario = Scenario.from_yaml(args.path)
+            LearningConfig.from_dict(load_params(args.path), scenario)
         except ParamError as err:
             print(f"{args.path}: {err}", file=sys.stderr)
             return 2
         print(f"{args.path}: ok: {scenario.summary()}")
         return 0
+    if args.command == "run":
+        return _cmd_run(args)
+    if args.command == "expert":
+        return _cmd_expert(args)
     return 2  # pragma: no cover - argparse rejects other commands
 
 

@@ -17,7 +17,8 @@ from typing import Any, Mapping
 import numpy as np
 import yaml
 
-__all__ = ["ParamError", "Scenario", "dbm_to_w", "w_to_dbm", "db_to_linear", "load_params"]
+__all__ = ["ParamError", "Scenario", "dbm_to_w", "w_to_dbm", "db_to_linear", "load_params", "check_kind",
+           "parse_override", "yaml_value"]
 
 #: The energy models of :func:`aisle.energy.flight_power` (SPEC §4).
 ENERGY_MODELS = ("paper", "exact")
@@ -57,8 +58,9 @@ def db_to_linear(db: float) -> float:
 # YAML schema: section -> key -> kind. Kinds are checked before any conversion.
 # --------------------------------------------------------------------------------------
 _REAL, _POS, _NONNEG, _INT_POS, _INT_NONNEG = "real", "pos", "nonneg", "int_pos", "int_nonneg"
-_XY_POS, _XYZ, _XYZ_LIST, _XYZ_LIST_OR_NULL, _ENUM_ENERGY = (
-    "xy_pos", "xyz", "xyz_list", "xyz_list_or_null", "enum_energy")
+_XY_POS, _XYZ, _XYZ_LIST, _XYZ_LIST_OR_NULL = "xy_pos", "xyz", "xyz_list", "xyz_list_or_null"
+_PROB, _UNIT, _BOOL, _STR, _INT_POS_LIST = "prob", "unit", "bool", "str", "int_pos_list"
+_ENUM_ENERGY = "enum(energy model):" + "|".join(ENERGY_MODELS)
 
 _SCHEMA: dict[str, dict[str, str]] = {
     "scenario": {
@@ -90,43 +92,78 @@ def _is_int(x: Any) -> bool:
     return isinstance(x, int) and not isinstance(x, bool)
 
 
-def _check_kind(key: str, kind: str, x: Any) -> None:
-    """Raise ParamError if raw YAML value ``x`` is not of ``kind``."""
-    if kind == _REAL:
+def check_kind(key: str, kind: str, x: Any) -> None:
+    """Raise ParamError if raw YAML value ``x`` is not of ``kind``.
+
+    Kinds: ``real``, ``pos`` (> 0), ``nonneg``, ``int_pos``, ``int_nonneg``, ``xy_pos``, ``xyz``,
+    ``xyz_list``, ``prob`` (in (0, 1)), ``unit`` (in [0, 1]), ``bool``, ``str`` (non-empty),
+    ``int_pos_list`` (non-empty list of integers >= 1), ``enum(what):a|b|c``; a kind ending in
+    ``_or_null`` also admits null.
+    """
+    if kind.endswith("_or_null"):
+        if x is None:
+            return
+        kind = kind[: -len("_or_null")]
+    if kind.startswith("enum"):
+        label, _, choices = kind[4:].partition(":")
+        choices = choices.split("|")
+        if not (isinstance(x, str) and x in choices):
+            raise ParamError(key, f"unknown {label.strip('()') or 'value'} {x!r}; choose one of {choices}")
+    elif kind in (_REAL, _POS, _NONNEG, _PROB, _UNIT):
         if not _is_real(x):
             raise ParamError(key, f"must be a finite number (got {x!r})")
-    elif kind in (_POS, _NONNEG):
-        if not _is_real(x):
-            raise ParamError(key, f"must be a finite number (got {x!r})")
-        if kind == _POS and x <= 0:
-            raise ParamError(key, f"must be > 0 (got {x!r})")
-        if kind == _NONNEG and x < 0:
-            raise ParamError(key, f"must be >= 0 (got {x!r})")
+        rule = {_POS: (x > 0, "> 0"), _NONNEG: (x >= 0, ">= 0"), _PROB: (0 < x < 1, "in (0, 1)"),
+                _UNIT: (0 <= x <= 1, "in [0, 1]")}.get(kind)
+        if rule is not None and not rule[0]:
+            raise ParamError(key, f"must be {rule[1]} (got {x!r})")
     elif kind in (_INT_POS, _INT_NONNEG):
         if not _is_int(x):
             raise ParamError(key, f"must be an integer (got {x!r})")
-        if kind == _INT_POS and x <= 0:
-            raise ParamError(key, f"must be >= 1 (got {x!r})")
-        if kind == _INT_NONNEG and x < 0:
-            raise ParamError(key, f"must be >= 0 (got {x!r})")
+        if x < (1 if kind == _INT_POS else 0):
+            raise ParamError(key, f"must be >= {1 if kind == _INT_POS else 0} (got {x!r})")
     elif kind == _XY_POS:
         if not (isinstance(x, list) and len(x) == 2 and all(_is_real(v) and v > 0 for v in x)):
             raise ParamError(key, f"must be a list of two numbers > 0 (got {x!r})")
     elif kind == _XYZ:
         if not (isinstance(x, list) and len(x) == 3 and all(_is_real(v) for v in x)):
             raise ParamError(key, f"must be a list [x, y, z] of three finite numbers (got {x!r})")
-    elif kind in (_XYZ_LIST, _XYZ_LIST_OR_NULL):
-        if x is None and kind == _XYZ_LIST_OR_NULL:
-            return
+    elif kind == _XYZ_LIST:
         ok = (isinstance(x, list) and len(x) > 0 and all(
             isinstance(p, list) and len(p) == 3 and all(_is_real(v) for v in p) for p in x))
         if not ok:
             raise ParamError(key, f"must be a non-empty list of [x, y, z] points (got {x!r})")
-    elif kind == _ENUM_ENERGY:
-        if x not in ENERGY_MODELS:
-            raise ParamError(key, f"unknown energy model {x!r}; choose one of {list(ENERGY_MODELS)}")
+    elif kind == _BOOL:
+        if not isinstance(x, bool):
+            raise ParamError(key, f"must be true or false (got {x!r})")
+    elif kind == _STR:
+        if not (isinstance(x, str) and x):
+            raise ParamError(key, f"must be a non-empty string (got {x!r})")
+    elif kind == _INT_POS_LIST:
+        if not (isinstance(x, list) and x and all(_is_int(v) and v >= 1 for v in x)):
+            raise ParamError(key, f"must be a non-empty list of integers >= 1 (got {x!r})")
     else:  # pragma: no cover - schema bug
         raise AssertionError(kind)
+
+
+def check_section(section: str, body: Any, schema: Mapping[str, Any]) -> None:
+    """Check one (possibly nested) params section against ``schema`` (key -> kind or sub-schema):
+    unknown keys, missing keys (a ``_or_null`` key may be left out) and each value's kind."""
+    if not isinstance(body, Mapping):
+        raise ParamError(section, "must be a mapping" if body is not None else "missing section")
+    for key in body:
+        if key not in schema:
+            raise ParamError(f"{section}.{key}", f"unknown key; known: {sorted(schema)}")
+    for key, kind in schema.items():
+        dotted = f"{section}.{key}"
+        if isinstance(kind, Mapping):
+            if key not in body:
+                raise ParamError(dotted, "missing section")
+            check_section(dotted, body[key], kind)
+        elif key not in body:
+            if not kind.endswith("_or_null"):
+                raise ParamError(dotted, "missing key")
+        else:
+            check_kind(dotted, kind, body[key])
 
 
 # Scenario field -> the YAML key it comes from (used to name keys in from_yaml errors).
@@ -160,6 +197,30 @@ _Loader.add_implicit_resolver(
                    |[-+]?\.(?:inf|Inf|INF)
                    |\.(?:nan|NaN|NAN))$""", re.X),
     list("-+0123456789."))
+
+
+def yaml_value(text: str) -> Any:
+    """Read one value as YAML, as params.yaml would (``2.4e9`` is a number, ``[1, 2]`` a list,
+    ``null`` None, anything else that parses a string)."""
+    try:
+        return yaml.load(text, Loader=_Loader)
+    except yaml.YAMLError:
+        return text
+
+
+def parse_override(item: str) -> tuple[str, Any]:
+    """Split a ``key=value`` command-line override; the value is read by :func:`yaml_value`.
+
+    Raises
+    ------
+    ParamError
+        If there is no ``=`` or the key is empty (the message names the item).
+    """
+    key, sep, value = item.partition("=")
+    key = key.strip()
+    if not sep or not key:
+        raise ParamError(item, "an override must read key=value (e.g. scenario.slots=50)")
+    return key, yaml_value(value.strip())
 
 
 def load_params(path: str | Path, overrides: Mapping[str, Any] | None = None) -> dict:
@@ -328,19 +389,7 @@ class Scenario:
     def from_dict(cls, raw: Mapping[str, Any]) -> "Scenario":
         """Build from a raw parameter tree (as in params.yaml); see :meth:`from_yaml`."""
         for section in SCENARIO_SECTIONS:
-            body = raw.get(section)
-            if not isinstance(body, Mapping):
-                raise ParamError(section, "missing section")
-            schema = _SCHEMA[section]
-            for key in body:
-                if key not in schema:
-                    raise ParamError(f"{section}.{key}", f"unknown key; known: {sorted(schema)}")
-            for key, kind in schema.items():
-                if key not in body:
-                    if kind == _XYZ_LIST_OR_NULL:
-                        continue
-                    raise ParamError(f"{section}.{key}", "missing key")
-                _check_kind(f"{section}.{key}", kind, body[key])
+            check_section(section, raw.get(section), _SCHEMA[section])
         sc, ch, en = raw["scenario"], raw["channel"], raw["energy"]
         area = np.asarray(sc["area_m"], dtype=float)
         if sc.get("users_xyz_m") is not None:

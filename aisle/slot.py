@@ -17,13 +17,13 @@ import numpy as np
 
 from .channel import composite_gain, gain_coefficients
 from .config import Scenario
-from .energy import transmit_power
+from .energy import flight_power, transmit_power
 from .noma import order_by_gain
 from .power import ZETAS, solve_p3
 from .solvers import SolveStats
 from .trajectory import solve_p2
 
-__all__ = ["SlotRecord", "run_slot"]
+__all__ = ["SlotRecord", "run_slot", "run_fixed_slot"]
 
 
 @dataclasses.dataclass
@@ -146,3 +146,46 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
                       rejected=p2_stats.rejected + p3_stats.rejected, statuses=statuses,
                       min_rate_met=bool(met), wall_s=time.perf_counter() - t0,
                       solve_wall_s=p2_stats.wall_s + p3_stats.wall_s, clarabel_s=p2_stats.solver_s + p3_stats.solver_s)
+
+
+def run_fixed_slot(scenario: Scenario, uav_xyz: np.ndarray, position_xyz: np.ndarray, assoc: np.ndarray,
+                   p3_method: str = "penalty_sca", order: np.ndarray | None = None) -> SlotRecord:
+    """One slot whose position is given (a move chosen by a learned policy, or hover): P3 alone.
+
+    P3 starts from the paper's initial point (order by ascending gain at the slot's position, equal
+    powers); the flight power comes from v = (position - L[t])_xy / tau under the scenario's energy
+    model (at zero speed: the V_min floor under ``paper``, P0 + Pi under ``exact``).
+
+    Parameters
+    ----------
+    scenario : Scenario
+    uav_xyz : ndarray, shape (3,)
+        L[t] (m).
+    position_xyz : ndarray, shape (3,)
+        The slot's position L[t+1] (m); the caller keeps C4-C6.
+    assoc : int ndarray, shape (N,)
+    p3_method : {"penalty_sca", "fixed_order", "exact"}
+    order : int ndarray, shape (N,), optional
+        The order to keep with ``p3_method="fixed_order"``.
+
+    Returns
+    -------
+    SlotRecord
+        ``rounds`` is 1 and ``p2_solves`` 0.
+    """
+    t0 = time.perf_counter()
+    uav = np.asarray(uav_xyz, dtype=float)
+    position = np.asarray(position_xyz, dtype=float).copy()
+    assoc = np.asarray(assoc)
+    gains = composite_gain(scenario, position, assoc)
+    p3 = solve_p3(scenario, gains, p3_method, order=order if p3_method == "fixed_order" else None)
+    velocity = (position[:2] - uav[:2]) / scenario.slot_s
+    p_fly = float(flight_power(scenario, velocity))
+    p_comm = float(transmit_power(scenario, p3.powers_w))
+    st = p3.stats
+    return SlotRecord(position=position, velocity_xy=velocity, assoc=assoc.copy(), order=p3.order.copy(),
+                      powers_w=p3.powers_w.copy(), gains_w=gains, rates_bps_hz=p3.rates_bps_hz,
+                      sum_rate=float(p3.sum_rate), flight_power_w=p_fly, transmit_power_w=p_comm,
+                      ee=float(p3.sum_rate / (p_fly + p_comm)), rounds=1, p2_solves=0, p3_solves=st.solves,
+                      rejected=st.rejected, statuses=dict(st.statuses), min_rate_met=bool(p3.min_rate_met),
+                      wall_s=time.perf_counter() - t0, solve_wall_s=st.wall_s, clarabel_s=st.solver_s)

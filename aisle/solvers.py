@@ -32,7 +32,14 @@ _CONSTANT_ID = -1     # cvxpy's id of the constant column in the parameter vecto
 #: Clarabel tolerances for every subproblem, both paths. 1e-7 instead of the default 1e-8 saves
 #: about two interior-point iterations in twenty; the SCA loops accept a step only if the true
 #: objective rises, so the looser tolerance cannot mislead them.
-CLARABEL_OPTIONS = {"tol_gap_abs": 1e-7, "tol_gap_rel": 1e-7, "tol_feas": 1e-7}
+#:
+#: Equilibration off: Clarabel keeps the equilibration scaling of the data a solver was built with
+#: across ``update()``, so with it on a re-solve depends on every earlier solve of the process (seen:
+#: 1e-5 relative in P2 positions, enough to make runs differ between one and two worker processes).
+#: Without it an updated solver equals a fresh one bit for bit, so a solve is a function of its data
+#: alone. The data are scaled to O(1) already; it costs about 3 more interior-point iterations in 20
+#: and no measurable time (docs/benchmarks.md).
+CLARABEL_OPTIONS = {"tol_gap_abs": 1e-7, "tol_gap_rel": 1e-7, "tol_feas": 1e-7, "equilibrate_enable": False}
 
 
 @dataclasses.dataclass

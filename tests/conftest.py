@@ -45,3 +45,24 @@ def write_params(tmp_path, raw_params):
         return path
 
     return write
+
+
+#: Overrides that make every scheme small: 6 slots, 12 expert pairs (two episodes), 3 episodes.
+TINY = {"scenario.slots": 6, "learning.expert_pairs": 12, "learning.episodes": 3, "learning.iq.learn_start": 6,
+        "learning.checkpoint_every": 1, "learning.workers": 1}
+
+
+@pytest.fixture(scope="session")
+def expert_dir(tmp_path_factory) -> Path:
+    """One expert directory for the session: files are keyed by scenario, so tests share them."""
+    return tmp_path_factory.mktemp("expert")
+
+
+@pytest.fixture(scope="session")
+def tiny(expert_dir):
+    """(raw params, Scenario, LearningConfig) of the tiny setting."""
+    from aisle.learning.config import LearningConfig
+
+    raw = load_params(PARAMS, {**TINY, "learning.expert_dir": str(expert_dir)})
+    scenario = Scenario.from_dict(raw)
+    return raw, scenario, LearningConfig.from_dict(raw, scenario)

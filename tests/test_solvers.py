@@ -121,3 +121,18 @@ def test_all_solves_failing_keeps_the_start(scenario, monkeypatch):
         assert rec.ee > 0 and np.isfinite(rec.ee)
         np.testing.assert_allclose(rec.powers_w, scenario.p_max_w / 3)
         assert rec.rejected == rec.p2_solves + rec.p3_solves
+
+
+def test_a_solve_depends_on_its_data_alone(scenario):
+    """The same slot gives the same bits before and after other solves in the process (Clarabel's
+    update path kept the first data's equilibration, which made runs depend on their history)."""
+    uav, pv, assoc = np.array([201.0, 376.0, 60.0]), np.array([3.0, 4.0]), np.array([0, 1, 0])
+    first = run_slot(scenario, uav, pv, assoc)
+    rng = np.random.default_rng(0)
+    for _ in range(10):
+        run_slot(scenario, np.array([*rng.uniform(0, 500, 2), rng.uniform(50, 150)]), rng.uniform(-10, 10, 2),
+                 rng.integers(0, 2, 3))
+    again = run_slot(scenario, uav, pv, assoc)
+    np.testing.assert_array_equal(first.position, again.position)
+    np.testing.assert_array_equal(first.powers_w, again.powers_w)
+    assert first.ee == again.ee

@@ -1,0 +1,295 @@
+"""The agents: IQ-Learn (AISLE, FSD), DQN (TDQ) and double DQN (TPS), on one shared core.
+
+Every agent is a :class:`~aisle.learning.networks.QNetwork`, replay buffers
+(:class:`~aisle.learning.replay.ReplayBuffer`) and one update rule, written out below top to
+bottom. They take any environment with a ``Discrete`` action space and a flat ``Box`` state.
+
+IQ-Learn (Garg et al., NeurIPS 2021; paper eq. 18; SPEC §7), discrete soft-Q:
+
+- soft value V(s) = alpha logsumexp(Q(s, .)/alpha), policy softmax(Q/alpha), alpha fixed;
+- implicit reward r(s, a) = Q(s, a) - gamma (1 - done) V(s');
+- loss = -E_expert[r] + E[V(s) - gamma (1 - done) V(s')] + E_expert[r^2]/(4C), i.e. the negated
+  objective with phi(x) = x - x^2/(4C), the value term over the whole mixed batch (``value``,
+  the official code's online default) or over its expert half (``value_expert``, its offline
+  recipe);
+- batches are half expert, half online; V(s') comes from the online network (gradients flow
+  through it, as the official code does by default) or, optionally, from a target network.
+
+DQN (Mnih et al. 2015) and double DQN (van Hasselt et al. 2016): Huber TD loss against a target
+network copied every ``target_update`` updates; the bootstrap action is the target network's
+argmax (DQN) or the online network's (double DQN). The replay starts with the expert's transitions
+and grows (SPEC §8).
+"""
+
+from __future__ import annotations
+
+import copy
+from typing import Mapping
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from .networks import QNetwork
+from .replay import ReplayBuffer
+
+__all__ = ["soft_value", "iq_loss", "td_loss", "IQLearn", "DQN", "epsilon_at"]
+
+
+# ------------------------------------------------------------------------------------------
+# update rules
+# ------------------------------------------------------------------------------------------
+def soft_value(q: torch.Tensor, alpha: float) -> torch.Tensor:
+    """V(s) = alpha logsumexp(Q(s, .)/alpha), shape (batch,)."""
+    return alpha * torch.logsumexp(q / alpha, dim=1)
+
+
+def iq_loss(q_net: QNetwork, target_net: QNetwork | None, batch: Mapping[str, torch.Tensor],
+            is_expert: torch.Tensor, gamma: float, alpha: float, chi_c: float,
+            variant: str = "value") -> tuple[torch.Tensor, dict]:
+    """IQ-Learn's loss for one mixed batch (the negated eq. 18 with the chi^2 phi).
+
+    Parameters
+    ----------
+    q_net : QNetwork
+    target_net : QNetwork or None
+        Source of V(s'); None bootstraps from ``q_net`` itself.
+    batch : mapping of tensors
+        ``obs`` (B, d), ``action`` (B,), ``next_obs`` (B, d), ``done`` (B,).
+    is_expert : bool tensor, shape (B,)
+    gamma, alpha, chi_c : float
+        Discount, temperature, C of phi(x) = x - x^2/(4C).
+    variant : {"value", "value_expert"}
+        Rows of the value term: the whole batch, or the expert rows.
+
+    Returns
+    -------
+    loss : scalar tensor
+    info : dict of floats
+        The three terms and the mean implicit expert reward.
+    """
+    q = q_net(batch["obs"])
+    q_sa = q.gather(1, batch["action"][:, None]).squeeze(1)
+    v = soft_value(q, alpha)
+    if target_net is None:
+        v_next = soft_value(q_net(batch["next_obs"]), alpha)
+    else:
+        with torch.no_grad():
+            v_next = soft_value(target_net(batch["next_obs"]), alpha)
+    y = (1.0 - batch["done"]) * gamma * v_next
+    reward = q_sa - y                                     # implicit reward r(s, a)
+    expert_term = -reward[is_expert].mean()
+    rows = torch.ones_like(is_expert) if variant == "value" else is_expert
+    value_term = (v - y)[rows].mean()
+    chi2_term = (reward[is_expert] ** 2).mean() / (4.0 * chi_c)
+    loss = expert_term + value_term + chi2_term
+    info = {"expert_term": expert_term, "value_term": value_term, "chi2_term": chi2_term,
+            "expert_reward": reward[is_expert].mean()}
+    return loss, {k: float(v.detach()) for k, v in info.items()}
+
+
+def td_loss(q_net: QNetwork, target_net: QNetwork, batch: Mapping[str, torch.Tensor], gamma: float,
+            double: bool) -> torch.Tensor:
+    """Huber TD loss of DQN (``double=False``) or double DQN (``double=True``)."""
+    q_sa = q_net(batch["obs"]).gather(1, batch["action"][:, None]).squeeze(1)
+    with torch.no_grad():
+        q_next_target = target_net(batch["next_obs"])
+        if double:   # the online network picks the action, the target network values it
+            pick = q_net(batch["next_obs"]).argmax(dim=1, keepdim=True)
+            q_next = q_next_target.gather(1, pick).squeeze(1)
+        else:
+            q_next = q_next_target.max(dim=1).values
+        target = batch["reward"] + gamma * (1.0 - batch["done"]) * q_next
+    return F.smooth_l1_loss(q_sa, target)
+
+
+def epsilon_at(step: int, total_steps: int, start: float, end: float, fraction: float) -> float:
+    """Linear epsilon schedule: ``start`` at step 0, ``end`` from ``fraction * total_steps`` on."""
+    horizon = max(1.0, fraction * total_steps)
+    return float(start + (end - start) * min(1.0, step / horizon))
+
+
+# ------------------------------------------------------------------------------------------
+# agents
+# ------------------------------------------------------------------------------------------
+class _QAgent:
+    """What every agent shares: the network, its optimiser, greedy action, state for checkpoints."""
+
+    def __init__(self, obs_dim: int, n_actions: int, hidden, lr: float, generator: torch.Generator):
+        self.obs_dim, self.n_actions = obs_dim, n_actions
+        self.q = QNetwork(obs_dim, n_actions, hidden, generator)
+        self.target: QNetwork | None = None
+        self.opt = torch.optim.Adam(self.q.parameters(), lr=lr)
+        self.updates = 0
+
+    def q_values(self, obs: np.ndarray) -> np.ndarray:
+        """Q(s, .) of one state (obs_dim,) or a batch (B, obs_dim), float64."""
+        with torch.no_grad():
+            x = torch.as_tensor(np.asarray(obs, np.float32))
+            q = self.q(x[None] if x.ndim == 1 else x)
+        q = q.double().numpy()
+        return q[0] if np.ndim(obs) == 1 else q
+
+    def greedy(self, obs: np.ndarray) -> int:
+        return int(np.argmax(self.q_values(obs)))
+
+    def _step(self, loss: torch.Tensor, grad_clip: float | None = None) -> None:
+        self.opt.zero_grad()
+        loss.backward()
+        if grad_clip is not None:
+            torch.nn.utils.clip_grad_norm_(self.q.parameters(), grad_clip)
+        self.opt.step()
+        self.updates += 1
+
+    def _sync_target(self, every: int) -> None:
+        if self.target is not None and self.updates % every == 0:
+            self.target.load_state_dict(self.q.state_dict())
+
+    def state_dict(self) -> dict:
+        return {"q": self.q.state_dict(), "target": None if self.target is None else self.target.state_dict(),
+                "opt": self.opt.state_dict(), "updates": self.updates}
+
+    def load_state_dict(self, state: dict) -> None:
+        self.q.load_state_dict(state["q"])
+        if self.target is not None:
+            self.target.load_state_dict(state["target"])
+        self.opt.load_state_dict(state["opt"])
+        self.updates = int(state["updates"])
+
+
+class IQLearn(_QAgent):
+    """Inverse soft-Q learning for discrete actions.
+
+    Parameters
+    ----------
+    obs_dim, n_actions : int
+    expert : mapping of ndarrays
+        The expert transitions: ``obs``, ``action``, ``next_obs``, ``done`` (``reward`` is not used).
+    gamma : float
+    batch : int
+        Minibatch size: ``batch // 2`` expert rows and the rest online (all expert when offline).
+    hidden : sequence of int
+    iq : IQConfig
+        ``loss``, ``temperature``, ``chi_c``, ``lr``, ``target``, ``target_update``.
+    online_capacity : int
+    learn_start : int
+        Online transitions before :meth:`ready` turns true.
+    generator : torch.Generator
+    """
+
+    def __init__(self, obs_dim: int, n_actions: int, expert: Mapping[str, np.ndarray], gamma: float,
+                 batch: int, hidden, iq, online_capacity: int, learn_start: int, generator: torch.Generator):
+        super().__init__(obs_dim, n_actions, hidden, iq.lr, generator)
+        self.gamma, self.batch, self.cfg = gamma, batch, iq
+        self.alpha = iq.temperature
+        self.learn_start = learn_start
+        if iq.target:
+            self.target = copy.deepcopy(self.q)
+        n_exp = len(expert["action"])
+        self.expert = ReplayBuffer(n_exp, obs_dim)
+        self.expert.extend(expert["obs"], expert["action"], np.zeros(n_exp), expert["next_obs"], expert["done"])
+        self.online = ReplayBuffer(online_capacity, obs_dim)
+
+    def act(self, obs: np.ndarray, rng: np.random.Generator) -> int:
+        """Sample from the soft policy softmax(Q/alpha)."""
+        logits = self.q_values(obs) / self.alpha
+        p = np.exp(logits - logits.max())
+        return int(rng.choice(self.n_actions, p=p / p.sum()))
+
+    def observe(self, obs, action, reward, next_obs, done) -> None:
+        self.online.add(obs, action, reward, next_obs, done)
+
+    def ready(self) -> bool:
+        return len(self.online) >= max(1, self.learn_start)
+
+    def update(self, rng: np.random.Generator, offline: bool = False) -> dict:
+        """One gradient step on a batch half expert, half online (all expert if ``offline``)."""
+        n_exp = self.batch if offline else self.batch // 2
+        parts = [self.expert.sample(rng, n_exp)]
+        if not offline:
+            parts.append(self.online.sample(rng, self.batch - n_exp))
+        batch = {k: torch.cat([p[k] for p in parts]) for k in parts[0]}
+        is_expert = torch.zeros(len(batch["action"]), dtype=torch.bool)
+        is_expert[: len(parts[0]["action"])] = True
+        variant = "value_expert" if offline else self.cfg.loss
+        loss, info = iq_loss(self.q, self.target, batch, is_expert, self.gamma, self.alpha,
+                             self.cfg.chi_c, variant)
+        self._step(loss)
+        self._sync_target(self.cfg.target_update)
+        info["loss"] = float(loss.detach())
+        return info
+
+    def state_dict(self) -> dict:
+        return {**super().state_dict(), "online": self.online.state_dict()}
+
+    def load_state_dict(self, state: dict) -> None:
+        super().load_state_dict(state)
+        self.online.load_state_dict(state["online"])
+
+
+class DQN(_QAgent):
+    """DQN (``double=False``, TDQ) or double DQN (``double=True``, TPS), epsilon-greedy.
+
+    Parameters
+    ----------
+    obs_dim, n_actions : int
+    seed_transitions : mapping of ndarrays
+        ``obs``, ``action``, ``reward``, ``next_obs``, ``done``: the replay's first contents (the
+        expert's transitions mapped into this action space).
+    gamma : float
+    batch : int
+    hidden : sequence of int
+    dqn : DQNConfig
+    capacity : int
+        Replay capacity (the seed plus every transition the training will add: it only grows).
+    double : bool
+    total_steps : int
+        Training steps, for the epsilon schedule.
+    generator : torch.Generator
+    """
+
+    def __init__(self, obs_dim: int, n_actions: int, seed_transitions: Mapping[str, np.ndarray], gamma: float,
+                 batch: int, hidden, dqn, capacity: int, double: bool, total_steps: int,
+                 generator: torch.Generator):
+        super().__init__(obs_dim, n_actions, hidden, dqn.lr, generator)
+        self.gamma, self.batch, self.cfg, self.double = gamma, batch, dqn, double
+        self.total_steps = total_steps
+        self.target = copy.deepcopy(self.q)
+        self.replay = ReplayBuffer(capacity, obs_dim)
+        s = seed_transitions
+        self.replay.extend(s["obs"], s["action"], s["reward"], s["next_obs"], s["done"])
+        self.learn_start = dqn.learn_start
+        self.steps = 0                      # online transitions seen, for epsilon and learn_start
+
+    @property
+    def epsilon(self) -> float:
+        c = self.cfg
+        return epsilon_at(self.steps, self.total_steps, c.eps_start, c.eps_end, c.eps_fraction)
+
+    def act(self, obs: np.ndarray, rng: np.random.Generator) -> int:
+        """Epsilon-greedy."""
+        if rng.random() < self.epsilon:
+            return int(rng.integers(self.n_actions))
+        return self.greedy(obs)
+
+    def observe(self, obs, action, reward, next_obs, done) -> None:
+        self.replay.add(obs, action, reward, next_obs, done)
+        self.steps += 1
+
+    def ready(self) -> bool:
+        return self.steps >= self.learn_start and len(self.replay) > 0
+
+    def update(self, rng: np.random.Generator) -> dict:
+        batch = self.replay.sample(rng, self.batch)
+        loss = td_loss(self.q, self.target, batch, self.gamma, self.double)
+        self._step(loss, self.cfg.grad_clip)
+        self._sync_target(self.cfg.target_update)
+        return {"loss": float(loss.detach())}
+
+    def state_dict(self) -> dict:
+        return {**super().state_dict(), "replay": self.replay.state_dict(), "steps": self.steps}
+
+    def load_state_dict(self, state: dict) -> None:
+        super().load_state_dict(state)
+        self.replay.load_state_dict(state["replay"])
+        self.steps = int(state["steps"])

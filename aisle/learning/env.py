@@ -1,0 +1,239 @@
+"""The association MDP as a gymnasium environment (paper §III-A, SPEC §7).
+
+State: the UAV position normalised to [0, 1]^3 (x / X, y / Y, (z - Z_min) / (Z_max - Z_min)),
+with t/T appended when ``time_feature`` is on. An episode is T slots from the start.
+
+Two kinds of motion share one class:
+
+- ``moves=None`` (AISLE, FSD, random, the upper bound): an action is an association allowed by
+  C1-C3; the slot's position comes from P2 and its order and powers from P3
+  (:func:`aisle.slot.run_slot`). The reward is the slot EE after P2 and P3.
+- ``moves`` an array of displacements (TDQ, TPS, hover): an action is a pair (association, move),
+  index ``assoc * M + move``; the position is the move (clipped to the area and to C6), P3 alone
+  runs there (:func:`aisle.slot.run_fixed_slot`).
+
+Rewards are scaled (``reward_scale``) so that Q values are O(1): the slot EE is ~1e-3 bit/J/Hz
+here. Without ``time_feature`` the state holds no time, so the end of an episode is a truncation
+(``truncated=True``; agents bootstrap through it); with it, a termination.
+
+Every slot's :class:`~aisle.slot.SlotRecord` is kept in :attr:`UavEnv.records`. The slot solvers
+are deterministic functions of (L[t], last velocity, action), so their records are memoised: an
+episode that repeats an earlier one costs no solves, and the numbers are the same either way.
+"""
+
+from __future__ import annotations
+
+import collections
+import math
+
+import gymnasium as gym
+import numpy as np
+
+from ..association import all_associations
+from ..channel import composite_gain
+from ..config import Scenario
+from ..energy import flight_power, min_power_speed
+from ..noma import order_by_gain
+from ..slot import SlotRecord, run_fixed_slot, run_slot
+
+__all__ = ["UavEnv", "normalise_position", "move_set", "HEADINGS"]
+
+#: Horizontal headings of the move set (rad).
+HEADINGS = np.arange(8) * (np.pi / 4)
+
+
+def normalise_position(scenario: Scenario, xyz: np.ndarray) -> np.ndarray:
+    """Positions (..., 3) in m to the state's [0, 1]^3 (clipped there)."""
+    xyz = np.asarray(xyz, dtype=float)
+    lo = np.array([0.0, 0.0, scenario.z_min_m])
+    span = np.array([scenario.area_m[0], scenario.area_m[1], scenario.z_max_m - scenario.z_min_m])
+    return np.clip((xyz - lo) / span, 0.0, 1.0)
+
+
+def move_set(scenario: Scenario, climb_mps: float) -> np.ndarray:
+    """The discrete moves of TDQ and TPS (SPEC §8): 8 headings x {the power-minimising speed,
+    V_max} x {climb, level, descend}.
+
+    A climb or descent is ``climb_mps * tau`` vertically; the horizontal step is shortened where
+    needed so that the whole move stays within tau V_max (C4).
+
+    Returns
+    -------
+    ndarray, shape (48, 3)
+        Displacements (m), heading-major, then speed, then climb / level / descend.
+    """
+    tau, step = scenario.slot_s, scenario.max_step_m
+    speeds = (min_power_speed(scenario), scenario.v_max_mps)
+    out = []
+    for h in HEADINGS:
+        for v in speeds:
+            for dz in (climb_mps * tau, 0.0, -climb_mps * tau):
+                rho = min(v * tau, math.sqrt(max(step ** 2 - dz ** 2, 0.0)))
+                out.append((rho * math.cos(h), rho * math.sin(h), dz))
+    return np.array(out)
+
+
+class UavEnv(gym.Env):
+    """One UAV, T slots, an association (and, with ``moves``, a move) per slot.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        ``slots`` is T; ``start_xyz`` the start unless :meth:`reset` gets another.
+    moves : ndarray, shape (M, 3), optional
+        Displacements of a discrete move set (m); None lets P2 choose the position.
+    p3_method : {"penalty_sca", "fixed_order", "exact"}
+        How each slot's order and powers are found.
+    fix_order : bool
+        FSD: the decoding order is fixed for the episode at the first slot's initial order (users by
+        ascending gain at the start under the first association) and only powers are optimised
+        (``p3_method`` becomes ``fixed_order``).
+    reward : {"ee", "sum_rate"}
+        The slot EE (bit/J/Hz) times ``reward_scale``, or the sum rate (bit/s/Hz) times
+        ``reward_scale / P_min`` with P_min the least flight power (TPS).
+    reward_scale : float
+    time_feature : bool
+        Append t/T to the state.
+    cache_size : int
+        Slot records memoised (least recently used dropped first).
+    cache : OrderedDict, optional
+        A memo shared with another env of the same scenario and motion (the slot solvers do not
+        depend on T or on the start, so a training and an evaluation env may share one).
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, scenario: Scenario, moves: np.ndarray | None = None, p3_method: str = "penalty_sca",
+                 fix_order: bool = False, reward: str = "ee", reward_scale: float = 1.0,
+                 time_feature: bool = False, cache_size: int = 200_000,
+                 cache: collections.OrderedDict | None = None):
+        if reward not in ("ee", "sum_rate"):
+            raise ValueError(f"reward: must be 'ee' or 'sum_rate' (got {reward!r})")
+        self.scenario = scenario
+        self.assocs = all_associations(scenario)
+        self.moves = None if moves is None else np.asarray(moves, dtype=float).reshape(-1, 3)
+        self.n_moves = 1 if self.moves is None else len(self.moves)
+        self.p3_method = "fixed_order" if fix_order else p3_method
+        self.fix_order = fix_order
+        self.reward_kind = reward
+        p_min = float(flight_power(scenario, np.array([min_power_speed(scenario), 0.0])))
+        self.reward_factor = reward_scale if reward == "ee" else reward_scale / p_min
+        self.time_feature = time_feature
+        self.observation_space = gym.spaces.Box(0.0, 1.0, shape=(4 if time_feature else 3,), dtype=np.float32)
+        self.action_space = gym.spaces.Discrete(len(self.assocs) * self.n_moves)
+        self._cache: collections.OrderedDict = collections.OrderedDict() if cache is None else cache
+        self._cache_size = cache_size
+        self.cache_hits = 0
+        self.uav = np.asarray(scenario.start_xyz, dtype=float).copy()
+        self.prev_velocity: np.ndarray | None = None
+        self.t = 0
+        self.order: np.ndarray | None = None
+        self.records: list[SlotRecord] = []
+        self.start = self.uav.copy()
+
+    # ------------------------------------------------------------------ gymnasium API
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        """Back to the start (``options={"start_xyz": ...}`` starts elsewhere).
+
+        Returns
+        -------
+        obs : float32 ndarray, shape (3,) or (4,)
+        info : dict
+        """
+        super().reset(seed=seed)
+        start = self.scenario.start_xyz if not options or options.get("start_xyz") is None else options["start_xyz"]
+        self.uav = np.asarray(start, dtype=float).copy()
+        self.start = self.uav.copy()
+        self.prev_velocity = None
+        self.t = 0
+        self.order = None
+        self.records = []
+        return self.observation(), {}
+
+    def step(self, action):
+        """Run the slot for ``action``; returns obs, reward, terminated, truncated, info.
+
+        ``info["record"]`` is the slot's :class:`~aisle.slot.SlotRecord`.
+        """
+        if not self.action_space.contains(action):
+            raise ValueError(f"action: must be an integer in [0, {self.action_space.n}) (got {action!r})")
+        if self.t >= self.scenario.slots:
+            raise RuntimeError("episode is over: call reset()")
+        rec = self.slot_record(int(action))
+        self.records.append(rec)
+        self.uav = rec.position.copy()
+        self.prev_velocity = rec.velocity_xy.copy()
+        self.t += 1
+        end = self.t >= self.scenario.slots
+        return (self.observation(), self.reward_of(rec), end and self.time_feature,
+                end and not self.time_feature, {"record": rec})
+
+    def set_state(self, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None = None, t: int = 0) -> None:
+        """Put the UAV at ``uav_xyz`` at slot ``t`` (to evaluate actions from any state)."""
+        self.uav = np.asarray(uav_xyz, dtype=float).copy()
+        self.prev_velocity = None if prev_velocity is None else np.asarray(prev_velocity, dtype=float).copy()
+        self.t = int(t)
+
+    # ------------------------------------------------------------------ the slot
+    def observation(self) -> np.ndarray:
+        obs = normalise_position(self.scenario, self.uav)
+        if self.time_feature:
+            obs = np.append(obs, self.t / self.scenario.slots)
+        return obs.astype(np.float32)
+
+    def reward_of(self, rec: SlotRecord) -> float:
+        return float((rec.ee if self.reward_kind == "ee" else rec.sum_rate) * self.reward_factor)
+
+    def decode(self, action: int) -> tuple[np.ndarray, int]:
+        """(association, move index) of an action."""
+        return self.assocs[action // self.n_moves], action % self.n_moves
+
+    def target_position(self, move: int, uav: np.ndarray | None = None) -> np.ndarray:
+        """Where move ``move`` takes the UAV from ``uav`` (default: now), clipped to the area and to
+        [Z_min, Z_max] (a clip only shortens the move, so C4 still holds)."""
+        uav = self.uav if uav is None else np.asarray(uav, dtype=float)
+        p = uav + self.moves[move]
+        s = self.scenario
+        return np.array([min(max(p[0], 0.0), s.area_m[0]), min(max(p[1], 0.0), s.area_m[1]),
+                         min(max(p[2], s.z_min_m), s.z_max_m)])
+
+    def episode_order(self, assoc: np.ndarray) -> np.ndarray:
+        """FSD's order: fixed at the first slot (ascending gain at the start, first association)."""
+        if self.order is None:
+            self.order = order_by_gain(composite_gain(self.scenario, self.start, assoc))
+        return self.order
+
+    def slot_record(self, action: int) -> SlotRecord:
+        """The record ``action`` would give from the current state (memoised)."""
+        assoc, move = self.decode(action)
+        order = self.episode_order(assoc) if self.fix_order else None
+        pv = self.prev_velocity
+        key = (self.uav.tobytes(), None if (pv is None or self.moves is not None) else pv.tobytes(), action,
+               None if order is None else order.tobytes())
+        rec = self._cache.get(key)
+        if rec is not None:
+            self._cache.move_to_end(key)
+            self.cache_hits += 1
+            return rec
+        if self.moves is None:
+            rec = run_slot(self.scenario, self.uav, pv, assoc, p3_method=self.p3_method, order=order)
+        else:
+            rec = run_fixed_slot(self.scenario, self.uav, self.target_position(move), assoc,
+                                 p3_method=self.p3_method, order=order)
+        self._cache[key] = rec
+        if len(self._cache) > self._cache_size:
+            self._cache.popitem(last=False)
+        return rec
+
+    def all_records(self) -> list[SlotRecord]:
+        """Every action's record from the current state (the traversal)."""
+        return [self.slot_record(a) for a in range(self.action_space.n)]
+
+    def expert_action(self) -> int:
+        """The traversal's choice: the action of highest slot EE (ties: the lowest index)."""
+        return int(np.argmax([r.ee for r in self.all_records()]))
+
+    @property
+    def total_ee(self) -> float:
+        """Sum of the slot EEs so far (bit/J/Hz), the objective of eq. (16)."""
+        return float(sum(r.ee for r in self.records))

@@ -1,0 +1,213 @@
+"""The schemes of the paper's §IV (SPEC §8) behind one interface, :func:`run_scheme`.
+
+============  ===========================  ===========================  ==========================
+scheme        association                  trajectory                   SIC order, power
+============  ===========================  ===========================  ==========================
+aisle         IQ-Learn                     P2 (Dinkelbach + SCA)        P3, penalty SCA
+upper_bound   traversal (every one)        P2                           P3
+fsd           IQ-Learn                     P2                           order fixed at L0, powers
+tdq           DQN, joint with a move       the move set                 P3
+tps           double DQN, joint, reward    the move set                 P3
+              = sum rate
+random        uniform random               P2                           P3
+hover         traversal                    none: stays at L0            P3
+============  ===========================  ===========================  ==========================
+
+``upper_bound`` is the paper's "upper bound": the per-slot greedy optimum (the traversal from L0),
+not a bound over whole trajectories. Trained schemes train for ``learning.episodes`` episodes of
+``learning.train_slots`` slots from ``learning.train_start_xyz_m`` and are then evaluated by one
+greedy episode of ``scenario.slots`` slots from ``scenario.start_xyz_m``; their training curve is
+the total EE of each training episode.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from .config import Scenario
+from .learning.agents import DQN, IQLearn
+from .learning.config import LearningConfig
+from .learning.env import UavEnv, move_set
+from .learning.expert import joint_transitions, load_or_generate
+from .learning.loop import greedy_episode, train
+from .results import Episode, time_to_converge
+
+__all__ = ["SCHEMES", "SchemeSpec", "RunResult", "make_env", "run_scheme"]
+
+
+@dataclasses.dataclass(frozen=True)
+class SchemeSpec:
+    """How a scheme picks associations, moves and powers.
+
+    Attributes
+    ----------
+    name : str
+    policy : {"iq", "dqn", "double_dqn", "traversal", "random"}
+    motion : {"p2", "moves", "hover"}
+    reward : {"ee", "sum_rate"}
+    fix_order : bool
+        FSD's fixed decoding order.
+    """
+
+    name: str
+    policy: str
+    motion: str
+    reward: str = "ee"
+    fix_order: bool = False
+
+    @property
+    def trained(self) -> bool:
+        return self.policy in ("iq", "dqn", "double_dqn")
+
+
+SCHEMES: dict[str, SchemeSpec] = {s.name: s for s in (
+    SchemeSpec("aisle", "iq", "p2"),
+    SchemeSpec("upper_bound", "traversal", "p2"),
+    SchemeSpec("fsd", "iq", "p2", fix_order=True),
+    SchemeSpec("tdq", "dqn", "moves"),
+    SchemeSpec("tps", "double_dqn", "moves", reward="sum_rate"),
+    SchemeSpec("random", "random", "p2"),
+    SchemeSpec("hover", "traversal", "hover"),
+)}
+
+
+@dataclasses.dataclass
+class RunResult:
+    """What :func:`run_scheme` returns.
+
+    Attributes
+    ----------
+    scheme : str
+    seed : int
+    episode : Episode
+        The evaluation episode.
+    log : list of dict
+        Training log, one dict per episode (empty for untrained schemes).
+    train_wall_s : float
+        Training wall time (s; 0 for untrained schemes).
+    converge_episode : int or None
+    converge_wall_s : float or None
+        :func:`aisle.results.time_to_converge` of the log.
+    eval_wall_s : float
+        Wall time of the evaluation episode (s).
+    expert : dict
+        The expert file used (path, pairs, its metadata), empty if none.
+    training_solver_failures : int
+        Rejected subproblem steps over all training episodes.
+    """
+
+    scheme: str
+    seed: int
+    episode: Episode
+    log: list
+    train_wall_s: float
+    converge_episode: int | None
+    converge_wall_s: float | None
+    eval_wall_s: float
+    expert: dict
+    training_solver_failures: int = 0
+
+
+def make_env(spec: SchemeSpec, scenario: Scenario, lcfg: LearningConfig, cache=None) -> UavEnv:
+    """The environment a scheme acts in."""
+    moves = None
+    if spec.motion == "moves":
+        moves = move_set(scenario, lcfg.dqn.climb_mps)
+    elif spec.motion == "hover":
+        moves = np.zeros((1, 3))
+    return UavEnv(scenario, moves=moves, fix_order=spec.fix_order, reward=spec.reward,
+                  reward_scale=lcfg.reward_scale, time_feature=lcfg.time_feature, cache=cache)
+
+
+def _seeds(seed: int) -> tuple[np.random.Generator, torch.Generator]:
+    """The run's numpy Generator (actions, replay sampling) and torch Generator (initial weights)."""
+    ss_np, ss_torch = np.random.SeedSequence(seed).spawn(2)
+    gen = torch.Generator()
+    gen.manual_seed(int(ss_torch.generate_state(1, dtype=np.uint64)[0] % (2 ** 63)))
+    return np.random.default_rng(ss_np), gen
+
+
+def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 0, *,
+               out_dir: str | Path | None = None, resume: bool = False, fingerprint: str | None = None,
+               progress: bool = False, on_episode=None) -> RunResult:
+    """Run one scheme: train it if it learns, then one evaluation episode from the start.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`SCHEMES`.
+    scenario : Scenario
+        The evaluation scenario (its ``slots`` and ``start_xyz``).
+    lcfg : LearningConfig
+    seed : int
+        Seeds every random choice of the run (the expert data have their own ``expert_seed``).
+    out_dir : path, optional
+        Where training writes ``training.csv`` and ``checkpoint.pt``.
+    resume : bool
+        Continue training from ``out_dir/checkpoint.pt``.
+    fingerprint : str, optional
+        Identifies the run in its checkpoints.
+    progress : bool
+        tqdm bars for expert generation and training.
+    on_episode : callable, optional
+        Passed to :func:`aisle.learning.loop.train`.
+
+    Returns
+    -------
+    RunResult
+    """
+    spec = SCHEMES[name]
+    rng, torch_gen = _seeds(seed)
+    train_sc = lcfg.train_scenario(scenario)
+    cache = None
+    log, train_wall, expert_info, train_failures = [], 0.0, {}, 0
+    eval_env = make_env(spec, scenario, lcfg)
+    if spec.trained:
+        expert, path = load_or_generate(lcfg.expert_dir, train_sc, lcfg.expert_seed, lcfg.expert_pairs,
+                                        lcfg.workers, progress)
+        expert_info = {"path": str(path), "pairs": len(expert), "fingerprint": expert.meta["fingerprint"],
+                       "generation_wall_s": expert.meta.get("wall_s")}
+        train_env = make_env(spec, train_sc, lcfg, cache=eval_env._cache)
+        obs_dim = train_env.observation_space.shape[0]
+        n_actions = int(train_env.action_space.n)
+        if spec.policy == "iq":
+            transitions = expert.transitions(train_sc, lcfg.time_feature)
+            iq = lcfg.iq
+            agent = IQLearn(obs_dim, n_actions, transitions, lcfg.gamma, lcfg.batch, lcfg.hidden, iq,
+                            online_capacity=iq.online_capacity or len(expert),
+                            learn_start=len(expert) if iq.learn_start is None else iq.learn_start,
+                            generator=torch_gen)
+        else:
+            seed_tr = joint_transitions(expert, train_env)
+            agent = DQN(obs_dim, n_actions, seed_tr, lcfg.gamma, lcfg.batch, lcfg.hidden, lcfg.dqn,
+                        capacity=len(expert) + lcfg.episodes * train_sc.slots,
+                        double=spec.policy == "double_dqn", total_steps=lcfg.episodes * train_sc.slots,
+                        generator=torch_gen)
+        out = None if out_dir is None else Path(out_dir)
+        log = train(train_env, agent, lcfg.episodes, rng, checkpoint=None if out is None else out / "checkpoint.pt",
+                    checkpoint_every=lcfg.checkpoint_every, resume=resume, fingerprint=fingerprint,
+                    log_path=None if out is None else out / "training.csv", progress=progress, on_episode=on_episode)
+        train_wall = float(log[-1]["wall_s"]) if log else 0.0
+        train_failures = int(sum(row["solver_failures"] for row in log))
+        t0 = time.perf_counter()
+        greedy_episode(eval_env, agent)
+    else:
+        t0 = time.perf_counter()
+        eval_env.reset()
+        for _ in range(scenario.slots):
+            if spec.policy == "traversal":
+                action = eval_env.expert_action()
+            else:
+                action = int(rng.integers(eval_env.action_space.n))
+            eval_env.step(action)
+    eval_wall = time.perf_counter() - t0
+    episode = Episode.from_records(scenario.start_xyz, eval_env.records)
+    conv_ep, conv_wall = time_to_converge(log)
+    return RunResult(scheme=name, seed=seed, episode=episode, log=log, train_wall_s=train_wall,
+                     converge_episode=conv_ep, converge_wall_s=conv_wall, eval_wall_s=eval_wall,
+                     expert=expert_info, training_solver_failures=train_failures)

@@ -1,0 +1,241 @@
+"""The shared torch core: update rules against hand computations, agents on MDPs with known answers."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import torch
+
+from aisle.learning.agents import DQN, IQLearn, epsilon_at, iq_loss, soft_value, td_loss
+from aisle.learning.config import DQNConfig, IQConfig
+from aisle.learning.loop import greedy_episode, train, train_offline
+from aisle.learning.networks import QNetwork
+from aisle.learning.replay import ReplayBuffer
+
+
+def _net(seed=0, obs_dim=3, n_actions=4):
+    return QNetwork(obs_dim, n_actions, (8,), torch.Generator().manual_seed(seed))
+
+
+def _batch(rng, n=6, obs_dim=3, n_actions=4, done=None):
+    return {"obs": torch.tensor(rng.uniform(0, 1, (n, obs_dim)), dtype=torch.float32),
+            "action": torch.tensor(rng.integers(0, n_actions, n)),
+            "reward": torch.tensor(rng.uniform(0, 1, n), dtype=torch.float32),
+            "next_obs": torch.tensor(rng.uniform(0, 1, (n, obs_dim)), dtype=torch.float32),
+            "done": torch.tensor(rng.integers(0, 2, n) if done is None else done, dtype=torch.float32)}
+
+
+def test_soft_value_is_log_sum_exp_and_tends_to_max():
+    q = torch.tensor([[1.0, 2.0, 0.5], [-3.0, -3.0, -3.0]], dtype=torch.float64)
+    np.testing.assert_allclose(soft_value(q, 1.0).numpy(), np.log(np.exp(q.numpy()).sum(axis=1)))
+    np.testing.assert_allclose(soft_value(q, 0.5).numpy(), 0.5 * np.log(np.exp(q.numpy() / 0.5).sum(axis=1)))
+    # -3 three times: alpha log 3 above the max; alpha -> 0 gives the max
+    assert float(soft_value(q, 1e-3)[0]) == pytest.approx(2.0, abs=1e-6)
+    assert float(soft_value(q, 0.1)[1]) == pytest.approx(-3.0 + 0.1 * np.log(3.0))
+
+
+@pytest.mark.parametrize("variant", ["value", "value_expert"])
+def test_iq_loss_matches_hand_computation(variant):
+    """The loss, written out in numpy from the network's outputs."""
+    rng = np.random.default_rng(0)
+    net = _net()
+    batch = _batch(rng)
+    is_expert = torch.tensor([True, True, True, False, False, False])
+    gamma, alpha, c = 0.9, 0.3, 0.5
+    loss, info = iq_loss(net, None, batch, is_expert, gamma, alpha, c, variant)
+    with torch.no_grad():
+        q = net(batch["obs"]).double().numpy()
+        qn = net(batch["next_obs"]).double().numpy()
+    a, d, e = batch["action"].numpy(), batch["done"].numpy(), is_expert.numpy()
+    v = alpha * np.log(np.exp(q / alpha).sum(axis=1))
+    vn = alpha * np.log(np.exp(qn / alpha).sum(axis=1))
+    y = (1 - d) * gamma * vn
+    r = q[np.arange(6), a] - y
+    rows = np.ones(6, bool) if variant == "value" else e
+    want = -r[e].mean() + (v - y)[rows].mean() + (r[e] ** 2).mean() / (4 * c)
+    assert float(loss.detach()) == pytest.approx(want, rel=1e-5)
+    assert info["expert_reward"] == pytest.approx(r[e].mean(), rel=1e-5)
+
+
+def test_value_expert_reduces_to_regularised_behaviour_cloning():
+    """With value_expert the gamma V(s') parts cancel: the loss is
+    mean_E[V(s) - Q(s, a)] + mean_E[(Q(s, a) - gamma V(s'))^2] / (4C),
+    and V(s) - Q(s, a) = -alpha log softmax(Q/alpha)[a] (research notes, §1)."""
+    rng = np.random.default_rng(1)
+    net = _net(1)
+    batch = _batch(rng, done=np.zeros(6))
+    is_expert = torch.ones(6, dtype=torch.bool)
+    alpha, gamma, c = 0.05, 0.99, 2.0
+    loss, _ = iq_loss(net, None, batch, is_expert, gamma, alpha, c, "value_expert")
+    with torch.no_grad():
+        q = net(batch["obs"])
+        logp = torch.log_softmax(q / alpha, dim=1).gather(1, batch["action"][:, None]).squeeze(1)
+        td = q.gather(1, batch["action"][:, None]).squeeze(1) - gamma * soft_value(net(batch["next_obs"]), alpha)
+    want = (-alpha * logp).mean() + (td ** 2).mean() / (4 * c)
+    assert float(loss.detach()) == pytest.approx(float(want), rel=1e-5)
+
+
+def test_iq_loss_target_network_stops_gradient():
+    rng = np.random.default_rng(2)
+    net, tgt = _net(0), _net(5)
+    batch = _batch(rng)
+    is_expert = torch.tensor([True] * 3 + [False] * 3)
+    loss_t, _ = iq_loss(net, tgt, batch, is_expert, 0.9, 0.2, 0.5)
+    loss_t.backward()
+    assert all(p.grad is None for p in tgt.parameters())
+    loss_o, _ = iq_loss(net, None, batch, is_expert, 0.9, 0.2, 0.5)
+    assert float(loss_t.detach()) != pytest.approx(float(loss_o.detach()))        # V(s') really came from the target
+
+
+def test_td_targets_dqn_and_double_dqn():
+    """A hand-built next-state Q table where the online and target argmax differ."""
+
+    class Table(torch.nn.Module):
+        def __init__(self, rows):
+            super().__init__()
+            self.rows = torch.tensor(rows, dtype=torch.float32)
+            self.w = torch.nn.Parameter(torch.zeros(1))
+
+        def forward(self, obs):            # obs[:, 0] indexes a row
+            return self.rows[obs[:, 0].long()] + 0 * self.w
+
+    online = Table([[0.0, 0.0], [1.0, 5.0]])       # s' = row 1: online argmax is action 1
+    target = Table([[0.0, 0.0], [4.0, 2.0]])       # target argmax is action 0
+    batch = {"obs": torch.tensor([[0.0]]), "action": torch.tensor([0]), "reward": torch.tensor([1.0]),
+             "next_obs": torch.tensor([[1.0]]), "done": torch.tensor([0.0])}
+    gamma = 0.5
+    # DQN: 1 + 0.5 * max(target) = 3; double: 1 + 0.5 * target[argmax online] = 2; Q(s, a) = 0
+    assert float(td_loss(online, target, batch, gamma, double=False).detach()) == pytest.approx(3.0 - 0.5)
+    assert float(td_loss(online, target, batch, gamma, double=True).detach()) == pytest.approx(2.0 - 0.5)
+    batch["done"] = torch.tensor([1.0])          # terminal: target is the reward alone
+    assert float(td_loss(online, target, batch, gamma, double=True).detach()) == pytest.approx(0.5 * 1.0 ** 2)
+
+
+def test_epsilon_schedule():
+    assert epsilon_at(0, 100, 1.0, 0.1, 0.5) == 1.0
+    assert epsilon_at(25, 100, 1.0, 0.1, 0.5) == pytest.approx(0.55)
+    assert epsilon_at(50, 100, 1.0, 0.1, 0.5) == pytest.approx(0.1)
+    assert epsilon_at(99, 100, 1.0, 0.1, 0.5) == pytest.approx(0.1)
+
+
+def test_network_init_follows_its_generator_only():
+    a, b, c = _net(3), _net(3), _net(4)
+    torch.manual_seed(123)                         # the global RNG must not matter
+    d = _net(3)
+    for pa, pb, pd in zip(a.parameters(), b.parameters(), d.parameters()):
+        assert torch.equal(pa, pb) and torch.equal(pa, pd)
+    assert not all(torch.equal(pa, pc) for pa, pc in zip(a.parameters(), c.parameters()))
+    fan_in = a.net[0].in_features
+    assert float(a.net[0].weight.detach().abs().max()) <= 1 / np.sqrt(fan_in)
+
+
+def test_replay_ring_and_sampling():
+    buf = ReplayBuffer(4, 2)
+    for k in range(6):
+        buf.add([k, k], k, float(k), [k + 1, k + 1], 0.0)
+    assert len(buf) == 4
+    assert sorted(buf.action.tolist()) == [2, 3, 4, 5]          # the oldest two were overwritten
+    s = buf.sample(np.random.default_rng(0), 10)                 # at most len, without replacement
+    assert sorted(s["action"].tolist()) == [2, 3, 4, 5]
+    np.testing.assert_array_equal(s["next_obs"][:, 0].numpy(), s["action"].numpy() + 1)
+    other = ReplayBuffer(4, 2)
+    other.load_state_dict(buf.state_dict())
+    assert other.head == buf.head and np.array_equal(other.obs, buf.obs)
+
+
+class Chain(gym.Env):
+    """A 5-state chain: action 1 moves right, 0 left; reward 1 only on reaching the right end,
+    which ends the episode; 12 steps at most. The best return is 1 (reached in 4 steps)."""
+
+    n = 5
+
+    def __init__(self):
+        self.observation_space = gym.spaces.Box(0.0, 1.0, (1,), np.float32)
+        self.action_space = gym.spaces.Discrete(2)
+
+    def _obs(self):
+        return np.array([self.s / (self.n - 1)], np.float32)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        self.s, self.k = 0, 0
+        return self._obs(), {}
+
+    def step(self, a):
+        self.s = min(self.s + 1, self.n - 1) if a == 1 else max(self.s - 1, 0)
+        self.k += 1
+        done = self.s == self.n - 1
+        return self._obs(), float(done), done, self.k >= 12 and not done, {}
+
+
+def _chain_expert():
+    obs = np.arange(4, dtype=np.float32)[:, None] / 4
+    return {"obs": obs, "action": np.ones(4, np.int64), "reward": np.array([0, 0, 0, 1], np.float32),
+            "next_obs": obs + 0.25, "done": np.array([0, 0, 0, 1], np.float32)}
+
+
+@pytest.mark.parametrize("double", [False, True])
+def test_dqn_solves_the_chain(double):
+    cfg = DQNConfig(lr=1e-2, eps_start=1.0, eps_end=0.05, eps_fraction=0.5, target_update=20, learn_start=0,
+                    grad_clip=10.0, climb_mps=0.0)
+    agent = DQN(1, 2, _chain_expert(), 0.9, 16, (16,), cfg, capacity=2000, double=double, total_steps=60 * 12,
+                generator=torch.Generator().manual_seed(0))
+    env = Chain()
+    train(env, agent, 60, np.random.default_rng(0))
+    assert greedy_episode(env, agent) == 1.0
+    q = agent.q_values(np.array([[0.0], [0.25], [0.5], [0.75]], np.float32))
+    assert np.all(q[:, 1] > q[:, 0])                       # right is better everywhere
+    assert q[3, 1] == pytest.approx(1.0, abs=0.15)         # one step from the goal: Q = r = 1
+    assert q[0, 1] == pytest.approx(0.9 ** 3, abs=0.15)    # four steps: gamma^3
+
+
+def test_iq_learn_online_imitates_on_the_chain():
+    iq = IQConfig(loss="value", temperature=0.05, chi_c=0.5, lr=3e-3, target=False, target_update=4,
+                  learn_start=8, online_capacity=500)
+    agent = IQLearn(1, 2, _chain_expert(), 0.9, 16, (16,), iq, online_capacity=500, learn_start=8,
+                    generator=torch.Generator().manual_seed(0))
+    env = Chain()
+    train(env, agent, 40, np.random.default_rng(0))
+    assert greedy_episode(env, agent) == 1.0
+
+
+def _cartpole_expert(obs):
+    """A scripted controller: push toward the side the pole falls to (angle, angular rate, and a
+    little cart position and speed). It holds CartPole-v1 for the full 500 steps."""
+    x, xd, th, thd = obs
+    return int(th + 0.5 * thd + 0.05 * x + 0.1 * xd > 0)
+
+
+def _rollout(env, policy, seed):
+    obs, _ = env.reset(seed=seed)
+    out, total = [], 0.0
+    while True:
+        a = policy(obs)
+        nxt, r, term, trunc, _ = env.step(a)
+        out.append((obs, a, nxt, term))
+        total += r
+        obs = nxt
+        if term or trunc:
+            return total, out
+
+
+def test_iq_learn_offline_reaches_expert_return_on_cartpole():
+    """IQ-Learn's published CartPole check (offline, one demonstration, temperature 1e-3,
+    chi^2, value_expert, lr 1e-4, 64-64 ELU, 3k updates). One 500-step demonstration of the scripted
+    expert, every transition kept: the greedy policy must hold the pole (>= 475) over 10 episodes.
+    The repository's subsampling by 20 (25 transitions) is studied across seeds in
+    benchmarks/bench_cartpole.py; see docs/benchmarks.md."""
+    env = gym.make("CartPole-v1")
+    total, demo = _rollout(env, _cartpole_expert, 100)
+    assert total == 500.0
+    expert = {"obs": np.array([d[0] for d in demo], np.float32), "action": np.array([d[1] for d in demo]),
+              "next_obs": np.array([d[2] for d in demo], np.float32),
+              "done": np.array([float(d[3]) for d in demo], np.float32)}
+    iq = IQConfig(loss="value_expert", temperature=1e-3, chi_c=0.5, lr=1e-4, target=False, target_update=4,
+                  learn_start=0, online_capacity=1)
+    agent = IQLearn(4, 2, expert, 0.99, 32, (64, 64), iq, online_capacity=1, learn_start=0,
+                    generator=torch.Generator().manual_seed(0))
+    train_offline(agent, 3000, np.random.default_rng(0))
+    returns = [_rollout(env, agent.greedy, 1000 + k)[0] for k in range(10)]
+    assert np.mean(returns) >= 475
