@@ -35,6 +35,7 @@ from .learning.config import LearningConfig
 from .learning.env import UavEnv, move_set
 from .learning.expert import joint_transitions, load_or_generate
 from .learning.loop import greedy_episode, train
+from .pool import SlotPool
 from .results import Episode, time_to_converge
 
 __all__ = ["SCHEMES", "SchemeSpec", "RunResult", "make_env", "run_scheme"]
@@ -198,13 +199,20 @@ def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 
         greedy_episode(eval_env, agent)
     else:
         t0 = time.perf_counter()
-        eval_env.reset()
-        for _ in range(scenario.slots):
-            if spec.policy == "traversal":
-                action = eval_env.expert_action()
-            else:
-                action = int(rng.integers(eval_env.action_space.n))
-            eval_env.step(action)
+        pool = None
+        if spec.policy == "traversal" and spec.motion == "p2" and lcfg.workers > 1:
+            pool = eval_env.pool = SlotPool(scenario, lcfg.workers)      # the associations on all workers
+        try:
+            eval_env.reset()
+            for _ in range(scenario.slots):
+                if spec.policy == "traversal":
+                    action = eval_env.expert_action()
+                else:
+                    action = int(rng.integers(eval_env.action_space.n))
+                eval_env.step(action)
+        finally:
+            if pool is not None:
+                pool.close()
     eval_wall = time.perf_counter() - t0
     episode = Episode.from_records(scenario.start_xyz, eval_env.records)
     conv_ep, conv_wall = time_to_converge(log)

@@ -28,6 +28,7 @@ import scipy.sparse as sp
 __all__ = ["SolveStats", "CompiledConic", "solve"]
 
 _CONSTANT_ID = -1     # cvxpy's id of the constant column in the parameter vector
+_FALLBACK_WARNED: list = []   # one warning per process when the fast path cannot be used
 
 #: Clarabel tolerances for every subproblem, both paths. 1e-7 instead of the default 1e-8 saves
 #: about two interior-point iterations in twenty; the SCA loops accept a step only if the true
@@ -102,6 +103,7 @@ class CompiledConic:
             raise ValueError("parameter names must be unique")
         self._pending: dict[str, np.ndarray] = {}
         self._compiled = False
+        self._fallback: str | None = None      # why the fast path is off, if it is
         self._solver = None
         self.values: dict[str, np.ndarray] = {}
         self.solve_time_s = 0.0
@@ -114,7 +116,7 @@ class CompiledConic:
             value = np.asarray(value, dtype=float)
             if value.shape != self.params[name].shape:
                 raise ValueError(f"parameter {name!r}: shape {value.shape}, expected {self.params[name].shape}")
-            if self._compiled:
+            if self._compiled and self._fallback is None:
                 col, size = self._cols[name]
                 self._theta[col:col + size] = value.ravel(order="F")
             self._pending[name] = value
@@ -125,12 +127,27 @@ class CompiledConic:
 
     # --------------------------------------------------------------- compilation
     def _compile(self) -> None:
-        import clarabel
-        from cvxpy.reductions.solvers.conic_solvers.clarabel_conif import dims_to_solver_cones
-
+        """Record the data map; if cvxpy's internals are not what it expects, fall back (one warning
+        per process) to cvxpy's own cached path, :meth:`solve_with_cvxpy`."""
         missing = sorted(set(self.params) - set(self._pending))
         if missing:
             raise ValueError(f"parameters without a value: {missing}")
+        try:
+            self._record_map()
+        except (AttributeError, ImportError, KeyError, TypeError, ValueError, IndexError, RuntimeError) as exc:
+            self._fallback = f"{type(exc).__name__}: {exc}"
+            if not _FALLBACK_WARNED:
+                _FALLBACK_WARNED.append(True)
+                warnings.warn(f"aisle.solvers: cvxpy {cp.__version__} internals differ from those CompiledConic "
+                              f"reads ({self._fallback}); solving through cvxpy's cached path instead (slower)",
+                              RuntimeWarning, stacklevel=3)
+        self._compiled = True
+
+    def _record_map(self) -> None:
+        """Record the parameter-to-data map from cvxpy's internals and check it once."""
+        import clarabel
+        from cvxpy.reductions.solvers.conic_solvers.clarabel_conif import dims_to_solver_cones
+
         self._push_to_cvxpy()
         data, _, _ = self.problem.get_problem_data(cp.CLARABEL)
         pp = data[cp.settings.PARAM_PROB]
@@ -180,6 +197,19 @@ class CompiledConic:
             self._mp[:, col], self._mq[:, col] = pj.data, qj
             self._ma[:, col], self._mb[:, col] = aj.data, bj
         self._p_pattern, self._a_pattern = p0, a0
+        # self-check at the actual parameter values: the recorded map must give cvxpy's data
+        values = {p.id: np.asarray(self._pending[p.name()], float) for p, _, _ in self._layout}
+        out = pp.apply_parameters(id_to_param_value=values, keep_zeros=True, quad_obj=self._has_p)
+        q_ref, a_ref, b_ref = (out[1], out[3], out[4]) if self._has_p else (out[0], out[2], out[3])
+        a_ref = sp.csc_matrix(-a_ref)
+        a_ref.sort_indices()
+        a_rec = self._a_pattern.copy()
+        a_rec.data = self._ma @ self._theta
+        scale = 1.0 + max(np.abs(a_ref.data).max(initial=0.0), np.abs(b_ref).max(initial=0.0))
+        if not (np.allclose(self._mq @ self._theta, np.ravel(q_ref), atol=1e-9 * scale)
+                and np.allclose(self._mb @ self._theta, np.ravel(b_ref), atol=1e-9 * scale)
+                and abs(a_rec - a_ref).max() <= 1e-9 * scale):
+            raise RuntimeError("the recorded parameter-to-data map does not reproduce cvxpy's data")
         self._var_cols = {name: (pp.var_id_to_col[v.id], v.size, v.shape) for name, v in self.variables.items()}
         settings = clarabel.DefaultSettings()
         settings.verbose = False
@@ -188,8 +218,6 @@ class CompiledConic:
             setattr(settings, name, value)
         self._settings = settings
         self._clarabel = clarabel
-        self._compiled = True
-
 
     # --------------------------------------------------------------- solving
     def run(self) -> str:
@@ -199,6 +227,8 @@ class CompiledConic:
         """
         if not self._compiled:
             self._compile()
+        if self._fallback is not None:
+            return self.solve_with_cvxpy()
         theta = self._theta
         p_data, q, a_data, b = self._mp @ theta, self._mq @ theta, self._ma @ theta, self._mb @ theta
         if self._solver is None:

@@ -1,7 +1,8 @@
 """Per-slot solver benchmark (run by hand, not in CI).
 
 Times one P2 solve (solve_p2), one P3 solve (solve_p3, penalty SCA), P2 + P3 for one association
-(run_slot) and one traversal slot (all 8 associations), at random states of the default scenario,
+(run_slot) and one traversal slot (all 8 associations; also on two worker processes, SlotPool),
+at random states of the default scenario,
 with the subproblems solved three ways: "fast" (compiled once, Clarabel updated in place),
 "cvxpy" (cvxpy's own DPP cache) and "rebuild" (a new cvxpy problem every solve).
 
@@ -31,6 +32,8 @@ from aisle.channel import composite_gain  # noqa: E402
 from aisle.noma import order_by_gain  # noqa: E402
 from aisle.power import solve_p3  # noqa: E402
 from aisle.slot import run_slot  # noqa: E402
+from aisle.learning.env import UavEnv  # noqa: E402
+from aisle.pool import SlotPool  # noqa: E402
 from aisle.trajectory import solve_p2  # noqa: E402
 
 
@@ -86,6 +89,16 @@ def main(argv=None):
         return solvers.SolveStats(solves=sum(r.p2_solves + r.p3_solves for r in recs),
                                   wall_s=sum(r.solve_wall_s for r in recs), solver_s=sum(r.clarabel_s for r in recs))
 
+    def trav_pool(pool):
+        def run(uav, vel, assoc):
+            env = UavEnv(s, pool=pool)
+            env.set_state(uav, vel)
+            recs = env.all_records()
+            return solvers.SolveStats(solves=sum(r.p2_solves + r.p3_solves for r in recs),
+                                      wall_s=sum(r.solve_wall_s for r in recs) / pool.workers,
+                                      solver_s=sum(r.clarabel_s for r in recs) / pool.workers)
+        return run
+
     results = {}
     for mode in args.modes.split(","):
         solvers.PATH["mode"] = mode
@@ -95,6 +108,9 @@ def main(argv=None):
             "p2_plus_p3_slot": measure(slot, items),
             "traversal_slot": measure(trav, items[:n_trav]),
         }
+        if mode == "fast":
+            with SlotPool(s, 2) as pool:
+                results[mode]["traversal_slot_2_workers"] = measure(trav_pool(pool), items[:n_trav])
     solvers.PATH["mode"] = "fast"
     import clarabel
     import cvxpy
@@ -107,8 +123,10 @@ def main(argv=None):
           f"cvxpy {meta['cvxpy']}, clarabel {meta['clarabel']}")
     print("| what | mode | median ms | p90 ms | subproblem solves (median) | time in solve calls | in Clarabel |")
     print("|---|---|---|---|---|---|---|")
-    for what in ("p2", "p3", "p2_plus_p3_slot", "traversal_slot"):
+    for what in ("p2", "p3", "p2_plus_p3_slot", "traversal_slot", "traversal_slot_2_workers"):
         for mode, res in results.items():
+            if what not in res:
+                continue
             r = res[what]
             print(f"| {what} | {mode} | {r['median_ms']:.2f} | {r['p90_ms']:.2f} | {r['solves_median']:.0f} | "
                   f"{r['share_in_solve_calls']:.0%} | {r['share_in_clarabel']:.0%} |")

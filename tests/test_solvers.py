@@ -136,3 +136,35 @@ def test_a_solve_depends_on_its_data_alone(scenario):
     np.testing.assert_array_equal(first.position, again.position)
     np.testing.assert_array_equal(first.powers_w, again.powers_w)
     assert first.ee == again.ee
+
+
+def test_other_cvxpy_internals_fall_back_to_cvxpy_with_one_warning(monkeypatch):
+    """If the internals CompiledConic reads are missing, solves go through cvxpy (same answers),
+    and the process is warned once."""
+    import warnings
+
+    def small_problem():
+        x = cp.Variable(2, name="x")
+        c = cp.Parameter(2, name="c")
+        r = cp.Parameter(nonneg=True, name="r")
+        prob = cp.Problem(cp.Minimize(c @ x), [cp.norm(x) <= r])
+        return solvers.CompiledConic(prob, {"x": x})
+
+    fast = small_problem()
+    fast.set(c=[1.0, 2.0], r=3.0)
+    assert fast.run() == cp.OPTIMAL
+    monkeypatch.setattr(solvers, "_FALLBACK_WARNED", [])
+    def other_internals(self):
+        raise AttributeError("'ParamConeProg' object has no attribute 'var_id_to_col'")
+
+    monkeypatch.setattr(solvers.CompiledConic, "_record_map", other_internals)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        slow, other = small_problem(), small_problem()
+        for cc in (slow, other):
+            cc.set(c=[1.0, 2.0], r=3.0)
+            assert cc.run() == cp.OPTIMAL
+    assert slow._fallback is not None and "var_id_to_col" in slow._fallback
+    assert sum(issubclass(w.category, RuntimeWarning) for w in caught) == 1
+    np.testing.assert_allclose(slow.values["x"], fast.values["x"], atol=1e-6)
+    np.testing.assert_allclose(fast.values["x"], -3.0 * np.array([1.0, 2.0]) / np.sqrt(5.0), atol=1e-6)

@@ -99,6 +99,8 @@ class UavEnv(gym.Env):
     cache : OrderedDict, optional
         A memo shared with another env of the same scenario and motion (the slot solvers do not
         depend on T or on the start, so a training and an evaluation env may share one).
+    pool : SlotPool, optional
+        Worker processes for :meth:`all_records` (the traversal), same numbers on more cores.
     """
 
     metadata = {"render_modes": []}
@@ -106,7 +108,7 @@ class UavEnv(gym.Env):
     def __init__(self, scenario: Scenario, moves: np.ndarray | None = None, p3_method: str = "penalty_sca",
                  fix_order: bool = False, reward: str = "ee", reward_scale: float = 1.0,
                  time_feature: bool = False, cache_size: int = 200_000,
-                 cache: collections.OrderedDict | None = None):
+                 cache: collections.OrderedDict | None = None, pool=None):
         if reward not in ("ee", "sum_rate"):
             raise ValueError(f"reward: must be 'ee' or 'sum_rate' (got {reward!r})")
         self.scenario = scenario
@@ -123,6 +125,7 @@ class UavEnv(gym.Env):
         self.action_space = gym.spaces.Discrete(len(self.assocs) * self.n_moves)
         self._cache: collections.OrderedDict = collections.OrderedDict() if cache is None else cache
         self._cache_size = cache_size
+        self.pool = pool
         self.cache_hits = 0
         self.uav = np.asarray(scenario.start_xyz, dtype=float).copy()
         self.prev_velocity: np.ndarray | None = None
@@ -203,31 +206,54 @@ class UavEnv(gym.Env):
             self.order = order_by_gain(composite_gain(self.scenario, self.start, assoc))
         return self.order
 
-    def slot_record(self, action: int) -> SlotRecord:
-        """The record ``action`` would give from the current state (memoised)."""
+    def _key_and_job(self, action: int):
         assoc, move = self.decode(action)
         order = self.episode_order(assoc) if self.fix_order else None
         pv = self.prev_velocity
         key = (self.uav.tobytes(), None if (pv is None or self.moves is not None) else pv.tobytes(), action,
                None if order is None else order.tobytes())
+        if self.moves is None:
+            job = ("p2", self.uav, pv, assoc, self.p3_method, order)
+        else:
+            job = ("fixed", self.uav, self.target_position(move), assoc, self.p3_method, order)
+        return key, job
+
+    def _remember(self, key, rec: SlotRecord) -> None:
+        self._cache[key] = rec
+        if len(self._cache) > self._cache_size:
+            self._cache.popitem(last=False)
+
+    def _lookup(self, key) -> SlotRecord | None:
         rec = self._cache.get(key)
         if rec is not None:
             self._cache.move_to_end(key)
             self.cache_hits += 1
-            return rec
-        if self.moves is None:
-            rec = run_slot(self.scenario, self.uav, pv, assoc, p3_method=self.p3_method, order=order)
-        else:
-            rec = run_fixed_slot(self.scenario, self.uav, self.target_position(move), assoc,
-                                 p3_method=self.p3_method, order=order)
-        self._cache[key] = rec
-        if len(self._cache) > self._cache_size:
-            self._cache.popitem(last=False)
+        return rec
+
+    def slot_record(self, action: int) -> SlotRecord:
+        """The record ``action`` would give from the current state (memoised)."""
+        key, (kind, uav, other, assoc, p3_method, order) = self._key_and_job(action)
+        rec = self._lookup(key)
+        if rec is None:
+            if kind == "p2":
+                rec = run_slot(self.scenario, uav, other, assoc, p3_method=p3_method, order=order)
+            else:
+                rec = run_fixed_slot(self.scenario, uav, other, assoc, p3_method=p3_method, order=order)
+            self._remember(key, rec)
         return rec
 
     def all_records(self) -> list[SlotRecord]:
-        """Every action's record from the current state (the traversal)."""
-        return [self.slot_record(a) for a in range(self.action_space.n)]
+        """Every action's record from the current state (the traversal), on the pool if there is one."""
+        n = int(self.action_space.n)
+        if self.pool is None:
+            return [self.slot_record(a) for a in range(n)]
+        keyed = [self._key_and_job(a) for a in range(n)]
+        recs = [self._lookup(key) for key, _ in keyed]
+        todo = [a for a in range(n) if recs[a] is None]
+        for a, rec in zip(todo, self.pool.map([keyed[a][1] for a in todo])):
+            recs[a] = rec
+            self._remember(keyed[a][0], rec)
+        return recs
 
     def expert_action(self) -> int:
         """The traversal's choice: the action of highest slot EE (ties: the lowest index)."""

@@ -1,0 +1,72 @@
+"""Slots solved on worker processes: a traversal's associations on both cores.
+
+A :class:`SlotPool` keeps ``workers`` processes alive (started by ``spawn``: a script that makes one
+needs the ``if __name__ == "__main__":`` guard), each holding the scenario and its own compiled
+subproblems; :meth:`SlotPool.map` hands the jobs out one at a time and returns the records in job
+order. A solve depends on its data alone
+(:mod:`aisle.solvers`), so the records equal those of the same jobs run in the calling process.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+
+from .config import Scenario
+
+__all__ = ["SlotPool"]
+
+_WORKER: dict = {}
+
+
+def _init(scenario: Scenario) -> None:
+    _WORKER["scenario"] = scenario
+
+
+def _run(jobs: list[tuple]) -> list:
+    from .slot import run_fixed_slot, run_slot
+
+    sc = _WORKER["scenario"]
+    out = []
+    for kind, uav, other, assoc, p3_method, order in jobs:
+        if kind == "p2":
+            out.append(run_slot(sc, uav, other, assoc, p3_method=p3_method, order=order))
+        else:
+            out.append(run_fixed_slot(sc, uav, other, assoc, p3_method=p3_method, order=order))
+    return out
+
+
+class SlotPool:
+    """Worker processes for slot jobs.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    workers : int
+
+    A job is ``("p2", L[t], last velocity or None, assoc, p3_method, order or None)`` for
+    :func:`aisle.slot.run_slot`, or ``("fixed", L[t], position, assoc, p3_method, order or None)`` for
+    :func:`aisle.slot.run_fixed_slot`.
+    """
+
+    def __init__(self, scenario: Scenario, workers: int = 2):
+        if workers < 1:
+            raise ValueError(f"workers: must be >= 1 (got {workers})")
+        self.scenario, self.workers = scenario, workers
+        self._ex = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
+                                       initializer=_init, initargs=(scenario,))
+
+    def map(self, jobs: list[tuple]) -> list:
+        """Run ``jobs``, one task each (idle workers take the next: the load balances itself);
+        records in job order."""
+        futures = [self._ex.submit(_run, [job]) for job in jobs]
+        return [rec for f in futures for rec in f.result()]
+
+    def close(self) -> None:
+        self._ex.shutdown(wait=True, cancel_futures=True)
+
+    def __enter__(self) -> "SlotPool":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

@@ -1,0 +1,89 @@
+"""`aisle run` and `aisle expert` on bad input: exit 2, one line naming the culprit, nothing written."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from aisle.cli import main
+
+from .conftest import PARAMS, TINY
+
+
+def _tiny_sets(expert_dir):
+    out = ["--set", f"learning.expert_dir={expert_dir}"]
+    for k, v in TINY.items():
+        out += ["--set", f"{k}={v}"]
+    return out
+
+
+BAD = {
+    "unknown scheme": (["--scheme", "greedy"], "--scheme"),
+    "unknown --set key": (["--scheme", "random", "--set", "scenario.altitude=3"], "scenario.altitude"),
+    "unknown nested key": (["--scheme", "aisle", "--set", "learning.iq.beta=3"], "learning.iq.beta"),
+    "value fails validation": (["--scheme", "random", "--set", "scenario.v_max_mps=-4"], "scenario.v_max_mps"),
+    "bad enum": (["--scheme", "aisle", "--set", "learning.iq.loss=v0"], "learning.iq.loss"),
+    "bad list": (["--scheme", "random", "--set", "scenario.irs_xyz_m=[[250,250]]"], "scenario.irs_xyz_m"),
+    "gamma out of range": (["--scheme", "tdq", "--set", "learning.gamma=1.0"], "learning.gamma"),
+    "override without =": (["--scheme", "random", "--set", "scenario.slots"], "scenario.slots"),
+    "unreadable params": (["--scheme", "random", "--params", "/nonexistent/params.yaml"], "/nonexistent/params.yaml"),
+    "resume without checkpoint": (["--scheme", "aisle", "--resume"], "--resume"),
+    "resume an untrained scheme": (["--scheme", "hover", "--resume"], "--resume"),
+    "climb faster than V_max": (["--scheme", "tdq", "--set", "learning.dqn.climb_mps=25"], "learning.dqn.climb_mps"),
+    "training start outside": (["--scheme", "aisle", "--set", "learning.train_start_xyz_m=[0,0,10]"],
+                               "learning.train_start_xyz_m"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_input_exits_2_naming_it_and_writes_nothing(case, tmp_path, capsys, expert_dir):
+    args, name = BAD[case]
+    out = tmp_path / "out"
+    params = [] if "--params" in args else ["--params", str(PARAMS)]
+    code = main(["run", *params, *args, "--out", str(out), "--quiet", *_tiny_sets(expert_dir)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2
+    assert len(err) == 1 and name in err[0]
+    assert not out.exists()
+
+
+def test_bad_input_leaves_an_earlier_result_alone(tmp_path, capsys, expert_dir):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "slots.csv").write_text("earlier\n")
+    assert main(["run", "--scheme", "random", "--params", str(PARAMS), "--out", str(out), "--quiet",
+                 "--set", "scenario.slots=0"]) == 2
+    assert (out / "slots.csv").read_text() == "earlier\n" and sorted(p.name for p in out.iterdir()) == ["slots.csv"]
+
+
+def test_resume_refuses_a_checkpoint_of_other_parameters(tmp_path, capsys, expert_dir, monkeypatch):
+    out = tmp_path / "out"
+    assert main(["run", "--scheme", "aisle", "--params", str(PARAMS), "--out", str(out), "--quiet",
+                 *_tiny_sets(expert_dir)]) == 0
+    assert (out / "checkpoint.pt").is_file()
+    before = (out / "slots.csv").read_bytes()
+    code = main(["run", "--scheme", "aisle", "--params", str(PARAMS), "--out", str(out), "--quiet", "--resume",
+                 *_tiny_sets(expert_dir), "--set", "learning.gamma=0.9"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and "--resume" in err[0] and "other parameters" in err[0]
+    assert (out / "slots.csv").read_bytes() == before
+
+
+def test_console_script_gives_one_line_and_no_traceback(tmp_path):
+    exe = Path(sys.executable).with_name("aisle")
+    proc = subprocess.run([str(exe), "run", "--scheme", "aisle", "--params", str(PARAMS), "--out", str(tmp_path / "o"),
+                           "--set", "learning.episodes=0"], capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert proc.stderr.count("\n") == 1 and "learning.episodes" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_expert_command_makes_the_file(tmp_path, capsys):
+    code = main(["expert", "--params", str(PARAMS), "--quiet", "--pairs", "4", "--set", "scenario.slots=2",
+                 "--set", f"learning.expert_dir={tmp_path}", "--set", "learning.workers=1"])
+    out = capsys.readouterr().out
+    assert code == 0 and "4 pairs (2 episodes of 2 slots)" in out
+    assert len(list(tmp_path.glob("expert-*.npz"))) == 1
+    assert main(["expert", "--params", str(PARAMS), "--quiet", "--pairs", "0"]) == 2
