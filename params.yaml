@@ -58,6 +58,7 @@ learning:
   train_slots: null             # slots per training / expert episode (null: scenario.slots)
   train_start_xyz_m: null       # where training episodes start (null: scenario.start_xyz_m)
   time_feature: false           # append t/T to the state
+  warm_start: true              # slots start from the last slot's order and powers (false: the paper's start)
   gamma: 0.99                   # discount factor
   batch: 32                     # minibatch; IQ-Learn: half expert, half online
   hidden: [64, 64]              # Q-network hidden widths (ELU)

@@ -163,7 +163,7 @@ def _cmd_expert(args) -> int:
         return _fail(f"--pairs: must be >= 1 (got {pairs})")
     train_sc = lcfg.train_scenario(scenario)
     data, path = load_or_generate(lcfg.expert_dir, train_sc, lcfg.expert_seed, pairs, lcfg.workers,
-                                  progress=not args.quiet)
+                                  progress=not args.quiet, warm_start=lcfg.warm_start)
     print(f"{path}: {len(data)} pairs ({data.meta['episodes']} episodes of {train_sc.slots} slots)")
     return 0
 

@@ -28,11 +28,9 @@ def _run(jobs: list[tuple]) -> list:
 
     sc = _WORKER["scenario"]
     out = []
-    for kind, uav, other, assoc, p3_method, order in jobs:
-        if kind == "p2":
-            out.append(run_slot(sc, uav, other, assoc, p3_method=p3_method, order=order))
-        else:
-            out.append(run_fixed_slot(sc, uav, other, assoc, p3_method=p3_method, order=order))
+    for kind, uav, other, assoc, p3_method, order, start in jobs:
+        fn = run_slot if kind == "p2" else run_fixed_slot
+        out.append(fn(sc, uav, other, assoc, p3_method=p3_method, order=order, start=start))
     return out
 
 
@@ -44,9 +42,9 @@ class SlotPool:
     scenario : Scenario
     workers : int
 
-    A job is ``("p2", L[t], last velocity or None, assoc, p3_method, order or None)`` for
-    :func:`aisle.slot.run_slot`, or ``("fixed", L[t], position, assoc, p3_method, order or None)`` for
-    :func:`aisle.slot.run_fixed_slot`.
+    A job is ``("p2", L[t], last velocity or None, assoc, p3_method, order, start)`` for
+    :func:`aisle.slot.run_slot`, or ``("fixed", L[t], position, assoc, p3_method, order, start)`` for
+    :func:`aisle.slot.run_fixed_slot` (``order`` and ``start`` may be None).
     """
 
     def __init__(self, scenario: Scenario, workers: int = 2):

@@ -122,7 +122,8 @@ def make_env(spec: SchemeSpec, scenario: Scenario, lcfg: LearningConfig, cache=N
     elif spec.motion == "hover":
         moves = np.zeros((1, 3))
     return UavEnv(scenario, moves=moves, fix_order=spec.fix_order, reward=spec.reward,
-                  reward_scale=lcfg.reward_scale, time_feature=lcfg.time_feature, cache=cache)
+                  reward_scale=lcfg.reward_scale, time_feature=lcfg.time_feature, cache=cache,
+                  warm_start=lcfg.warm_start)
 
 
 def _seeds(seed: int) -> tuple[np.random.Generator, torch.Generator]:
@@ -170,7 +171,7 @@ def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 
     eval_env = make_env(spec, scenario, lcfg)
     if spec.trained:
         expert, path = load_or_generate(lcfg.expert_dir, train_sc, lcfg.expert_seed, lcfg.expert_pairs,
-                                        lcfg.workers, progress)
+                                        lcfg.workers, progress, warm_start=lcfg.warm_start)
         expert_info = {"path": str(path), "pairs": len(expert), "fingerprint": expert.meta["fingerprint"],
                        "generation_wall_s": expert.meta.get("wall_s")}
         train_env = make_env(spec, train_sc, lcfg, cache=eval_env._cache)

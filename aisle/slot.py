@@ -84,7 +84,7 @@ class SlotRecord:
 
 def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None,
              assoc: np.ndarray, p3_method: str = "penalty_sca", order: np.ndarray | None = None,
-             rounds: int = 3, tol: float = 1e-4) -> SlotRecord:
+             rounds: int = 3, tol: float = 1e-4, start: tuple | None = None) -> SlotRecord:
     """Run one slot for a fixed association.
 
     Parameters
@@ -102,6 +102,10 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
         Most P2/P3 rounds.
     tol : float
         Stop when a round gains less than ``tol`` relative EE.
+    start : (order, powers_w), optional
+        Start from this order and these powers instead of the paper's initial point (a warm start,
+        e.g. the last slot's solution); P3 then runs its last penalty level only (w is binary).
+        Not used by the paper's schemes; benchmarks/bench_warmstart.py measures it.
 
     Returns
     -------
@@ -114,6 +118,8 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
     coef = gain_coefficients(scenario, assoc)
     cur_order = order_by_gain(composite_gain(scenario, uav, assoc, coef)) if order is None else np.asarray(order)
     powers = np.full(n, scenario.p_max_w / n)
+    if start is not None and p3_method == "penalty_sca":
+        cur_order, powers = np.asarray(start[0]), np.asarray(start[1], float)
     p2_stats, p3_stats = SolveStats(), SolveStats()
     position, ee, met, done = None, -np.inf, True, 0
     p_fly = None
@@ -124,7 +130,7 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
         p2_stats.merge(p2.stats)
         gains = composite_gain(scenario, p2.position, assoc, coef)
         p3 = solve_p3(scenario, gains, p3_method, order=cur_order if p3_method == "fixed_order" else None,
-                      init=(cur_order, powers), zetas=ZETAS if done == 1 else ZETAS[-1:])
+                      init=(cur_order, powers), zetas=ZETAS if done == 1 and start is None else ZETAS[-1:])
         p3_stats.merge(p3.stats)
         new_ee = p3.sum_rate / (p2.flight_power_w + float(transmit_power(scenario, p3.powers_w)))
         if new_ee < ee:                  # cannot happen in exact arithmetic; keep the better point
@@ -149,7 +155,8 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
 
 
 def run_fixed_slot(scenario: Scenario, uav_xyz: np.ndarray, position_xyz: np.ndarray, assoc: np.ndarray,
-                   p3_method: str = "penalty_sca", order: np.ndarray | None = None) -> SlotRecord:
+                   p3_method: str = "penalty_sca", order: np.ndarray | None = None,
+                   start: tuple | None = None) -> SlotRecord:
     """One slot whose position is given (a move chosen by a learned policy, or hover): P3 alone.
 
     P3 starts from the paper's initial point (order by ascending gain at the slot's position, equal
@@ -167,6 +174,8 @@ def run_fixed_slot(scenario: Scenario, uav_xyz: np.ndarray, position_xyz: np.nda
     p3_method : {"penalty_sca", "fixed_order", "exact"}
     order : int ndarray, shape (N,), optional
         The order to keep with ``p3_method="fixed_order"``.
+    start : (order, powers_w), optional
+        Warm start of the penalty SCA (its last level only), as in :func:`run_slot`.
 
     Returns
     -------
@@ -178,7 +187,10 @@ def run_fixed_slot(scenario: Scenario, uav_xyz: np.ndarray, position_xyz: np.nda
     position = np.asarray(position_xyz, dtype=float).copy()
     assoc = np.asarray(assoc)
     gains = composite_gain(scenario, position, assoc)
-    p3 = solve_p3(scenario, gains, p3_method, order=order if p3_method == "fixed_order" else None)
+    warm = start is not None and p3_method == "penalty_sca"
+    p3 = solve_p3(scenario, gains, p3_method, order=order if p3_method == "fixed_order" else None,
+                  init=(np.asarray(start[0]), np.asarray(start[1], float)) if warm else None,
+                  zetas=ZETAS[-1:] if warm else ZETAS)
     velocity = (position[:2] - uav[:2]) / scenario.slot_s
     p_fly = float(flight_power(scenario, velocity))
     p_comm = float(transmit_power(scenario, p3.powers_w))

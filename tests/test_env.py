@@ -144,3 +144,36 @@ def test_fsd_order_is_fixed_at_the_start(small):
     want = np.argsort(composite_gain(small, small.start_xyz, assocs[6]))
     for o in orders:
         np.testing.assert_array_equal(o, want)
+
+
+def test_traversal_on_worker_processes_equals_the_serial_one(small):
+    from aisle.pool import SlotPool
+
+    serial = UavEnv(small)
+    serial.set_state(np.array([300.0, 120.0, 90.0]), np.array([4.0, -3.0]))
+    with SlotPool(small, 2) as pool:
+        par = UavEnv(small, pool=pool)
+        par.set_state(np.array([300.0, 120.0, 90.0]), np.array([4.0, -3.0]))
+        got = par.all_records()
+    want = serial.all_records()
+    assert len(got) == len(want) == par.action_space.n
+    for g, w in zip(got, want):
+        np.testing.assert_array_equal(g.assoc, w.assoc)
+        np.testing.assert_array_equal(g.position, w.position)
+        np.testing.assert_array_equal(g.powers_w, w.powers_w)
+        assert g.ee == w.ee
+    assert par.expert_action() == serial.expert_action()            # now from the memo
+
+
+def test_warm_start_takes_the_last_slot_solution(small):
+    env = UavEnv(small, warm_start=True)
+    env.reset()
+    assocs = all_associations(small)
+    rec0 = env.step(5)[4]["record"]
+    np.testing.assert_array_equal(rec0.position, run_slot(small, small.start_xyz, None, assocs[5]).position)
+    rec1 = env.step(1)[4]["record"]                    # action 1 was not evaluated at the last state
+    want = run_slot(small, rec0.position, rec0.velocity_xy, assocs[1], start=(rec0.order, rec0.powers_w))
+    np.testing.assert_array_equal(rec1.position, want.position)
+    np.testing.assert_array_equal(rec1.powers_w, want.powers_w)
+    cold = run_slot(small, rec0.position, rec0.velocity_xy, assocs[1])
+    assert rec1.p3_solves < cold.p3_solves              # the point of it: fewer solves

@@ -98,15 +98,32 @@ def test_slots_recompute_from_the_model_and_pass_the_verifier(runs, name, tiny):
     assert summary["constraint_violations"] == 0
 
 
-def test_upper_bound_is_the_traversal_from_l0(runs, tiny):
+@pytest.mark.parametrize("warm", [True, False])
+def test_upper_bound_is_the_traversal_from_l0(runs, tiny, warm, expert_dir, tmp_path):
+    """Independent oracle: run_slot for every association, the best kept; warm, each association
+    starts from its own solution of the slot before; not warm, the paper's traverse()."""
+    from aisle.slot import run_slot
+
     _, sc, _ = tiny
-    tab = read_slots_csv(runs / "upper_bound" / "slots.csv")
-    pos, pv = sc.start_xyz, None
+    if warm:
+        out = runs / "upper_bound"
+    else:
+        out = tmp_path / "cold"
+        assert run_cli(out, "upper_bound", expert_dir, "learning.warm_start=false") == 0
+    tab = read_slots_csv(out / "slots.csv")
+    assocs = all_associations(sc)
+    pos, pv, last = sc.start_xyz, None, None
     for t in range(sc.slots):
-        tr = traverse(sc, pos, pv)
-        np.testing.assert_array_equal(tab["position"][t], tr.best_record.position)
-        np.testing.assert_array_equal(tab["assoc"][t], tr.best_assoc)
-        pos, pv = tr.best_record.position, tr.best_record.velocity_xy
+        if warm:
+            recs = [run_slot(sc, pos, pv, a, start=None if last is None else (last[k].order, last[k].powers_w))
+                    for k, a in enumerate(assocs)]
+        else:
+            recs = traverse(sc, pos, pv).records
+        best = recs[int(np.argmax([r.ee for r in recs]))]
+        np.testing.assert_array_equal(tab["position"][t], best.position)
+        np.testing.assert_array_equal(tab["assoc"][t], best.assoc)
+        np.testing.assert_array_equal(tab["powers_w"][t], best.powers_w)
+        pos, pv, last = best.position, best.velocity_xy, recs
 
 
 def test_hover_stays_and_fsd_keeps_its_order(runs, tiny):

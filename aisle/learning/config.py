@@ -25,6 +25,7 @@ LEARNING_SCHEMA: dict[str, Any] = {
     "train_slots": "int_pos_or_null",
     "train_start_xyz_m": "xyz_or_null",
     "time_feature": "bool",
+    "warm_start": "bool",
     "gamma": "prob",
     "batch": "int_pos",
     "hidden": "int_pos_list",
@@ -144,6 +145,10 @@ class LearningConfig:
         at ``scenario.start_xyz_m``.
     time_feature : bool
         Append t/T to the state.
+    warm_start : bool
+        Each slot after an episode's first starts from the last slot's order and powers (in the
+        traversal, each association from its own) instead of the paper's initial point; see
+        docs/model.md for what it changes (speed, and the EE by at most ~5e-4 a slot).
     gamma : float
         Discount factor.
     batch : int
@@ -169,6 +174,7 @@ class LearningConfig:
     train_slots: int | None
     train_start_xyz_m: np.ndarray | None
     time_feature: bool
+    warm_start: bool
     gamma: float
     batch: int
     hidden: tuple
@@ -202,7 +208,8 @@ class LearningConfig:
             expert_seed=body["expert_seed"], expert_dir=body["expert_dir"], workers=body["workers"],
             episodes=body["episodes"], train_slots=body.get("train_slots"),
             train_start_xyz_m=None if start is None else np.asarray(start, dtype=float),
-            time_feature=body["time_feature"], gamma=float(body["gamma"]), batch=body["batch"],
+            time_feature=body["time_feature"], warm_start=body["warm_start"], gamma=float(body["gamma"]),
+            batch=body["batch"],
             hidden=tuple(body["hidden"]), reward_scale=float(body["reward_scale"]),
             checkpoint_every=body["checkpoint_every"],
             iq=IQConfig(**{k: (float(v) if k in ("temperature", "chi_c", "lr") else v) for k, v in body["iq"].items()}),

@@ -101,6 +101,11 @@ class UavEnv(gym.Env):
         depend on T or on the start, so a training and an evaluation env may share one).
     pool : SlotPool, optional
         Worker processes for :meth:`all_records` (the traversal), same numbers on more cores.
+    warm_start : bool
+        Start each slot after the first from the last slot's order and powers instead of the
+        paper's initial point (``learning.warm_start``): an action evaluated at the last state starts
+        from its own solution there (in the traversal, every association from its own), any other
+        from the solution taken.
     """
 
     metadata = {"render_modes": []}
@@ -108,7 +113,7 @@ class UavEnv(gym.Env):
     def __init__(self, scenario: Scenario, moves: np.ndarray | None = None, p3_method: str = "penalty_sca",
                  fix_order: bool = False, reward: str = "ee", reward_scale: float = 1.0,
                  time_feature: bool = False, cache_size: int = 200_000,
-                 cache: collections.OrderedDict | None = None, pool=None):
+                 cache: collections.OrderedDict | None = None, pool=None, warm_start: bool = False):
         if reward not in ("ee", "sum_rate"):
             raise ValueError(f"reward: must be 'ee' or 'sum_rate' (got {reward!r})")
         self.scenario = scenario
@@ -126,6 +131,10 @@ class UavEnv(gym.Env):
         self._cache: collections.OrderedDict = collections.OrderedDict() if cache is None else cache
         self._cache_size = cache_size
         self.pool = pool
+        self.warm_start = warm_start
+        self._here: dict = {}          # action -> record, evaluated at the current state
+        self._before: dict = {}        # the same, at the last state
+        self._last: SlotRecord | None = None
         self.cache_hits = 0
         self.uav = np.asarray(scenario.start_xyz, dtype=float).copy()
         self.prev_velocity: np.ndarray | None = None
@@ -151,6 +160,7 @@ class UavEnv(gym.Env):
         self.t = 0
         self.order = None
         self.records = []
+        self._here, self._before, self._last = {}, {}, None
         return self.observation(), {}
 
     def step(self, action):
@@ -164,6 +174,7 @@ class UavEnv(gym.Env):
             raise RuntimeError("episode is over: call reset()")
         rec = self.slot_record(int(action))
         self.records.append(rec)
+        self._before, self._here, self._last = self._here, {}, rec
         self.uav = rec.position.copy()
         self.prev_velocity = rec.velocity_xy.copy()
         self.t += 1
@@ -176,6 +187,7 @@ class UavEnv(gym.Env):
         self.uav = np.asarray(uav_xyz, dtype=float).copy()
         self.prev_velocity = None if prev_velocity is None else np.asarray(prev_velocity, dtype=float).copy()
         self.t = int(t)
+        self._here, self._before, self._last = {}, {}, None
 
     # ------------------------------------------------------------------ the slot
     def observation(self) -> np.ndarray:
@@ -206,16 +218,25 @@ class UavEnv(gym.Env):
             self.order = order_by_gain(composite_gain(self.scenario, self.start, assoc))
         return self.order
 
+    def _start(self, action: int) -> tuple | None:
+        """The warm start of ``action`` here: its own solution at the last state, else the one taken."""
+        if not self.warm_start or self._last is None:
+            return None
+        rec = self._before.get(action, self._last)
+        return rec.order, rec.powers_w
+
     def _key_and_job(self, action: int):
         assoc, move = self.decode(action)
         order = self.episode_order(assoc) if self.fix_order else None
         pv = self.prev_velocity
+        start = self._start(action)
         key = (self.uav.tobytes(), None if (pv is None or self.moves is not None) else pv.tobytes(), action,
-               None if order is None else order.tobytes())
+               None if order is None else order.tobytes(),
+               None if start is None else start[0].tobytes() + start[1].tobytes())
         if self.moves is None:
-            job = ("p2", self.uav, pv, assoc, self.p3_method, order)
+            job = ("p2", self.uav, pv, assoc, self.p3_method, order, start)
         else:
-            job = ("fixed", self.uav, self.target_position(move), assoc, self.p3_method, order)
+            job = ("fixed", self.uav, self.target_position(move), assoc, self.p3_method, order, start)
         return key, job
 
     def _remember(self, key, rec: SlotRecord) -> None:
@@ -232,14 +253,13 @@ class UavEnv(gym.Env):
 
     def slot_record(self, action: int) -> SlotRecord:
         """The record ``action`` would give from the current state (memoised)."""
-        key, (kind, uav, other, assoc, p3_method, order) = self._key_and_job(action)
+        key, (kind, uav, other, assoc, p3_method, order, start) = self._key_and_job(action)
         rec = self._lookup(key)
         if rec is None:
-            if kind == "p2":
-                rec = run_slot(self.scenario, uav, other, assoc, p3_method=p3_method, order=order)
-            else:
-                rec = run_fixed_slot(self.scenario, uav, other, assoc, p3_method=p3_method, order=order)
+            fn = run_slot if kind == "p2" else run_fixed_slot
+            rec = fn(self.scenario, uav, other, assoc, p3_method=p3_method, order=order, start=start)
             self._remember(key, rec)
+        self._here[action] = rec
         return rec
 
     def all_records(self) -> list[SlotRecord]:
@@ -253,6 +273,7 @@ class UavEnv(gym.Env):
         for a, rec in zip(todo, self.pool.map([keyed[a][1] for a in todo])):
             recs[a] = rec
             self._remember(keyed[a][0], rec)
+        self._here.update(enumerate(recs))
         return recs
 
     def expert_action(self) -> int:

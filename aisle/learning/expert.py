@@ -29,7 +29,8 @@ the time feature ``done`` marks a truncation, not a termination.
 
 The fingerprint hashes every Scenario value the data depend on (all but the metrics threshold),
 the episode length T, the expert seed and the source of every module the traversal runs
-(:func:`code_version`), so a file is reused only for the scenario and the code it was made with.
+(:func:`code_version`) and whether slots were warm-started, so a file is reused only for the
+scenario and the code it was made with.
 """
 
 from __future__ import annotations
@@ -130,7 +131,7 @@ def code_version() -> str:
     return h.hexdigest()[:16]
 
 
-def fingerprint_inputs(scenario: Scenario, expert_seed: int) -> dict:
+def fingerprint_inputs(scenario: Scenario, expert_seed: int, warm_start: bool = False) -> dict:
     """Everything the expert data depend on, as plain JSON values."""
     out = {}
     for f in dataclasses.fields(scenario):
@@ -138,17 +139,18 @@ def fingerprint_inputs(scenario: Scenario, expert_seed: int) -> dict:
             continue
         v = getattr(scenario, f.name)
         out[f.name] = v.tolist() if isinstance(v, np.ndarray) else v
-    return {"scenario": out, "expert_seed": int(expert_seed), "format": FORMAT_VERSION, "code": code_version()}
+    return {"scenario": out, "expert_seed": int(expert_seed), "warm_start": bool(warm_start),
+            "format": FORMAT_VERSION, "code": code_version()}
 
 
-def fingerprint(scenario: Scenario, expert_seed: int) -> str:
+def fingerprint(scenario: Scenario, expert_seed: int, warm_start: bool = False) -> str:
     """Short hash of :func:`fingerprint_inputs` (16 hex digits)."""
-    text = json.dumps(fingerprint_inputs(scenario, expert_seed), sort_keys=True)
+    text = json.dumps(fingerprint_inputs(scenario, expert_seed, warm_start), sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def expert_path(expert_dir: str | Path, scenario: Scenario, expert_seed: int) -> Path:
-    return Path(expert_dir) / f"expert-{fingerprint(scenario, expert_seed)}.npz"
+def expert_path(expert_dir: str | Path, scenario: Scenario, expert_seed: int, warm_start: bool = False) -> Path:
+    return Path(expert_dir) / f"expert-{fingerprint(scenario, expert_seed, warm_start)}.npz"
 
 
 def episode_start(scenario: Scenario, expert_seed: int, k: int) -> np.ndarray:
@@ -163,9 +165,9 @@ def episode_start(scenario: Scenario, expert_seed: int, k: int) -> np.ndarray:
             return start
 
 
-def expert_episode(scenario: Scenario, expert_seed: int, k: int) -> ExpertData:
+def expert_episode(scenario: Scenario, expert_seed: int, k: int, warm_start: bool = False) -> ExpertData:
     """One traversal episode of T slots from :func:`episode_start` (what a worker runs)."""
-    env = UavEnv(scenario)
+    env = UavEnv(scenario, warm_start=warm_start)
     env.reset(options={"start_xyz": episode_start(scenario, expert_seed, k)})
     rows = {a: [] for a in _ARRAYS}
     for t in range(scenario.slots):
@@ -183,7 +185,7 @@ def expert_episode(scenario: Scenario, expert_seed: int, k: int) -> ExpertData:
 
 
 def generate(scenario: Scenario, expert_seed: int, episodes: range, workers: int = 1,
-             progress: bool = False) -> list[ExpertData]:
+             progress: bool = False, warm_start: bool = False) -> list[ExpertData]:
     """Expert episodes ``episodes`` (indices), on ``workers`` processes (joblib, loky).
 
     The result does not depend on ``workers``: each episode is a function of its index.
@@ -193,15 +195,15 @@ def generate(scenario: Scenario, expert_seed: int, episodes: range, workers: int
 
     episodes = list(episodes)
     if workers <= 1 or len(episodes) <= 1:
-        it = (expert_episode(scenario, expert_seed, k) for k in episodes)
+        it = (expert_episode(scenario, expert_seed, k, warm_start) for k in episodes)
     else:
         it = Parallel(n_jobs=min(workers, len(episodes)), return_as="generator")(
-            delayed(expert_episode)(scenario, expert_seed, k) for k in episodes)
+            delayed(expert_episode)(scenario, expert_seed, k, warm_start) for k in episodes)
     return list(tqdm(it, total=len(episodes), desc="expert", unit="ep", disable=not progress, leave=False))
 
 
 def load_or_generate(expert_dir: str | Path, scenario: Scenario, expert_seed: int, pairs: int,
-                     workers: int = 1, progress: bool = False) -> tuple[ExpertData, Path]:
+                     workers: int = 1, progress: bool = False, warm_start: bool = False) -> tuple[ExpertData, Path]:
     """The first ``pairs`` expert transitions for ``scenario`` (its ``slots`` is the episode length).
 
     Reads ``<expert_dir>/expert-<fingerprint>.npz``; if it holds fewer episodes than needed, the
@@ -213,19 +215,20 @@ def load_or_generate(expert_dir: str | Path, scenario: Scenario, expert_seed: in
         ``pairs`` rows.
     path : Path
     """
-    path = expert_path(expert_dir, scenario, expert_seed)
+    fp = fingerprint(scenario, expert_seed, warm_start)
+    path = expert_path(expert_dir, scenario, expert_seed, warm_start)
     need = math.ceil(pairs / scenario.slots)
     have = ExpertData.load(path) if path.is_file() else None
-    if have is not None and have.meta.get("fingerprint") != fingerprint(scenario, expert_seed):
+    if have is not None and have.meta.get("fingerprint") != fp:
         have = None                                   # a stale or foreign file: make it again
     have_eps = have.n_episodes if have is not None else 0
     if have_eps < need:
         t0 = time.perf_counter()
-        parts = generate(scenario, expert_seed, range(have_eps, need), workers, progress)
+        parts = generate(scenario, expert_seed, range(have_eps, need), workers, progress, warm_start)
         wall = time.perf_counter() - t0 + (have.meta.get("wall_s", 0.0) if have is not None else 0.0)
-        meta = {"fingerprint": fingerprint(scenario, expert_seed), "inputs": fingerprint_inputs(scenario, expert_seed),
-                "expert_seed": int(expert_seed), "slots": scenario.slots, "episodes": need, "wall_s": wall,
-                "workers": workers}
+        meta = {"fingerprint": fp, "inputs": fingerprint_inputs(scenario, expert_seed, warm_start),
+                "expert_seed": int(expert_seed), "warm_start": bool(warm_start), "slots": scenario.slots,
+                "episodes": need, "wall_s": wall, "workers": workers}
         have = ExpertData.concatenate(([have] if have is not None else []) + parts, meta)
         have.save(path)
     return have.prefix(pairs), path
