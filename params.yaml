@@ -54,7 +54,7 @@ learning:
   expert_seed: 0                # random starts of the expert (traversal) episodes
   expert_dir: results/expert    # one expert file per scenario variant (aisle/learning/expert.py)
   workers: 2                    # processes for expert generation; its numbers do not depend on it
-  episodes: 40                  # training episodes of every trained scheme
+  episodes: 100                 # training episodes of every trained scheme
   train_slots: null             # slots per training / expert episode (null: scenario.slots)
   train_start_xyz_m: null       # where training episodes start (null: scenario.start_xyz_m)
   time_feature: false           # append t/T to the state

@@ -2,8 +2,8 @@
 
 A :class:`SlotPool` keeps ``workers`` processes alive (started by ``spawn``: a script that makes one
 needs the ``if __name__ == "__main__":`` guard), each holding the scenario and its own compiled
-subproblems; :meth:`SlotPool.map` hands the jobs out one at a time and returns the records in job
-order. A solve depends on its data alone
+subproblems; :meth:`SlotPool.map` hands each worker one contiguous chunk of the jobs and returns the
+records in job order. A solve depends on its data alone
 (:mod:`aisle.solvers`), so the records equal those of the same jobs run in the calling process.
 """
 
@@ -55,9 +55,9 @@ class SlotPool:
                                        initializer=_init, initargs=(scenario,))
 
     def map(self, jobs: list[tuple]) -> list:
-        """Run ``jobs``, one task each (idle workers take the next: the load balances itself);
-        records in job order."""
-        futures = [self._ex.submit(_run, [job]) for job in jobs]
+        """Run ``jobs`` in one contiguous chunk per worker (one round trip each); records in job order."""
+        bounds = [round(k * len(jobs) / self.workers) for k in range(self.workers + 1)]
+        futures = [self._ex.submit(_run, jobs[a:b]) for a, b in zip(bounds[:-1], bounds[1:]) if b > a]
         return [rec for f in futures for rec in f.result()]
 
     def close(self) -> None:

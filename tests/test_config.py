@@ -139,3 +139,46 @@ def test_console_script_exit_codes(write_params):
     assert bad.stderr.count("\n") == 1 and "energy.model" in bad.stderr and "Traceback" not in bad.stderr
     usage = subprocess.run([str(exe), "params", "frobnicate"], capture_output=True, text=True)
     assert usage.returncode == 2
+
+
+LEARNING_RULES = {
+    "unknown learning key": ({"learning.epochs": 3}, "learning.epochs", "unknown key"),
+    "missing learning key": ({"learning.gamma": "DELETE"}, "learning.gamma", "missing"),
+    "missing sub-section": ({"learning.iq": "DELETE"}, "learning.iq", "missing"),
+    "unknown IQ-Learn loss": ({"learning.iq.loss": "v0"}, "learning.iq.loss", "unknown IQ-Learn loss"),
+    "gamma must be below 1": ({"learning.gamma": 1.0}, "learning.gamma", "(0, 1)"),
+    "episodes an integer": ({"learning.episodes": 2.5}, "learning.episodes", "integer"),
+    "boolean switch": ({"learning.time_feature": "yes"}, "learning.time_feature", "true or false"),
+    "hidden widths": ({"learning.hidden": [64, 0]}, "learning.hidden", "integers >= 1"),
+    "batch of one": ({"learning.batch": 1}, "learning.batch", "half expert"),
+    "epsilon rises": ({"learning.dqn.eps_end": 0.9, "learning.dqn.eps_start": 0.5}, "learning.dqn.eps_end", "eps_start"),
+    "epsilon above 1": ({"learning.dqn.eps_start": 1.5}, "learning.dqn.eps_start", "[0, 1]"),
+    "expert dir empty": ({"learning.expert_dir": ""}, "learning.expert_dir", "non-empty"),
+    "training start below Z_min": ({"learning.train_start_xyz_m": [10.0, 10.0, 20.0]}, "learning.train_start_xyz_m", "C6"),
+    "climb as fast as V_max": ({"learning.dqn.climb_mps": 20.0}, "learning.dqn.climb_mps", "v_max"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(LEARNING_RULES))
+def test_each_learning_rule_names_its_key(case, write_params):
+    from aisle.config import load_params
+    from aisle.learning.config import LearningConfig
+
+    changes, key, words = LEARNING_RULES[case]
+    raw = load_params(write_params(changes))
+    with pytest.raises(ParamError) as info:
+        LearningConfig.from_dict(raw, Scenario.from_dict(raw))
+    assert info.value.key == key
+    assert words in str(info.value)
+
+
+def test_learning_defaults_read_as_documented(raw_params, scenario):
+    from aisle.learning.config import LearningConfig
+
+    lc = LearningConfig.from_dict(raw_params, scenario)
+    assert lc.batch == 32 and lc.iq.chi_c == 0.5 and lc.iq.loss == "value_expert" and lc.hidden == (64, 64)
+    assert lc.train_scenario(scenario) is scenario                      # nulls keep the scenario's own
+    changed = LearningConfig.from_dict({**raw_params, "learning": {**raw_params["learning"], "train_slots": 50,
+                                                                   "train_start_xyz_m": [500.0, 500.0, 100.0]}}, scenario)
+    ts = changed.train_scenario(scenario)
+    assert ts.slots == 50 and ts.start_xyz.tolist() == [500.0, 500.0, 100.0] and scenario.slots == 200
