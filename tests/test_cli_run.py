@@ -87,3 +87,17 @@ def test_expert_command_makes_the_file(tmp_path, capsys):
     assert code == 0 and "4 pairs (2 episodes of 2 slots)" in out
     assert len(list(tmp_path.glob("expert-*.npz"))) == 1
     assert main(["expert", "--params", str(PARAMS), "--quiet", "--pairs", "0"]) == 2
+
+
+def test_set_reads_yaml_lists_numbers_and_strings(tmp_path, capsys):
+    out = tmp_path / "out"
+    code = main(["run", "--scheme", "random", "--params", str(PARAMS), "--out", str(out), "--quiet",
+                 "--set", "scenario.irs_xyz_m=[[250,250,30],[100,400,20]]", "--set", "scenario.slots=3",
+                 "--set", "energy.model=exact", "--set", "scenario.p_max_dbm=2.5e1"])
+    assert code == 0
+    import json
+
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["params"]["scenario"]["irs_xyz_m"] == [[250, 250, 30], [100, 400, 20]]
+    assert summary["params"]["energy"]["model"] == "exact" and summary["params"]["scenario"]["p_max_dbm"] == 25.0
+    assert summary["slots"] == 3 and summary["constraint_violations"] == 0
