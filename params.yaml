@@ -83,6 +83,13 @@ learning:
     grad_clip: 10.0             # largest gradient norm
     climb_mps: 5.0              # vertical speed of the climb / descend moves
 
+planning:                       # the trajectory-level scheme `planned` (aisle/planning.py)
+  radius_m: 32.0                # radius of the fly-to-a-user-and-circle starts
+  explore_iter: 12              # position steps each start gets in its first round
+  rounds: 8                     # alternation rounds (associations, then positions) for the best start
+  max_iter: 40                  # position steps per round
+  tol: 1.0e-4                   # stop when a round gains less (relative total EE)
+
 notebooks:
   scenario:
     grid_n: 41                  # heat-map grid points per axis

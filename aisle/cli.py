@@ -3,7 +3,8 @@
 ``aisle params check [PATH]``
     Validate a params file.
 ``aisle run --scheme NAME [--params PATH] [--set key=value ...] [--seed N] --out DIR [--resume] [--quiet]``
-    Run one scheme (train it if it learns, then one evaluation episode) and write ``DIR/slots.csv``,
+    Run one scheme (train it if it learns, then one evaluation episode; ``planned`` plans the whole
+    trajectory) and write ``DIR/slots.csv``,
     ``DIR/training.csv`` and ``DIR/summary.json`` (schema: :mod:`aisle.results`).
 ``aisle expert [--params PATH] [--set key=value ...] [--pairs N] [--quiet]``
     Make (or extend) the expert file of a scenario so that it holds N pairs (default: the largest
@@ -76,13 +77,15 @@ def run_fingerprint(raw: dict, scheme: str, seed: int) -> str:
 
 
 def _load(args):
-    """Params with overrides -> (raw tree, Scenario, LearningConfig); ParamError on bad input."""
+    """Params with overrides -> (raw tree, Scenario, LearningConfig, PlanningConfig); ParamError on
+    bad input."""
     from .learning.config import LearningConfig
+    from .planning import PlanningConfig
 
     overrides = dict(parse_override(item) for item in args.overrides)
     raw = load_params(args.params, overrides)
     scenario = Scenario.from_dict(raw)
-    return raw, scenario, LearningConfig.from_dict(raw, scenario)
+    return raw, scenario, LearningConfig.from_dict(raw, scenario), PlanningConfig.from_dict(raw)
 
 
 def _fail(message: str) -> int:
@@ -97,7 +100,7 @@ def _cmd_run(args) -> int:
     if args.scheme not in SCHEMES:
         return _fail(f"--scheme: unknown scheme {args.scheme!r}; choose one of {', '.join(SCHEMES)}")
     try:
-        raw, scenario, lcfg = _load(args)
+        raw, scenario, lcfg, pcfg = _load(args)
     except ParamError as err:
         return _fail(str(err))
     out = Path(args.out)
@@ -118,7 +121,7 @@ def _cmd_run(args) -> int:
         (out / name).unlink(missing_ok=True)
     try:
         result = run_scheme(args.scheme, scenario, lcfg, args.seed, out_dir=out, resume=args.resume,
-                            fingerprint=fp, progress=not args.quiet)
+                            fingerprint=fp, progress=not args.quiet, planning=pcfg)
     except KeyboardInterrupt:
         print("aisle: interrupted" + ("; continue with --resume" if spec.trained else ""), file=sys.stderr)
         return 130
@@ -146,7 +149,7 @@ def _write_run(out: Path, args, raw: dict, scenario: Scenario, result) -> None:
         "eval_wall_s": result.eval_wall_s, "solver_failures": ep.solver_failures,
         "training_solver_failures": result.training_solver_failures,
         "constraint_violations": len(report.violations), "constraint_report": str(report),
-        "expert": result.expert, "params": raw, "overrides": list(args.overrides),
+        "expert": result.expert, "planning": result.planning, "params": raw, "overrides": list(args.overrides),
         "run_fingerprint": run_fingerprint(raw, result.scheme, result.seed), "aisle_version": __version__,
     })
 
@@ -155,7 +158,7 @@ def _cmd_expert(args) -> int:
     from .learning.expert import load_or_generate
 
     try:
-        raw, scenario, lcfg = _load(args)
+        raw, scenario, lcfg, _ = _load(args)
     except ParamError as err:
         return _fail(str(err))
     pairs = max(lcfg.expert_sizes) if args.pairs is None else args.pairs
@@ -172,10 +175,13 @@ def main(argv: list[str] | None = None) -> int:
     args = _build_parser().parse_args(argv)
     if args.command == "params" and args.action == "check":
         from .learning.config import LearningConfig
+        from .planning import PlanningConfig
 
         try:
             scenario = Scenario.from_yaml(args.path)
-            LearningConfig.from_dict(load_params(args.path), scenario)
+            raw = load_params(args.path)
+            LearningConfig.from_dict(raw, scenario)
+            PlanningConfig.from_dict(raw)
         except ParamError as err:
             print(f"{args.path}: {err}", file=sys.stderr)
             return 2

@@ -23,9 +23,9 @@ __all__ = ["ParamError", "Scenario", "dbm_to_w", "w_to_dbm", "db_to_linear", "lo
 #: The energy models of :func:`aisle.energy.flight_power` (SPEC §4).
 ENERGY_MODELS = ("paper", "exact")
 #: Top-level sections of params.yaml. The first five make the Scenario; the others belong
-#: to the learning code and to the notebooks, which read them themselves.
+#: to the learning and planning code and to the notebooks, which read them themselves.
 SCENARIO_SECTIONS = ("scenario", "channel", "energy", "noma", "metrics")
-OTHER_SECTIONS = ("learning", "notebooks")
+OTHER_SECTIONS = ("learning", "planning", "notebooks")
 
 SPEED_OF_LIGHT_MPS = 299_792_458.0
 

@@ -1,7 +1,7 @@
 """Slots solved on worker processes: a traversal's associations on both cores.
 
-A :class:`SlotPool` keeps ``workers`` processes alive (started by ``spawn``: a script that makes one
-needs the ``if __name__ == "__main__":`` guard), each holding the scenario and its own compiled
+A :class:`SlotPool` keeps ``workers`` processes alive (loky's executor, as joblib uses it: no
+``if __name__ == "__main__":`` guard needed), each holding the scenario and its own compiled
 subproblems; :meth:`SlotPool.map` hands each worker one contiguous chunk of the jobs and returns the
 records in job order. A solve depends on its data alone
 (:mod:`aisle.solvers`), so the records equal those of the same jobs run in the calling process.
@@ -9,8 +9,7 @@ records in job order. A solve depends on its data alone
 
 from __future__ import annotations
 
-import multiprocessing
-from concurrent.futures import ProcessPoolExecutor
+from joblib.externals.loky import ProcessPoolExecutor
 
 from .config import Scenario
 
@@ -51,8 +50,7 @@ class SlotPool:
         if workers < 1:
             raise ValueError(f"workers: must be >= 1 (got {workers})")
         self.scenario, self.workers = scenario, workers
-        self._ex = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
-                                       initializer=_init, initargs=(scenario,))
+        self._ex = ProcessPoolExecutor(workers, initializer=_init, initargs=(scenario,))
 
     def map(self, jobs: list[tuple]) -> list:
         """Run ``jobs`` in one contiguous chunk per worker (one round trip each); records in job order."""
@@ -61,7 +59,7 @@ class SlotPool:
         return [rec for f in futures for rec in f.result()]
 
     def close(self) -> None:
-        self._ex.shutdown(wait=True, cancel_futures=True)
+        self._ex.shutdown(wait=True)
 
     def __enter__(self) -> "SlotPool":
         return self

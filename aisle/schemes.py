@@ -11,6 +11,9 @@ tps           double DQN, joint, reward    the move set                 P3
               = sum rate
 random        uniform random               P2                           P3
 hover         traversal                    none: stays at L0            P3
+planned       per slot, the best           all T positions at once      P3 (beyond the paper:
+              (alternating with the        (:mod:`aisle.planning`)       issue 8)
+              positions)
 ============  ===========================  ===========================  ==========================
 
 ``upper_bound`` is the paper's "upper bound": the per-slot greedy optimum (the traversal from L0),
@@ -35,6 +38,7 @@ from .learning.config import LearningConfig
 from .learning.env import UavEnv, move_set
 from .learning.expert import joint_transitions, load_or_generate
 from .learning.loop import greedy_episode, train
+from .planning import PlanningConfig, plan_trajectory, to_episode
 from .pool import SlotPool
 from .results import Episode, time_to_converge
 
@@ -48,7 +52,7 @@ class SchemeSpec:
     Attributes
     ----------
     name : str
-    policy : {"iq", "dqn", "double_dqn", "traversal", "random"}
+    policy : {"iq", "dqn", "double_dqn", "traversal", "random", "plan"}
     motion : {"p2", "moves", "hover"}
     reward : {"ee", "sum_rate"}
     fix_order : bool
@@ -74,6 +78,7 @@ SCHEMES: dict[str, SchemeSpec] = {s.name: s for s in (
     SchemeSpec("tps", "double_dqn", "moves", reward="sum_rate"),
     SchemeSpec("random", "random", "p2"),
     SchemeSpec("hover", "traversal", "hover"),
+    SchemeSpec("planned", "plan", "p2"),
 )}
 
 
@@ -100,6 +105,9 @@ class RunResult:
         The expert file used (path, pairs, its metadata), empty if none.
     training_solver_failures : int
         Rejected subproblem steps over all training episodes.
+    planning : dict
+        For ``planned``: each start's total EE before and after its first round, the best start,
+        the subproblem solves, the planning wall time.
     """
 
     scheme: str
@@ -112,6 +120,7 @@ class RunResult:
     eval_wall_s: float
     expert: dict
     training_solver_failures: int = 0
+    planning: dict = dataclasses.field(default_factory=dict)
 
 
 def make_env(spec: SchemeSpec, scenario: Scenario, lcfg: LearningConfig, cache=None) -> UavEnv:
@@ -136,7 +145,7 @@ def _seeds(seed: int) -> tuple[np.random.Generator, torch.Generator]:
 
 def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 0, *,
                out_dir: str | Path | None = None, resume: bool = False, fingerprint: str | None = None,
-               progress: bool = False, on_episode=None) -> RunResult:
+               progress: bool = False, on_episode=None, planning: PlanningConfig | None = None) -> RunResult:
     """Run one scheme: train it if it learns, then one evaluation episode from the start.
 
     Parameters
@@ -158,6 +167,8 @@ def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 
         tqdm bars for expert generation and training.
     on_episode : callable, optional
         Passed to :func:`aisle.learning.loop.train`.
+    planning : PlanningConfig, optional
+        The ``planned`` scheme's settings (default: PlanningConfig()).
 
     Returns
     -------
@@ -167,7 +178,7 @@ def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 
     rng, torch_gen = _seeds(seed)
     train_sc = lcfg.train_scenario(scenario)
     cache = None
-    log, train_wall, expert_info, train_failures = [], 0.0, {}, 0
+    log, train_wall, expert_info, train_failures, plan_info = [], 0.0, {}, 0, {}
     eval_env = make_env(spec, scenario, lcfg)
     if spec.trained:
         expert, path = load_or_generate(lcfg.expert_dir, train_sc, lcfg.expert_seed, lcfg.expert_pairs,
@@ -201,12 +212,13 @@ def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 
     else:
         t0 = time.perf_counter()
         pool = None
-        if spec.policy == "traversal" and spec.motion == "p2" and lcfg.workers > 1:
-            pool = eval_env.pool = SlotPool(scenario, lcfg.workers)      # the associations on all workers
+        if spec.policy == "traversal" and spec.motion == "p2" and lcfg.workers > 1 and not lcfg.warm_start:
+            # the paper's cold traversal on all workers (warm slots are too cheap to gain from it)
+            pool = eval_env.pool = SlotPool(scenario, lcfg.workers)
         try:
             eval_env.reset()
             for _ in range(scenario.slots):
-                if spec.policy == "traversal":
+                if spec.policy in ("traversal", "plan"):     # the plan starts from the greedy run
                     action = eval_env.expert_action()
                 else:
                     action = int(rng.integers(eval_env.action_space.n))
@@ -214,9 +226,16 @@ def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 
         finally:
             if pool is not None:
                 pool.close()
-    eval_wall = time.perf_counter() - t0
     episode = Episode.from_records(scenario.start_xyz, eval_env.records)
+    if spec.policy == "plan":          # the greedy run above is its first start
+        pc = planning or PlanningConfig()
+        plan, info = plan_trajectory(scenario, episode, pc.radius_m, pc.explore_iter, pc.rounds, pc.max_iter,
+                                     pc.tol, progress=progress)
+        episode = to_episode(scenario, plan, episode.solver_failures + info["stats"].rejected)
+        plan_info = {"starts": info["starts"], "best_start": info["best_start"],
+                     "subproblem_solves": info["stats"].solves, "wall_s": info["wall_s"]}
+    eval_wall = time.perf_counter() - t0
     conv_ep, conv_wall = time_to_converge(log)
     return RunResult(scheme=name, seed=seed, episode=episode, log=log, train_wall_s=train_wall,
                      converge_episode=conv_ep, converge_wall_s=conv_wall, eval_wall_s=eval_wall,
-                     expert=expert_info, training_solver_failures=train_failures)
+                     expert=expert_info, training_solver_failures=train_failures, planning=plan_info)

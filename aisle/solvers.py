@@ -25,7 +25,7 @@ import cvxpy as cp
 import numpy as np
 import scipy.sparse as sp
 
-__all__ = ["SolveStats", "CompiledConic", "solve"]
+__all__ = ["SolveStats", "CompiledConic", "CachedProblem", "solve"]
 
 _CONSTANT_ID = -1     # cvxpy's id of the constant column in the parameter vector
 _FALLBACK_WARNED: list = []   # one warning per process when the fast path cannot be used
@@ -259,6 +259,53 @@ class CompiledConic:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
             problem.solve(solver=cp.CLARABEL, **CLARABEL_OPTIONS)
+        stats = problem.solver_stats
+        self.solve_time_s = float(stats.solve_time or 0.0) if stats is not None else 0.0
+        if problem.status == cp.OPTIMAL:
+            self.values = {name: np.asarray(v.value, float) for name, v in self.variables.items()}
+        return problem.status
+
+
+class CachedProblem:
+    """A DPP cvxpy problem built once and re-solved through cvxpy's own cached path.
+
+    For problems too large for :class:`CompiledConic`'s dense data map (it probes every parameter
+    entry: the whole-trajectory problem of :mod:`aisle.planning` has thousands). Same interface:
+    :meth:`set`, :meth:`run`, :attr:`values`, :attr:`solve_time_s`, so :func:`solve` takes either.
+    """
+
+    #: cvxpy's COO canonicalisation backend compiles the whole-trajectory problem 2.6x faster
+    #: (5.7 s instead of 15 s for T = 200); it exists from cvxpy 1.8 on (None: cvxpy's default).
+    canon_backend = getattr(cp.settings, "COO_CANON_BACKEND", None)
+
+    def __init__(self, problem: cp.Problem, variables: Mapping[str, cp.Variable]):
+        assert problem.is_dpp(), "problem must be DPP"
+        self.problem = problem
+        self.variables = dict(variables)
+        self.params = {p.name(): p for p in problem.parameters()}
+        if len(self.params) != len(problem.parameters()):
+            raise ValueError("parameter names must be unique")
+        self.values: dict[str, np.ndarray] = {}
+        self.solve_time_s = 0.0
+
+    def set(self, **values) -> None:
+        for name, value in values.items():
+            if name not in self.params:
+                raise KeyError(f"no parameter {name!r}")
+            par = self.params[name]
+            value = np.asarray(value, dtype=float)
+            if value.shape != par.shape:
+                raise ValueError(f"parameter {name!r}: shape {value.shape}, expected {par.shape}")
+            par.value = value if value.shape else float(value)
+
+    def run(self) -> str:
+        return self.solve_with_cvxpy()
+
+    def solve_with_cvxpy(self, rebuild: bool = False) -> str:
+        problem = cp.Problem(self.problem.objective, self.problem.constraints) if rebuild else self.problem
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            problem.solve(solver=cp.CLARABEL, canon_backend=self.canon_backend, **CLARABEL_OPTIONS)
         stats = problem.solver_stats
         self.solve_time_s = float(stats.solve_time or 0.0) if stats is not None else 0.0
         if problem.status == cp.OPTIMAL:

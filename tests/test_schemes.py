@@ -147,7 +147,7 @@ def _without_wall(path):
     return [{k: v for k, v in r.items() if k != "wall_s"} for r in rows]
 
 
-@pytest.mark.parametrize("name", TRAINED + ["random"])
+@pytest.mark.parametrize("name", TRAINED + ["random", "planned"])
 def test_same_seed_same_files(runs, name, expert_dir, tmp_path):
     assert run_cli(tmp_path / "again", name, expert_dir) == 0
     assert (tmp_path / "again" / "slots.csv").read_bytes() == (runs / name / "slots.csv").read_bytes()

@@ -1,0 +1,428 @@
+"""Trajectory-level planning: all T slots at once (issue 8; beyond the paper).
+
+The paper optimises one slot at a time: a slot sees only its 20 m ball, and near an IRS the
+reflected gain (proportional to 1/d_UR^2) of a user alone on it makes staying the best local move,
+so the per-slot greedy optimum (the paper's "upper bound") can stall there for the rest of the
+flight (docs/model.md). :func:`plan_trajectory` maximises the total EE, sum_t EE_t, over the whole
+trajectory. It alternates
+
+(a) **positions, all T at once**: the per-slot P2 restriction (the tangent plane of the convex gain,
+    the tangent of each rate in H, the speed slack of eqs. 30-32 or Zeng's exact-model slack) for
+    every slot, coupled by C4 between consecutive slots, with C6, and the sum of ratios handled by
+    the quadratic transform (Shen and Yu, IEEE TSP 2018): maximise
+    sum_t 2 y_t sqrt(R_t) - y_t^2 P_t with y_t = sqrt(R_t) / P_t at the current point. For fixed y
+    the surrogate is concave, it lower-bounds sum_t R_t / P_t everywhere and equals it at the
+    current point, so each step raises the true total; a step is kept only if the true total EE
+    (recomputed from the model) rises. One DPP problem per (T, N, energy model), built once
+    (:class:`aisle.solvers.CachedProblem`: with T x N data it is too large for
+    :class:`~aisle.solvers.CompiledConic`'s dense map).
+(b) **per slot, the best association and P3** at the new positions (penalty SCA, warm-started from
+    the slot's current solution when the association is unchanged). Associations are tried in
+    the order of their capacity bound log2(1 + max_i gamma_i), an upper bound of any power split's
+    sum rate, and those whose bound cannot beat the best found are skipped.
+
+Starts: the greedy run (the traversal from L0, :mod:`aisle.schemes`' upper bound) and, for each
+user, a fly-to-the-user-and-circle plan; each is improved and the best kept, so the result is never
+worse than its best start.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from functools import lru_cache
+
+import cvxpy as cp
+import numpy as np
+
+from .association import all_associations
+from .channel import composite_gain, gain_coefficients, link_distances
+from .config import Scenario
+from .energy import flight_power, min_power_speed
+from .noma import order_by_gain, rates
+from .power import ZETAS, solve_p3
+from .results import Episode
+from .solvers import CachedProblem, SolveStats, solve
+from .trajectory import LENGTH_SCALE_M, _gain_tangent
+
+__all__ = ["Plan", "PlanningConfig", "plan_trajectory", "circle_start", "evaluate", "improve", "to_episode"]
+
+LN2 = math.log(2.0)
+#: Users with a power share below this carry no rate term in the position step (their rate is ~0).
+_ACTIVE_Q = 1e-6
+#: C4 is imposed with this relative margin, so solver round-off never breaks it.
+_C4_MARGIN = 1e-7
+
+
+PLANNING_SCHEMA = {"radius_m": "pos", "explore_iter": "int_pos", "rounds": "int_pos", "max_iter": "int_pos",
+                   "tol": "pos"}
+
+
+@dataclasses.dataclass(frozen=True)
+class PlanningConfig:
+    """``planning:`` in params.yaml (see :func:`plan_trajectory` for each value)."""
+
+    radius_m: float = 32.0
+    explore_iter: int = 12
+    rounds: int = 8
+    max_iter: int = 40
+    tol: float = 1e-4
+
+    @classmethod
+    def from_dict(cls, raw) -> "PlanningConfig":
+        """Validate ``raw["planning"]`` (a bad value raises ParamError naming its key)."""
+        from .config import check_section
+
+        body = raw.get("planning")
+        check_section("planning", body, PLANNING_SCHEMA)
+        return cls(radius_m=float(body["radius_m"]), explore_iter=body["explore_iter"], rounds=body["rounds"],
+                   max_iter=body["max_iter"], tol=float(body["tol"]))
+
+
+@dataclasses.dataclass
+class Plan:
+    """A whole trajectory with its per-slot association, order and powers.
+
+    Attributes
+    ----------
+    positions : ndarray, shape (T+1, 3)
+        L[0] (the start) and every slot's position (m).
+    assoc, order : int ndarray, shape (T, N)
+    powers_w : ndarray, shape (T, N)
+    total_ee : float
+        Sum of the slot EEs (bit/J/Hz).
+    history : list of float
+        Total EE after each accepted step (non-decreasing).
+    """
+
+    positions: np.ndarray
+    assoc: np.ndarray
+    order: np.ndarray
+    powers_w: np.ndarray
+    total_ee: float = 0.0
+    history: list = dataclasses.field(default_factory=list)
+
+    def copy(self) -> "Plan":
+        return Plan(self.positions.copy(), self.assoc.copy(), self.order.copy(), self.powers_w.copy(),
+                    self.total_ee, list(self.history))
+
+
+def _later(q: np.ndarray, order: np.ndarray) -> np.ndarray:
+    """Per slot, the summed power share of the users after each user in its order, (T, N)."""
+    q_o = np.take_along_axis(q, order, axis=1)
+    tail = q_o.sum(axis=1, keepdims=True) - np.cumsum(q_o, axis=1)
+    out = np.empty_like(tail)
+    np.put_along_axis(out, order, tail, axis=1)
+    return out
+
+
+def evaluate(scenario: Scenario, positions: np.ndarray, assoc: np.ndarray, order: np.ndarray,
+             powers_w: np.ndarray) -> dict[str, np.ndarray]:
+    """The model's numbers of a whole plan (eqs. 12, 13, 15, 16), per slot.
+
+    Returns
+    -------
+    dict
+        ``gains_w``, ``rates_bps_hz`` (T, N); ``sum_rate``, ``flight_power_w``, ``transmit_power_w``,
+        ``ee`` (T,).
+    """
+    pos = np.asarray(positions, float)
+    gains = composite_gain(scenario, pos[1:], assoc)
+    r = rates(gains, powers_w, order, scenario.noise_w)
+    vel = np.diff(pos, axis=0)[:, :2] / scenario.slot_s
+    p_fly = flight_power(scenario, vel)
+    p_comm = scenario.eta * np.sum(powers_w, axis=1)
+    sr = r.sum(axis=1)
+    return {"gains_w": gains, "rates_bps_hz": r, "sum_rate": sr, "flight_power_w": p_fly,
+            "transmit_power_w": p_comm, "ee": sr / (p_fly + p_comm)}
+
+
+def to_episode(scenario: Scenario, plan: Plan, solver_failures: int = 0) -> Episode:
+    """The plan as an :class:`~aisle.results.Episode` (the result files' arrays)."""
+    ev = evaluate(scenario, plan.positions, plan.assoc, plan.order, plan.powers_w)
+    return Episode(positions=plan.positions.copy(), assoc=plan.assoc.copy(), order=plan.order.copy(),
+                   powers_w=plan.powers_w.copy(), gains_w=ev["gains_w"], rates_bps_hz=ev["rates_bps_hz"],
+                   flight_power_w=ev["flight_power_w"], transmit_power_w=ev["transmit_power_w"], ee=ev["ee"],
+                   solver_failures=solver_failures)
+
+
+# ------------------------------------------------------------------------------------------
+# (a) positions: one convex restriction of the whole trajectory
+# ------------------------------------------------------------------------------------------
+class _PlanProblem:
+    """max sum_t 2 y_t s_t - (flight-power upper bound)_t y_t^2, s_t^2 <= rate lower bound_t."""
+
+    def __init__(self, t_slots: int, n: int, model: str):
+        T = t_slots
+        P = cp.Parameter
+        L = cp.Variable((T, 3), name="L")
+        v = cp.Variable((T, 2), name="v")
+        G = cp.Variable((T, n), name="G")
+        R = cp.Variable((T, n), name="R")
+        H = cp.Variable((T, n), name="H")
+        s = cp.Variable(T, name="s")
+        L0 = P((1, 3), name="L0")
+        users = [P((1, 3), name=f"user{i}") for i in range(n)]
+        irs = [P((T, 3), name=f"irs{i}") for i in range(n)]       # user i's IRS, slot by slot
+        step = P(nonneg=True, name="step")
+        zmin, zmax = P(name="zmin"), P(name="zmax")
+        tau_l = P(nonneg=True, name="tau_l")
+        kB, fG, fR = P((T, n), name="kB"), P((T, n), nonpos=True, name="fG"), P((T, n), nonpos=True, name="fR")
+        interf = P((T, n), nonneg=True, name="interf")
+        slope = P((T, n), nonneg=True, name="slope")
+        c0 = P(T, name="c0")
+        y2 = P(T, nonneg=True, name="y2")                          # 2 y_t
+        cq, cc, ci = P(T, nonneg=True, name="cq"), P(T, nonneg=True, name="cc"), P(T, nonneg=True, name="ci")
+        prev = cp.vstack([L0, L[:-1]])
+        cons = [tau_l * v == L[:, :2] - prev[:, :2],
+                cp.norm(L - prev, 2, axis=1) <= step,                # C4
+                L[:, 2] >= zmin, L[:, 2] <= zmax,                    # C6
+                H >= interf + cp.inv_pos(kB + cp.multiply(fG, G) + cp.multiply(fR, R)),
+                s >= 0,
+                cp.square(s) <= c0 - cp.sum(cp.multiply(slope, H), axis=1)]
+        for i in range(n):
+            cons += [cp.norm(L - np.ones((T, 1)) @ users[i], 2, axis=1) <= G[:, i],
+                     cp.norm(L - irs[i], 2, axis=1) <= R[:, i]]
+        speed = cp.norm(v, 2, axis=1)
+        cost = cq @ cp.square(speed) + cc @ cp.power(speed, 3)
+        if model == "paper":
+            V = cp.Variable(T, name="V")
+            vmin = P(nonneg=True, name="vmin")
+            v0 = P((T, 2), name="v0")                          # 2 v_t at the current point
+            v0sq = P(T, nonneg=True, name="v0sq")
+            cons += [V >= vmin, cp.square(V) <= cp.sum(cp.multiply(v0, v), axis=1) - v0sq]
+            cost = cost + ci @ cp.inv_pos(V)
+        else:
+            yv = cp.Variable(T, name="y")
+            two_y0, y0sq = P(T, nonneg=True, name="two_y0"), P(T, nonneg=True, name="y0sq")
+            vlin, vsq = P((T, 2), name="vlin"), P(T, nonneg=True, name="vsq")
+            cons += [yv >= 0, cp.power(yv, -2) <= cp.multiply(two_y0, yv) - y0sq
+                     + cp.sum(cp.multiply(vlin, v), axis=1) - vsq]
+            cost = cost + ci @ yv
+        self.problem = CachedProblem(cp.Problem(cp.Maximize(y2 @ s - cost), cons), {"L": L})
+
+
+@lru_cache(maxsize=8)
+def _plan_problem(t_slots: int, n: int, model: str) -> _PlanProblem:
+    return _PlanProblem(t_slots, n, model)
+
+
+def _position_step(scenario: Scenario, plan: Plan, stats: SolveStats, max_iter: int, tol: float) -> Plan:
+    """SCA on all positions at fixed associations, orders and powers; returns the improved plan."""
+    T, n = plan.assoc.shape
+    model = scenario.energy_model
+    ell, tau = LENGTH_SCALE_M, scenario.slot_s
+    snr = scenario.p_max_w / scenario.noise_w
+    p_ref = scenario.p0_w + scenario.pi_w
+    q = plan.powers_w / scenario.p_max_w
+    active = q >= _ACTIVE_Q
+    interf = _later(q, plan.order)
+    coef = gain_coefficients(scenario, plan.assoc)
+    cc = _plan_problem(T, n, model).problem
+    cc.set(L0=plan.positions[:1] / ell, step=scenario.max_step_m * (1 - _C4_MARGIN) / ell,
+           zmin=scenario.z_min_m / ell, zmax=scenario.z_max_m / ell, tau_l=tau / ell, interf=interf)
+    for i in range(n):
+        cc.set(**{f"user{i}": scenario.users_xyz[i][None] / ell, f"irs{i}": scenario.irs_xyz[plan.assoc[:, i]] / ell})
+    c_quad = 3 * scenario.p0_w / scenario.u_tip_mps ** 2 / p_ref
+    c_cube = 0.5 * scenario.d0 * scenario.rho_kgpm3 * scenario.solidity * scenario.rotor_area_m2 / p_ref
+    c_ind = scenario.pi_w * (scenario.v0_mps if model == "paper" else 1.0) / p_ref
+    if model == "paper":
+        cc.set(vmin=scenario.v_min_mps)
+    cur = plan.copy()
+    ev = evaluate(scenario, cur.positions, cur.assoc, cur.order, cur.powers_w)
+    cur.total_ee = float(ev["ee"].sum())
+    for _ in range(max_iter):
+        pos = cur.positions
+        d_ug, d_ur = link_distances(scenario, pos[1:], cur.assoc)
+        g0, dg, dr = _gain_tangent(coef, d_ug, d_ur, snr)
+        h0 = interf + 1.0 / g0
+        slope = np.where(active, q / (h0 * (h0 + q)), 0.0)
+        c0 = np.sum(np.where(active, np.log1p(q / h0) + slope * h0, 0.0), axis=1)
+        kB = np.where(active, g0 - dg * d_ug / ell - dr * d_ur / ell, 1.0)
+        fG, fR = np.where(active, np.minimum(dg, 0.0), 0.0), np.where(active, np.minimum(dr, 0.0), 0.0)
+        r_nats = ev["sum_rate"] * LN2
+        p_norm = (ev["flight_power_w"] + ev["transmit_power_w"]) / p_ref
+        y = np.sqrt(r_nats) / p_norm
+        vel = np.diff(pos, axis=0)[:, :2] / tau
+        v0sq = np.sum(vel ** 2, axis=1)
+        cc.set(kB=kB, fG=fG, fR=fR, slope=slope, c0=np.maximum(c0, 0.0), y2=2 * y, cq=y ** 2 * c_quad,
+               cc=y ** 2 * c_cube, ci=y ** 2 * c_ind)
+        if model == "paper":
+            cc.set(v0=2 * vel, v0sq=v0sq)
+        else:
+            r = v0sq / (2 * scenario.v0_mps ** 2)
+            y0 = np.sqrt(1.0 / (np.sqrt(1 + r * r) + r))
+            cc.set(two_y0=2 * y0, y0sq=y0 ** 2, vlin=2 * vel / scenario.v0_mps ** 2, vsq=v0sq / scenario.v0_mps ** 2)
+        sol = solve(cc, stats)
+        if sol is None:
+            break
+        new_pos = np.vstack([pos[:1], sol["L"] * ell])
+        new_pos[1:, 2] = np.clip(new_pos[1:, 2], scenario.z_min_m, scenario.z_max_m)
+        new_ev = evaluate(scenario, new_pos, cur.assoc, cur.order, cur.powers_w)
+        total = float(new_ev["ee"].sum())
+        if not total >= cur.total_ee:
+            stats.reject("no_ascent")
+            break
+        gain = total - cur.total_ee
+        cur.positions, cur.total_ee, ev = new_pos, total, new_ev
+        cur.history.append(total)
+        if gain <= tol * total:
+            break
+    return cur
+
+
+# ------------------------------------------------------------------------------------------
+# (b) per slot: the best association, order and powers at fixed positions
+# ------------------------------------------------------------------------------------------
+def _association_step(scenario: Scenario, plan: Plan, stats: SolveStats) -> Plan:
+    """Each slot's best (association, order, powers) by sum rate at its position (P3, penalty SCA)."""
+    assocs = all_associations(scenario)
+    pos = plan.positions[1:]
+    T = pos.shape[0]
+    gains_all = composite_gain(scenario, pos[:, None, :], assocs[None, :, :])        # (T, K, N)
+    bound = np.log2(1.0 + gains_all.max(axis=2) * scenario.p_max_w / scenario.noise_w)
+    cur_rates = rates(composite_gain(scenario, pos, plan.assoc), plan.powers_w, plan.order, scenario.noise_w)
+    out = plan.copy()
+    for t in range(T):
+        best_sr = float(cur_rates[t].sum())
+        for k in np.argsort(-bound[t], kind="stable"):
+            if bound[t, k] <= best_sr:
+                break                                     # no power split of this or any later one can win
+            same = np.array_equal(assocs[k], plan.assoc[t])
+            p3 = solve_p3(scenario, gains_all[t, k], "penalty_sca",
+                          init=(plan.order[t], plan.powers_w[t]) if same else None,
+                          zetas=ZETAS[-1:] if same else ZETAS)
+            stats.merge(p3.stats)
+            if p3.sum_rate > best_sr:
+                best_sr = p3.sum_rate
+                out.assoc[t], out.order[t], out.powers_w[t] = assocs[k], p3.order, p3.powers_w
+    out.total_ee = float(evaluate(scenario, out.positions, out.assoc, out.order, out.powers_w)["ee"].sum())
+    if out.total_ee >= plan.total_ee:
+        out.history.append(out.total_ee)
+        return out
+    return plan
+
+
+def improve(scenario: Scenario, plan: Plan, stats: SolveStats, rounds: int = 8, max_iter: int = 40,
+            tol: float = 1e-4) -> Plan:
+    """Alternate (b) and (a) from ``plan`` until a round gains less than ``tol`` (relative)."""
+    cur = plan.copy()
+    cur.total_ee = float(evaluate(scenario, cur.positions, cur.assoc, cur.order, cur.powers_w)["ee"].sum())
+    cur.history = [cur.total_ee]
+    for _ in range(rounds):
+        before = cur.total_ee
+        cur = _association_step(scenario, cur, stats)
+        cur = _position_step(scenario, cur, stats, max_iter, tol * 0.1)
+        if cur.total_ee - before <= tol * cur.total_ee:
+            break
+    return cur
+
+
+# ------------------------------------------------------------------------------------------
+# starts
+# ------------------------------------------------------------------------------------------
+def circle_start(scenario: Scenario, user: int, radius_m: float) -> np.ndarray:
+    """Positions (T+1, 3): fly from L0 towards user ``user`` while descending to Z_min, as fast as
+    C4 allows (V_max), then circle above it at radius ``radius_m`` and about the power-minimising
+    speed. Every move's horizontal speed lies in [V_min, V_max] (the paper model's floor is never
+    needed)."""
+    T, tau, step = scenario.slots, scenario.slot_s, scenario.max_step_m
+    v_star = min_power_speed(scenario)
+    centre = scenario.users_xyz[user, :2]
+    z_target = scenario.z_min_m
+    pos = [np.asarray(scenario.start_xyz, float)]
+    on_circle, angle = False, 0.0
+    d_theta = 2.0 * math.asin(min(1.0, v_star * tau / (2.0 * radius_m)))
+    for _ in range(T):
+        p = pos[-1]
+        rel = p[:2] - centre
+        dist = float(np.hypot(*rel))
+        if not on_circle:
+            dz = float(np.clip(z_target - p[2], -0.6 * step, 0.6 * step))
+            h_max = math.sqrt(step ** 2 - dz ** 2) * (1 - 1e-9)
+            if dist - radius_m > h_max:                          # still far: straight at the circle
+                nxt = np.r_[p[:2] - rel / dist * h_max, p[2] + dz]
+            else:                                                 # join the circle ~v* tau ahead
+                base = math.atan2(rel[1], rel[0])
+                cands = base + np.linspace(-math.pi, math.pi, 721)
+                pts = centre + radius_m * np.column_stack([np.cos(cands), np.sin(cands)])
+                hor = np.linalg.norm(pts - p[:2], axis=1)
+                ok = (hor <= h_max) & (hor >= scenario.v_min_mps * tau)
+                k = int(np.argmin(np.where(ok, np.abs(hor - v_star * tau), np.inf)))
+                angle = float(cands[k])
+                nxt = np.r_[pts[k], p[2] + dz]
+                on_circle = True
+        else:
+            angle += d_theta
+            dz = float(np.clip(z_target - p[2], -0.3 * step, 0.3 * step))
+            nxt = np.r_[centre + radius_m * np.array([math.cos(angle), math.sin(angle)]), p[2] + dz]
+        nxt[2] = min(max(nxt[2], scenario.z_min_m), scenario.z_max_m)
+        pos.append(nxt)
+    return np.array(pos)
+
+
+def _initial_allocation(scenario: Scenario, positions: np.ndarray, stats: SolveStats) -> Plan:
+    """Associations, orders and powers for given positions: (b) from nothing."""
+    T, n = scenario.slots, scenario.n_users
+    first = all_associations(scenario)[0]
+    assoc = np.tile(first, (T, 1))
+    gains = composite_gain(scenario, positions[1:], assoc)
+    order = order_by_gain(gains)
+    powers = np.full((T, n), scenario.p_max_w / n)
+    plan = Plan(np.asarray(positions, float), assoc, order, powers)
+    plan.total_ee = float(evaluate(scenario, plan.positions, assoc, order, powers)["ee"].sum())
+    return _association_step(scenario, plan, stats)
+
+
+def plan_trajectory(scenario: Scenario, greedy: Episode | None = None, radius_m: float = 32.0,
+                    explore_iter: int = 12, rounds: int = 8, max_iter: int = 40, tol: float = 1e-4,
+                    progress: bool = False) -> tuple[Plan, dict]:
+    """The best trajectory found from every start.
+
+    Every start gets one round (association step, then at most ``explore_iter`` position steps);
+    the best of them then alternates to convergence (``rounds`` rounds of at most ``max_iter``
+    position steps, until a round gains less than ``tol``). The result is at least as good as every
+    start.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    greedy : Episode, optional
+        The greedy run (the upper bound) to start from; without it only the circle starts are used.
+    radius_m : float
+        Radius of the circle starts (m).
+    explore_iter, rounds, max_iter, tol :
+        See above.
+
+    Returns
+    -------
+    plan : Plan
+    info : dict
+        ``starts``: name -> [total EE of the start, after its first round]; ``best_start``;
+        ``stats``: SolveStats of every subproblem; ``wall_s``.
+    """
+    from tqdm.auto import tqdm
+
+    t0 = time.perf_counter()
+    stats = SolveStats()
+    starts: list[tuple[str, Plan]] = []
+    if greedy is not None:
+        g = Plan(greedy.positions.copy(), greedy.assoc.copy(), greedy.order.copy(), greedy.powers_w.copy())
+        starts.append(("greedy", g))
+    for i in range(scenario.n_users):
+        starts.append((f"circle_user{i}", _initial_allocation(scenario, circle_start(scenario, i, radius_m), stats)))
+    results, best, best_name = {}, None, None
+    bar = tqdm(total=len(starts) + 1, desc="plan", unit="step", disable=not progress, leave=False)
+    for name, start in starts:
+        start_ee = float(evaluate(scenario, start.positions, start.assoc, start.order, start.powers_w)["ee"].sum())
+        explored = improve(scenario, start, stats, rounds=1, max_iter=explore_iter, tol=tol)
+        results[name] = [start_ee, explored.total_ee]
+        if best is None or explored.total_ee > best.total_ee:
+            best, best_name = explored, name
+        bar.update(1)
+    final = improve(scenario, best, stats, rounds=rounds, max_iter=max_iter, tol=tol)
+    final.history = best.history[:-1] + final.history
+    bar.update(1)
+    bar.close()
+    return final, {"starts": results, "best_start": best_name, "stats": stats, "wall_s": time.perf_counter() - t0}

@@ -1,0 +1,106 @@
+"""The trajectory-level scheme: its starts, its convex restriction, and what it reaches."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from aisle.channel import composite_gain
+from aisle.config import load_params
+from aisle.energy import flight_power
+from aisle.learning.config import LearningConfig
+from aisle.noma import rates
+from aisle.planning import (LN2, PlanningConfig, _initial_allocation, _plan_problem, _position_step, circle_start,
+                            evaluate)
+from aisle.schemes import run_scheme
+from aisle.solvers import SolveStats
+
+from .conftest import PARAMS
+
+
+def _configs(scenario, tmp_path, **learning):
+    raw = load_params(PARAMS, {"learning.expert_dir": str(tmp_path), "learning.workers": 1,
+                               **{f"learning.{k}": v for k, v in learning.items()}})
+    return LearningConfig.from_dict(raw, scenario), PlanningConfig.from_dict(raw)
+
+
+def test_circle_start_flies_there_and_circles(scenario):
+    sc = scenario.replace(slots=120)
+    pos = circle_start(sc, 1, 32.0)
+    moves = np.diff(pos, axis=0)
+    assert np.all(np.linalg.norm(moves, axis=1) <= sc.max_step_m + 1e-9)                     # C4
+    assert np.all((pos[1:, 2] >= sc.z_min_m) & (pos[1:, 2] <= sc.z_max_m))                   # C6
+    speed = np.hypot(moves[:, 0], moves[:, 1]) / sc.slot_s
+    assert np.all((speed >= sc.v_min_mps - 1e-9) & (speed <= sc.v_max_mps + 1e-9))
+    to_user = np.hypot(*(pos[-40:, :2] - sc.users_xyz[1, :2]).T)
+    np.testing.assert_allclose(to_user, 32.0, rtol=1e-9)                                     # circling
+    np.testing.assert_allclose(pos[-40:, 2], sc.z_min_m)
+    np.testing.assert_allclose(speed[-40:], 10.37, atol=0.05)                                # about v*
+
+
+def test_the_whole_trajectory_restriction_is_a_lower_bound(scenario):
+    """One position step: the true total (sum_t R_t / P_t, nats per P0 + Pi) at the new positions
+    is at least the convex surrogate's value there (quadratic transform of the lower bounds), and
+    the step raises the true total."""
+    sc = scenario.replace(slots=30)
+    stats = SolveStats()
+    start = _initial_allocation(sc, circle_start(sc, 1, 32.0), stats)
+    p_ref = sc.p0_w + sc.pi_w
+    ev = evaluate(sc, start.positions, start.assoc, start.order, start.powers_w)
+    y = np.sqrt(ev["sum_rate"] * LN2) / ((ev["flight_power_w"] + ev["transmit_power_w"]) / p_ref)
+    new = _position_step(sc, start, stats, max_iter=1, tol=0.0)
+    assert stats.rejected == 0 and new.total_ee > start.total_ee * 1.001
+    surrogate = _plan_problem(30, 3, "paper").problem.problem.value
+    # the surrogate leaves out the constant parts of the power: P0 and P_M
+    lower = surrogate - np.sum(y ** 2 * (sc.p0_w + ev["transmit_power_w"]) / p_ref)
+    nev = evaluate(sc, new.positions, new.assoc, new.order, new.powers_w)
+    true = np.sum(nev["sum_rate"] * LN2 / ((nev["flight_power_w"] + nev["transmit_power_w"]) / p_ref))
+    assert true >= lower - 1e-6 * abs(true)
+
+
+def _recompute_total(sc, ep):
+    gains = composite_gain(sc, ep.positions[1:], ep.assoc)
+    r = rates(gains, ep.powers_w, ep.order, sc.noise_w)
+    vel = np.diff(ep.positions, axis=0)[:, :2] / sc.slot_s
+    return float(np.sum(r.sum(axis=1) / (flight_power(sc, vel) + sc.eta * ep.powers_w.sum(axis=1))))
+
+
+def test_planned_beats_the_hand_plan_on_the_default_scenario(scenario, tmp_path):
+    """Issue 8: a plan written by hand (fly at 20 m/s to 50 m above user 1, circle it) gives 3.19
+    bit/J/Hz over 200 slots, twice the per-slot greedy optimum's 1.60."""
+    lc, pc = _configs(scenario, tmp_path)
+    planned = run_scheme("planned", scenario, lc, planning=pc)
+    greedy = run_scheme("upper_bound", scenario, lc)
+    ep = planned.episode
+    assert ep.verify(scenario).ok
+    assert _recompute_total(scenario, ep) == pytest.approx(ep.total_ee, rel=1e-12)
+    assert ep.total_ee >= 3.19
+    assert greedy.episode.total_ee == pytest.approx(1.606, abs=0.01)
+    assert planned.planning["starts"]["greedy"][0] == pytest.approx(greedy.episode.total_ee, rel=1e-12)
+
+
+VARIANTS = {
+    "50 x 50 elements": {"rows": 50, "cols": 50},
+    "250 x 250 elements": {"rows": 250, "cols": 250},
+    "30 dBm": {"p_max_w": 1.0},
+    "start (0, 0)": {"start_xyz": [0.0, 0.0, 100.0]},
+    "start (0, 500)": {"start_xyz": [0.0, 500.0, 100.0]},
+    "start (500, 0)": {"start_xyz": [500.0, 0.0, 100.0]},
+    "start (500, 500)": {"start_xyz": [500.0, 500.0, 100.0]},
+    "4 users, 3 IRSs": {"users_xyz": [[100.0, 400.0, 0.0], [400.0, 400.0, 0.0], [300.0, 100.0, 0.0], [150.0, 150.0, 0.0]],
+                        "irs_xyz": [[250.0, 250.0, 30.0], [250.0, 0.0, 30.0], [0.0, 250.0, 30.0]]},
+}
+
+
+@pytest.mark.parametrize("case", list(VARIANTS))
+def test_planned_at_least_the_greedy_run(case, scenario, tmp_path):
+    sc = scenario.replace(slots=20 if "4 users" in case else 40, **VARIANTS[case])
+    lc, pc = _configs(sc, tmp_path)
+    greedy = run_scheme("upper_bound", sc, lc).episode
+    planned = run_scheme("planned", sc, lc, planning=pc).episode
+    assert planned.verify(sc).ok
+    assert _recompute_total(sc, planned) == pytest.approx(planned.total_ee, rel=1e-12)
+    assert planned.total_ee >= greedy.total_ee * (1 - 1e-12)
+    assert math.isfinite(planned.total_ee) and planned.solver_failures >= 0
