@@ -59,3 +59,49 @@ stages:
       - figures/slot_solvers.png
       - figures/slot_solvers.csv
       - results/notebooks/slot_solvers.ipynb
+  planning:
+    cmd: >-
+      mkdir -p results/notebooks && papermill notebooks/planning.ipynb results/notebooks/planning.ipynb
+      -k python3 --cwd notebooks --no-progress-bar
+      -p params_path ../params.yaml
+      -p out_png ../figures/planning.png
+      -p out_csv ../figures/planning.csv
+    deps:
+      - notebooks/planning.ipynb
+      - aisle/__init__.py
+      - aisle/association.py
+      - aisle/channel.py
+      - aisle/config.py
+      - aisle/energy.py
+      - aisle/learning/__init__.py
+      - aisle/learning/agents.py
+      - aisle/learning/config.py
+      - aisle/learning/env.py
+      - aisle/learning/expert.py
+      - aisle/learning/loop.py
+      - aisle/learning/networks.py
+      - aisle/learning/replay.py
+      - aisle/maps.py
+      - aisle/noma.py
+      - aisle/planning.py
+      - aisle/plots.py
+      - aisle/pool.py
+      - aisle/power.py
+      - aisle/results.py
+      - aisle/schemes.py
+      - aisle/slot.py
+      - aisle/solvers.py
+      - aisle/trajectory.py
+      - aisle/verify.py
+    params:
+      - scenario
+      - channel
+      - energy
+      - noma
+      - metrics
+      - learning
+      - planning
+    outs:
+      - figures/planning.png
+      - figures/planning.csv
+      - results/notebooks/planning.ipynb

@@ -13,9 +13,9 @@ trajectory. It alternates
     sum_t 2 y_t sqrt(R_t) - y_t^2 P_t with y_t = sqrt(R_t) / P_t at the current point. For fixed y
     the surrogate is concave, it lower-bounds sum_t R_t / P_t everywhere and equals it at the
     current point, so each step raises the true total; a step is kept only if the true total EE
-    (recomputed from the model) rises. One DPP problem per (T, N, energy model), built once
-    (:class:`aisle.solvers.CachedProblem`: with T x N data it is too large for
-    :class:`~aisle.solvers.CompiledConic`'s dense map).
+    (recomputed from the model) rises. One slot's restriction is a DPP problem compiled once
+    (:class:`~aisle.solvers.CompiledConic`); :class:`_Chain` applies its recorded data map to every
+    slot and chains the T blocks into one Clarabel problem, in memory linear in T.
 (b) **per slot, the best association and P3** at the new positions (penalty SCA, warm-started from
     the slot's current solution when the association is unchanged). Associations are tried in
     the order of their capacity bound log2(1 + max_i gamma_i), an upper bound of any power split's
@@ -43,7 +43,7 @@ from .energy import flight_power, min_power_speed
 from .noma import order_by_gain, rates
 from .power import ZETAS, solve_p3
 from .results import Episode
-from .solvers import CachedProblem, SolveStats, solve
+from .solvers import CachedProblem, CompiledConic, SolveStats, solve
 from .trajectory import LENGTH_SCALE_M, _gain_tangent
 
 __all__ = ["Plan", "PlanningConfig", "plan_trajectory", "circle_start", "evaluate", "improve", "to_episode"]
@@ -205,11 +205,195 @@ class _PlanProblem:
 
 @lru_cache(maxsize=8)
 def _plan_problem(t_slots: int, n: int, model: str) -> _PlanProblem:
+    """The whole-trajectory problem built by cvxpy (the reference for :class:`_Chain`; its DPP
+    canonicalisation needs memory quadratic in T, 4.8 GB at T = 200)."""
     return _PlanProblem(t_slots, n, model)
 
 
-def _position_step(scenario: Scenario, plan: Plan, stats: SolveStats, max_iter: int, tol: float) -> Plan:
-    """SCA on all positions at fixed associations, orders and powers; returns the improved plan."""
+class _SlotBlock:
+    """One slot of the whole-trajectory restriction, with the last slot's position Lp a variable
+    too, as a DPP problem compiled once (:class:`~aisle.solvers.CompiledConic`)."""
+
+    def __init__(self, n: int, model: str):
+        P = cp.Parameter
+        Lp, L = cp.Variable(3, name="Lp"), cp.Variable(3, name="L")
+        v = cp.Variable(2, name="v")
+        G, R, H = cp.Variable(n, name="G"), cp.Variable(n, name="R"), cp.Variable(n, name="H")
+        s = cp.Variable(1, name="s")
+        users, irs = P((n, 3), name="users"), P((n, 3), name="irs")
+        step, tau_l = P(nonneg=True, name="step"), P(nonneg=True, name="tau_l")
+        zmin, zmax = P(name="zmin"), P(name="zmax")
+        kB, fG, fR = P(n, name="kB"), P(n, nonpos=True, name="fG"), P(n, nonpos=True, name="fR")
+        interf, slope = P(n, nonneg=True, name="interf"), P(n, nonneg=True, name="slope")
+        c0, y2 = P(name="c0"), P(nonneg=True, name="y2")
+        cq, cc, ci = P(nonneg=True, name="cq"), P(nonneg=True, name="cc"), P(nonneg=True, name="ci")
+        cons = [tau_l * v == L[:2] - Lp[:2],
+                cp.norm(L - Lp) <= step,                                     # C4
+                L[2] >= zmin, L[2] <= zmax,                                  # C6
+                cp.norm(L[None, :] - users, 2, axis=1) <= G,
+                cp.norm(L[None, :] - irs, 2, axis=1) <= R,
+                H >= interf + cp.inv_pos(kB + cp.multiply(fG, G) + cp.multiply(fR, R)),
+                s >= 0, cp.square(s) <= c0 - slope @ H]
+        speed = cp.norm(v)
+        cost = cq * cp.square(speed) + cc * cp.power(speed, 3)
+        if model == "paper":
+            V = cp.Variable(1, name="V")
+            vmin, v0, v0sq = P(nonneg=True, name="vmin"), P(2, name="v0"), P(nonneg=True, name="v0sq")
+            cons += [V >= vmin, cp.square(V) <= v0 @ v - v0sq]
+            cost = cost + ci * cp.inv_pos(V)
+        else:
+            y = cp.Variable(1, name="y")
+            two_y0, y0sq = P(nonneg=True, name="two_y0"), P(nonneg=True, name="y0sq")
+            vlin, vsq = P(2, name="vlin"), P(nonneg=True, name="vsq")
+            cons += [y >= 0, cp.power(y, -2) <= two_y0 * y - y0sq + vlin @ v - vsq]
+            cost = cost + ci * y
+        self.compiled = CompiledConic(cp.Problem(cp.Maximize(y2 * cp.sum(s) - cost), cons), {"L": L, "Lp": Lp})
+        rng = np.random.default_rng(0)                     # any valid values: the map is affine
+        for name, par in self.compiled.params.items():
+            val = rng.uniform(0.5, 1.5, par.shape)
+            self.compiled.set(**{name: -val if par.attributes.get("nonpos") else val})
+
+
+@lru_cache(maxsize=4)
+def _slot_block(n: int, model: str) -> _SlotBlock:
+    return _SlotBlock(n, model)
+
+
+class _Chain:
+    """T copies of :class:`_SlotBlock`, block t's Lp being block t-1's L (block 0's the fixed L0),
+    assembled as one Clarabel problem. Its data come from the block's recorded affine map applied
+    to every slot's parameters at once, into a sparsity pattern fixed per T: memory and time linear
+    in T. Same interface as :class:`~aisle.solvers.CompiledConic` for :func:`aisle.solvers.solve`:
+    :meth:`set` takes every parameter with a leading slot axis (T, ...)."""
+
+    def __init__(self, t_slots: int, n: int, model: str):
+        import clarabel
+
+        self._clarabel = clarabel
+        dm = _slot_block(n, model).compiled.data_map()
+        self.dm, self.T = dm, t_slots
+        T = t_slots
+        n_cols = dm["mq"].shape[0]
+        m_rows = dm["mb"].shape[0]
+        lp_c, _, _ = dm["var_cols"]["Lp"]
+        l_c, _, _ = dm["var_cols"]["L"]
+        lp = np.zeros(n_cols, bool)
+        lp[lp_c:lp_c + 3] = True
+        free = np.flatnonzero(~lp)
+        nf = free.size
+        local = np.full(n_cols, -1)
+        local[free] = np.arange(nf)
+        colmap = np.empty((T, n_cols), dtype=np.int64)          # block column -> global column (-1: L0)
+        colmap[:, free] = np.arange(T)[:, None] * nf + local[free][None, :]
+        colmap[0, lp] = -1
+        colmap[1:, lp] = (np.arange(T - 1)[:, None] * nf + local[l_c:l_c + 3][None, :])
+        self.colmap, self.lp_cols, self.n_global = colmap, np.flatnonzero(lp), T * nf
+        self.l_global = colmap[:, l_c:l_c + 3]                    # (T, 3)
+
+        def pattern(mat, rows_offset):
+            coo = mat.tocoo()
+            # entries in the CSC order the recorded map uses
+            order = np.lexsort((coo.row, coo.col))
+            r, c = coo.row[order], coo.col[order]
+            k = np.arange(r.size)
+            rows = (np.arange(T)[:, None] * rows_offset + r[None, :]).ravel() if rows_offset else None
+            cols = colmap[:, c].ravel()
+            kk = np.tile(k, T)
+            tt = np.repeat(np.arange(T), r.size)
+            return r, c, rows, cols, kk, tt
+
+        ar, ac, rows, cols, kk, tt = pattern(dm["a_pattern"], m_rows)
+        keep = cols >= 0
+        self.a_lp = np.isin(ac, self.lp_cols)                     # block-0 entries moved to b
+        order = np.lexsort((rows[keep], cols[keep]))
+        self.a_k, self.a_t = kk[keep][order], tt[keep][order]
+        a_rows, a_cols = rows[keep][order], cols[keep][order]
+        self.a_indices = a_rows.astype(np.int64)
+        self.a_indptr = np.concatenate([[0], np.cumsum(np.bincount(a_cols, minlength=self.n_global))])
+        self.a_block_rc = (ar, ac)
+        pr, pc = dm["p_pattern"].tocoo().row, dm["p_pattern"].tocoo().col
+        if np.isin(pr, self.lp_cols).any() or np.isin(pc, self.lp_cols).any():
+            raise RuntimeError("the slot block's objective depends on the last position")
+        pcoo = dm["p_pattern"].tocoo()
+        porder = np.lexsort((pcoo.row, pcoo.col))
+        pr, pc = pcoo.row[porder], pcoo.col[porder]
+        prow = colmap[:, pr].ravel()
+        pcol = colmap[:, pc].ravel()
+        pk, pt = np.tile(np.arange(pr.size), T), np.repeat(np.arange(T), pr.size)
+        order = np.lexsort((prow, pcol))
+        self.p_k, self.p_t = pk[order], pt[order]
+        self.p_indices = prow[order].astype(np.int64)
+        self.p_indptr = np.concatenate([[0], np.cumsum(np.bincount(pcol[order], minlength=self.n_global))])
+        self.cones = list(dm["cones"]) * T
+        self.theta = np.zeros((dm["n_theta"], T))
+        self.theta[dm["const_col"]] = 1.0
+        self.L0 = np.zeros(3)
+        self.values: dict[str, np.ndarray] = {}
+        self.solve_time_s = 0.0
+
+    def set(self, **values) -> None:
+        """Parameters of every slot: ``name=array of shape (T, *shape)`` (or scalars, for all)."""
+        for name, value in values.items():
+            if name == "L0":
+                self.L0 = np.asarray(value, float).reshape(3)
+                continue
+            c, size = self.dm["cols"][name]
+            v = np.asarray(value, float)
+            if v.ndim == 0:
+                v = np.full((self.T,), float(v))
+            if v.shape[0] != self.T or int(np.prod(v.shape[1:])) != size:
+                raise ValueError(f"parameter {name!r}: shape {v.shape} for T = {self.T} and size {size}")
+            axes = tuple(range(v.ndim - 1, 0, -1)) + (0,)          # Fortran order of each slot's value
+            self.theta[c:c + size] = np.transpose(v, axes).reshape(size, self.T)
+
+    def run(self) -> str:
+        import scipy.sparse as sp
+
+        dm, T = self.dm, self.T
+        a_vals = dm["ma"] @ self.theta                            # (nnz_A of a block, T)
+        b = dm["mb"] @ self.theta                                  # (rows, T)
+        q_blk = dm["mq"] @ self.theta                              # (cols, T)
+        p_vals = dm["mp"] @ self.theta
+        ar, ac = self.a_block_rc
+        lp_entries = np.flatnonzero(self.a_lp)                      # block 0: Lp = L0, to the right side
+        b0 = b[:, 0].copy()
+        np.subtract.at(b0, ar[lp_entries], a_vals[lp_entries, 0] * self.L0[ac[lp_entries] - self.lp_cols[0]])
+        b[:, 0] = b0
+        q = np.zeros(self.n_global)
+        free_cols = self.colmap >= 0
+        np.add.at(q, self.colmap[free_cols], q_blk.T[free_cols])
+        A = sp.csc_matrix((a_vals[self.a_k, self.a_t], self.a_indices, self.a_indptr),
+                          shape=(b.size, self.n_global))
+        Pm = sp.csc_matrix((p_vals[self.p_k, self.p_t], self.p_indices, self.p_indptr),
+                           shape=(self.n_global, self.n_global))
+        solver = self._clarabel.DefaultSolver(Pm, q, A, b.T.ravel(), self.cones, dm["settings"])
+        import time as _time
+
+        t0 = _time.perf_counter()
+        sol = solver.solve()
+        self.solve_time_s = _time.perf_counter() - t0
+        status = str(sol.status)
+        if status != "Solved":
+            return {"AlmostSolved": cp.OPTIMAL_INACCURATE, "PrimalInfeasible": cp.INFEASIBLE,
+                    "DualInfeasible": cp.UNBOUNDED}.get(status, cp.SOLVER_ERROR)
+        x = np.asarray(sol.x, float)
+        self.values = {"L": x[self.l_global]}
+        return cp.OPTIMAL
+
+    def solve_with_cvxpy(self, rebuild: bool = False) -> str:    # for solvers.PATH modes other than fast
+        return self.run()
+
+
+@lru_cache(maxsize=4)
+def _chain(t_slots: int, n: int, model: str) -> _Chain:
+    return _Chain(t_slots, n, model)
+
+
+def _position_step(scenario: Scenario, plan: Plan, stats: SolveStats, max_iter: int, tol: float,
+                   chained: bool = True) -> Plan:
+    """SCA on all positions at fixed associations, orders and powers; returns the improved plan.
+
+    ``chained=False`` solves the same restriction built whole by cvxpy (the tests' reference)."""
     T, n = plan.assoc.shape
     model = scenario.energy_model
     ell, tau = LENGTH_SCALE_M, scenario.slot_s
@@ -219,11 +403,18 @@ def _position_step(scenario: Scenario, plan: Plan, stats: SolveStats, max_iter: 
     active = q >= _ACTIVE_Q
     interf = _later(q, plan.order)
     coef = gain_coefficients(scenario, plan.assoc)
-    cc = _plan_problem(T, n, model).problem
-    cc.set(L0=plan.positions[:1] / ell, step=scenario.max_step_m * (1 - _C4_MARGIN) / ell,
-           zmin=scenario.z_min_m / ell, zmax=scenario.z_max_m / ell, tau_l=tau / ell, interf=interf)
-    for i in range(n):
-        cc.set(**{f"user{i}": scenario.users_xyz[i][None] / ell, f"irs{i}": scenario.irs_xyz[plan.assoc[:, i]] / ell})
+    cc = _chain(T, n, model) if chained else _plan_problem(T, n, model).problem
+    users = scenario.users_xyz / ell
+    irs = scenario.irs_xyz[plan.assoc] / ell                                   # (T, N, 3)
+    if chained:
+        cc.set(L0=plan.positions[0] / ell, users=np.broadcast_to(users, (T, n, 3)), irs=irs,
+               step=scenario.max_step_m * (1 - _C4_MARGIN) / ell, zmin=scenario.z_min_m / ell,
+               zmax=scenario.z_max_m / ell, tau_l=tau / ell, interf=interf)
+    else:
+        cc.set(L0=plan.positions[:1] / ell, step=scenario.max_step_m * (1 - _C4_MARGIN) / ell,
+               zmin=scenario.z_min_m / ell, zmax=scenario.z_max_m / ell, tau_l=tau / ell, interf=interf)
+        for i in range(n):
+            cc.set(**{f"user{i}": users[i][None], f"irs{i}": irs[:, i]})
     c_quad = 3 * scenario.p0_w / scenario.u_tip_mps ** 2 / p_ref
     c_cube = 0.5 * scenario.d0 * scenario.rho_kgpm3 * scenario.solidity * scenario.rotor_area_m2 / p_ref
     c_ind = scenario.pi_w * (scenario.v0_mps if model == "paper" else 1.0) / p_ref

@@ -8,7 +8,7 @@ from .config import Scenario
 from .energy import flight_power, min_power_speed
 from .maps import AltitudeMap
 
-__all__ = ["scenario_figure"]
+__all__ = ["scenario_figure", "slot_solvers_figure", "trajectories_figure"]
 
 
 def _draw_sites(ax, scenario: Scenario) -> None:
@@ -128,4 +128,53 @@ def slot_solvers_figure(traces: dict, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
     ax.set(xscale="log", xlabel="relative gap (values below 1e-10 shown at 1e-10)", ylabel="count",
            title="Gaps to the oracles")
     ax.legend(fontsize=7)
+    return fig
+
+
+def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
+    """Each scheme's path on the area map with users and IRSs, its altitude, the user it serves
+    (the one with the highest rate) and its slot EE against time.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    episodes : dict of name -> Episode
+    title : str
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(12, 9), constrained_layout=True)
+    ax = axes[0, 0]
+    _draw_sites(ax, scenario)
+    for i, u in enumerate(scenario.users_xyz):
+        ax.annotate(f"user {i}", u[:2], textcoords="offset points", xytext=(5, 5))
+    for s, r in enumerate(scenario.irs_xyz):
+        ax.annotate(f"IRS {s}", r[:2], textcoords="offset points", xytext=(6, -12))
+    for name, ep in episodes.items():
+        p = ep.positions
+        line, = ax.plot(p[:, 0], p[:, 1], lw=1.2, label=f"{name} ({ep.total_ee:.3f} bit/J/Hz)")
+        ax.plot(p[-1, 0], p[-1, 1], "s", color=line.get_color(), ms=5)
+    ax.set(xlim=(-10, scenario.area_m[0] + 10), ylim=(-10, scenario.area_m[1] + 10), xlabel="x (m)",
+           ylabel="y (m)", title="Paths (square: last position)", aspect="equal")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=8)
+    shift = 0.25 / max(1, len(episodes))
+    for k, (name, ep) in enumerate(episodes.items()):
+        t = np.arange(1, ep.slots + 1)
+        axes[0, 1].plot(t, ep.positions[1:, 2], lw=1.2, label=name)
+        served = np.argmax(ep.rates_bps_hz, axis=1)
+        axes[1, 0].step(t, served + (k - (len(episodes) - 1) / 2) * shift, where="post", lw=1.2, label=name)
+        axes[1, 1].plot(t, ep.ee, lw=1.2, label=name)
+    axes[0, 1].set(xlabel="slot", ylabel="altitude (m)", title="Altitude",
+                   ylim=(scenario.z_min_m - 5, scenario.z_max_m + 5))
+    axes[1, 0].set(xlabel="slot", ylabel="user", title="Served user (highest rate; schemes offset apart)",
+                   yticks=range(scenario.n_users), ylim=(-0.5, scenario.n_users - 0.5))
+    axes[1, 1].set(xlabel="slot", ylabel="slot EE (bit/J/Hz)", title="Slot energy efficiency")
+    for ax in (axes[0, 1], axes[1, 0], axes[1, 1]):
+        ax.legend(fontsize=8)
+    if title:
+        fig.suptitle(title)
     return fig

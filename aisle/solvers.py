@@ -184,6 +184,8 @@ class CompiledConic:
         p0, q0, a0, b0 = probe(None)
         n_theta = self._theta.size
         const_col = pp.param_id_to_col[_CONSTANT_ID]
+        self._const_mask = np.zeros(n_theta, bool)
+        self._const_mask[const_col] = True
         self._mp = np.zeros((p0.nnz, n_theta)); self._mq = np.zeros((q0.size, n_theta))
         self._ma = np.zeros((a0.nnz, n_theta)); self._mb = np.zeros((b0.size, n_theta))
         for col in range(n_theta):
@@ -218,6 +220,33 @@ class CompiledConic:
             setattr(settings, name, value)
         self._settings = settings
         self._clarabel = clarabel
+
+    def data_map(self) -> dict:
+        """The recorded affine map from Parameter values to Clarabel's data, for callers that
+        assemble bigger problems out of this one (:mod:`aisle.planning` chains T one-slot blocks).
+
+        Returns
+        -------
+        dict
+            ``mp``, ``mq``, ``ma``, ``mb``: dense maps, data = map @ theta, for the nonzeros of P (upper
+            triangle) and A in the CSC order of ``p_pattern`` and ``a_pattern``, and for q and b;
+            ``cones``: Clarabel's cone list; ``cols``: parameter name -> (first column of theta,
+            size), values flattened in Fortran order; ``const_col``: theta's constant column (1);
+            ``var_cols``: variable name -> (first column of x, size, shape); ``settings``.
+
+        Raises
+        ------
+        RuntimeError
+            If the fast path is off (other cvxpy internals): there is no map to give.
+        """
+        if not self._compiled:
+            self._compile()
+        if self._fallback is not None:
+            raise RuntimeError(f"no recorded data map ({self._fallback})")
+        return {"mp": self._mp, "mq": self._mq, "ma": self._ma, "mb": self._mb, "p_pattern": self._p_pattern,
+                "a_pattern": self._a_pattern, "cones": self._cones, "cols": dict(self._cols),
+                "const_col": int(np.flatnonzero(self._const_mask)[0]), "var_cols": dict(self._var_cols),
+                "settings": self._settings, "n_theta": self._theta.size}
 
     # --------------------------------------------------------------- solving
     def run(self) -> str:
@@ -269,14 +298,10 @@ class CompiledConic:
 class CachedProblem:
     """A DPP cvxpy problem built once and re-solved through cvxpy's own cached path.
 
-    For problems too large for :class:`CompiledConic`'s dense data map (it probes every parameter
-    entry: the whole-trajectory problem of :mod:`aisle.planning` has thousands). Same interface:
+    For problems with too many parameter entries for :class:`CompiledConic`'s dense data map; the
+    whole-trajectory problem of :mod:`aisle.planning` uses it as the tests' reference. Same interface:
     :meth:`set`, :meth:`run`, :attr:`values`, :attr:`solve_time_s`, so :func:`solve` takes either.
     """
-
-    #: cvxpy's COO canonicalisation backend compiles the whole-trajectory problem 2.6x faster
-    #: (5.7 s instead of 15 s for T = 200); it exists from cvxpy 1.8 on (None: cvxpy's default).
-    canon_backend = getattr(cp.settings, "COO_CANON_BACKEND", None)
 
     def __init__(self, problem: cp.Problem, variables: Mapping[str, cp.Variable]):
         assert problem.is_dpp(), "problem must be DPP"
@@ -305,7 +330,7 @@ class CachedProblem:
         problem = cp.Problem(self.problem.objective, self.problem.constraints) if rebuild else self.problem
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
-            problem.solve(solver=cp.CLARABEL, canon_backend=self.canon_backend, **CLARABEL_OPTIONS)
+            problem.solve(solver=cp.CLARABEL, **CLARABEL_OPTIONS)
         stats = problem.solver_stats
         self.solve_time_s = float(stats.solve_time or 0.0) if stats is not None else 0.0
         if problem.status == cp.OPTIMAL:

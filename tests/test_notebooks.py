@@ -55,3 +55,17 @@ def test_slot_solvers_notebook_writes_figure_and_numbers(tmp_path):
     assert sorted(table.study.unique()) == ["p2_vs_dense", "p3_sca_vs_exact"]
     assert (table.study == "p3_sca_vs_exact").sum() == 3
     assert table.gap.max() < 0.005          # both solvers at their oracles on these states
+
+
+def test_planning_notebook_writes_figure_and_numbers(tmp_path):
+    out_png, out_csv = tmp_path / "planning.png", tmp_path / "planning.csv"
+    pm.execute_notebook(str(ROOT / "notebooks" / "planning.ipynb"), str(tmp_path / "planning.ipynb"),
+                        parameters=dict(params_path=str(PARAMS), overrides={"scenario.slots": 8},
+                                        out_png=str(out_png), out_csv=str(out_csv)),
+                        kernel_name="python3", cwd=str(ROOT / "notebooks"), progress_bar=False)
+    assert out_png.read_bytes().startswith(PNG_MAGIC)
+    table = pd.read_csv(out_csv)
+    assert sorted(table.scheme.unique()) == ["greedy (upper bound)", "planned"]
+    assert (table.scheme == "planned").sum() == 8
+    totals = table.groupby("scheme").ee.sum()
+    assert totals["planned"] >= totals["greedy (upper bound)"] * (1 - 1e-12)

@@ -50,7 +50,7 @@ def test_the_whole_trajectory_restriction_is_a_lower_bound(scenario):
     p_ref = sc.p0_w + sc.pi_w
     ev = evaluate(sc, start.positions, start.assoc, start.order, start.powers_w)
     y = np.sqrt(ev["sum_rate"] * LN2) / ((ev["flight_power_w"] + ev["transmit_power_w"]) / p_ref)
-    new = _position_step(sc, start, stats, max_iter=1, tol=0.0)
+    new = _position_step(sc, start, stats, max_iter=1, tol=0.0, chained=False)
     assert stats.rejected == 0 and new.total_ee > start.total_ee * 1.001
     surrogate = _plan_problem(30, 3, "paper").problem.problem.value
     # the surrogate leaves out the constant parts of the power: P0 and P_M
@@ -104,3 +104,18 @@ def test_planned_at_least_the_greedy_run(case, scenario, tmp_path):
     assert _recompute_total(sc, planned) == pytest.approx(planned.total_ee, rel=1e-12)
     assert planned.total_ee >= greedy.total_ee * (1 - 1e-12)
     assert math.isfinite(planned.total_ee) and planned.solver_failures >= 0
+
+
+@pytest.mark.parametrize("model", ["paper", "exact"])
+def test_chained_blocks_equal_the_whole_problem_built_by_cvxpy(scenario, model):
+    """The position step assembles T one-slot blocks into one Clarabel problem; cvxpy building the
+    whole trajectory at once must give the same step (to the subproblem's flatness)."""
+    sc = scenario.replace(slots=12, energy_model=model)
+    stats = SolveStats()
+    start = _initial_allocation(sc, circle_start(sc, 1, 32.0), stats)
+    chained = _position_step(sc, start, stats, max_iter=1, tol=0.0, chained=True)
+    whole = _position_step(sc, start, stats, max_iter=1, tol=0.0, chained=False)
+    assert stats.rejected == 0
+    assert chained.total_ee == pytest.approx(whole.total_ee, rel=5e-5)     # solver tolerance, flat optimum
+    np.testing.assert_allclose(chained.positions, whole.positions, atol=0.02)        # metres
+    assert chained.total_ee > start.total_ee
