@@ -99,6 +99,8 @@ def _cmd_run(args) -> int:
 
     if args.scheme not in SCHEMES:
         return _fail(f"--scheme: unknown scheme {args.scheme!r}; choose one of {', '.join(SCHEMES)}")
+    if args.seed < 0:
+        return _fail(f"--seed: must be >= 0 (got {args.seed})")
     try:
         raw, scenario, lcfg, pcfg = _load(args)
     except ParamError as err:

@@ -51,8 +51,9 @@ __all__ = ["Plan", "PlanningConfig", "plan_trajectory", "circle_start", "evaluat
 LN2 = math.log(2.0)
 #: Users with a power share below this carry no rate term in the position step (their rate is ~0).
 _ACTIVE_Q = 1e-6
-#: C4 is imposed with this relative margin, so solver round-off never breaks it.
-_C4_MARGIN = 1e-7
+#: C4 is imposed with this relative margin (2e-5 m, above Clarabel's feasibility tolerance in the
+#: problem's 100 m units); a step that still breaks it is rejected.
+_C4_MARGIN = 1e-6
 
 
 PLANNING_SCHEMA = {"radius_m": "pos", "explore_iter": "int_pos", "rounds": "int_pos", "max_iter": "int_pos",
@@ -378,6 +379,7 @@ class _Chain:
                     "DualInfeasible": cp.UNBOUNDED}.get(status, cp.SOLVER_ERROR)
         x = np.asarray(sol.x, float)
         self.values = {"L": x[self.l_global]}
+        self.objective = -float(sol.obj_val)      # the blocks' objective has no constant: max f = -min(-f)
         return cp.OPTIMAL
 
     def solve_with_cvxpy(self, rebuild: bool = False) -> str:    # for solvers.PATH modes other than fast
@@ -450,6 +452,9 @@ def _position_step(scenario: Scenario, plan: Plan, stats: SolveStats, max_iter: 
             break
         new_pos = np.vstack([pos[:1], sol["L"] * ell])
         new_pos[1:, 2] = np.clip(new_pos[1:, 2], scenario.z_min_m, scenario.z_max_m)
+        if np.linalg.norm(np.diff(new_pos, axis=0), axis=1).max() > scenario.max_step_m:
+            stats.reject("c4_roundoff")                  # the solver's tolerance broke C4: keep the last plan
+            break
         new_ev = evaluate(scenario, new_pos, cur.assoc, cur.order, cur.powers_w)
         total = float(new_ev["ee"].sum())
         if not total >= cur.total_ee:

@@ -105,7 +105,8 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
     start : (order, powers_w), optional
         Start from this order and these powers instead of the paper's initial point (a warm start,
         e.g. the last slot's solution); P3 then runs its last penalty level only (w is binary).
-        Not used by the paper's schemes; benchmarks/bench_warmstart.py measures it.
+        ``learning.warm_start`` (on by default) makes every scheme pass it after an episode's
+        first slot; benchmarks/bench_warmstart.py measures what it changes.
 
     Returns
     -------
@@ -160,7 +161,7 @@ def run_fixed_slot(scenario: Scenario, uav_xyz: np.ndarray, position_xyz: np.nda
     """One slot whose position is given (a move chosen by a learned policy, or hover): P3 alone.
 
     P3 starts from the paper's initial point (order by ascending gain at the slot's position, equal
-    powers); the flight power comes from v = (position - L[t])_xy / tau under the scenario's energy
+    powers), or from ``start`` when given; the flight power comes from v = (position - L[t])_xy / tau under the scenario's energy
     model (at zero speed: the V_min floor under ``paper``, P0 + Pi under ``exact``).
 
     Parameters

@@ -203,14 +203,19 @@ class CompiledConic:
         values = {p.id: np.asarray(self._pending[p.name()], float) for p, _, _ in self._layout}
         out = pp.apply_parameters(id_to_param_value=values, keep_zeros=True, quad_obj=self._has_p)
         q_ref, a_ref, b_ref = (out[1], out[3], out[4]) if self._has_p else (out[0], out[2], out[3])
+        p_ref = sp.csc_matrix(sp.triu(out[0], format="csc")) if self._has_p else sp.csc_matrix(self._p_pattern.shape)
         a_ref = sp.csc_matrix(-a_ref)
         a_ref.sort_indices()
         a_rec = self._a_pattern.copy()
         a_rec.data = self._ma @ self._theta
-        scale = 1.0 + max(np.abs(a_ref.data).max(initial=0.0), np.abs(b_ref).max(initial=0.0))
+        p_rec = self._p_pattern.copy()
+        p_rec.data = self._mp @ self._theta
+        scale = 1.0 + max(np.abs(a_ref.data).max(initial=0.0), np.abs(b_ref).max(initial=0.0),
+                          np.abs(p_ref.data).max(initial=0.0))
         if not (np.allclose(self._mq @ self._theta, np.ravel(q_ref), atol=1e-9 * scale)
                 and np.allclose(self._mb @ self._theta, np.ravel(b_ref), atol=1e-9 * scale)
-                and abs(a_rec - a_ref).max() <= 1e-9 * scale):
+                and abs(a_rec - a_ref).max() <= 1e-9 * scale
+                and (p_rec.nnz == 0 and p_ref.nnz == 0 or abs(p_rec - p_ref).max() <= 1e-9 * scale)):
             raise RuntimeError("the recorded parameter-to-data map does not reproduce cvxpy's data")
         self._var_cols = {name: (pp.var_id_to_col[v.id], v.size, v.shape) for name, v in self.variables.items()}
         settings = clarabel.DefaultSettings()

@@ -72,15 +72,32 @@ def test_expert_action_is_the_traversal(small):
     assert env.slot_record(tr.best).ee == tr.best_record.ee
 
 
-def test_memoised_records_equal_fresh_ones(small):
+def test_memo_keys_on_every_input_of_a_slot(small):
+    """A memoised record is returned only for the same inputs: a change of the last velocity, of
+    FSD's order or of the warm start gives the fresh result of those inputs, not the memo."""
     env = UavEnv(small)
     env.reset()
     first = env.slot_record(3)
-    again = env.slot_record(3)
-    assert again is first and env.cache_hits == 1
-    fresh = UavEnv(small)
-    fresh.reset()
-    np.testing.assert_array_equal(fresh.slot_record(3).position, first.position)
+    assert env.slot_record(3) is first and env.cache_hits == 1
+    uav, assocs = small.start_xyz, all_associations(small)
+    env.set_state(uav, np.array([-15.0, 12.0]))                 # same position, another last velocity
+    other = env.slot_record(3)
+    assert other is not first
+    np.testing.assert_array_equal(other.position, run_slot(small, uav, np.array([-15.0, 12.0]), assocs[3]).position)
+    warm = UavEnv(small, warm_start=True, cache=env._cache)      # same memo, warm start from `first`
+    warm.reset()
+    warm._last = first
+    rec = warm.slot_record(3)
+    want = run_slot(small, uav, None, assocs[3], start=(first.order, first.powers_w))
+    assert rec is not first and rec.p3_solves == want.p3_solves != first.p3_solves
+    np.testing.assert_array_equal(rec.powers_w, want.powers_w)
+    fsd = UavEnv(small, fix_order=True, cache=env._cache)
+    fsd.reset()
+    fsd.order = np.array([2, 1, 0])
+    rec = fsd.slot_record(3)
+    np.testing.assert_array_equal(rec.order, [2, 1, 0])
+    np.testing.assert_array_equal(rec.position, run_slot(small, uav, None, assocs[3], p3_method="fixed_order",
+                                                         order=np.array([2, 1, 0])).position)
 
 
 def test_move_set(scenario):

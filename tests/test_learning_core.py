@@ -239,3 +239,61 @@ def test_iq_learn_offline_reaches_expert_return_on_cartpole():
     train_offline(agent, 3000, np.random.default_rng(0))
     returns = [_rollout(env, agent.greedy, 1000 + k)[0] for k in range(10)]
     assert np.mean(returns) >= 475
+
+
+def test_the_loss_variant_is_the_one_configured():
+    """`learning.iq.loss` reaches the update: from the same weights and the same batch, `value`
+    and `value_expert` take different steps, each equal to iq_loss of its variant."""
+    def agent(loss):
+        iq = IQConfig(loss=loss, temperature=0.1, chi_c=0.5, lr=1e-2, target=False, target_update=4,
+                      learn_start=1, online_capacity=50)
+        a = IQLearn(1, 2, _chain_expert(), 0.9, 8, (8,), iq, online_capacity=50, learn_start=1,
+                    generator=torch.Generator().manual_seed(0))
+        for k in range(6):                            # online states the expert never visits
+            a.observe(np.array([0.1 * k], np.float32), k % 2, 0.0, np.array([0.1 * k + 0.05], np.float32), 0.0)
+        return a
+
+    losses = {}
+    for loss in ("value", "value_expert"):
+        a = agent(loss)
+        losses[loss] = a.update(np.random.default_rng(3))["loss"]
+    assert losses["value"] != pytest.approx(losses["value_expert"], rel=1e-3)
+    a = agent("value")
+    rng = np.random.default_rng(3)
+    batch_rng = np.random.default_rng(3)
+    parts = [a.expert.sample(batch_rng, 4), a.online.sample(batch_rng, 4)]
+    batch = {k: torch.cat([p[k] for p in parts]) for k in parts[0]}
+    is_expert = torch.tensor([True] * len(parts[0]["action"]) + [False] * len(parts[1]["action"]))
+    want, _ = iq_loss(a.q, None, batch, is_expert, 0.9, 0.1, 0.5, "value")
+    assert a.update(rng)["loss"] == pytest.approx(float(want.detach()), rel=1e-6)
+
+
+def test_greedy_episode_takes_the_argmax():
+    class Recorder(Chain):
+        def step(self, a):
+            self.taken.append((self._obs().copy(), a))
+            return super().step(a)
+
+    iq = IQConfig(loss="value", temperature=0.05, chi_c=0.5, lr=1e-3, target=False, target_update=4,
+                  learn_start=1, online_capacity=10)
+    agent = IQLearn(1, 2, _chain_expert(), 0.9, 8, (8,), iq, online_capacity=10, learn_start=1,
+                    generator=torch.Generator().manual_seed(1))
+    env = Recorder()
+    env.taken = []
+    greedy_episode(env, agent)
+    assert env.taken
+    for obs, a in env.taken:
+        assert a == int(np.argmax(agent.q_values(obs)))
+
+
+def test_target_network_copies_every_k_updates():
+    cfg = DQNConfig(lr=1e-2, eps_start=1.0, eps_end=0.05, eps_fraction=0.5, target_update=3, learn_start=0,
+                    grad_clip=10.0, climb_mps=0.0)
+    agent = DQN(1, 2, _chain_expert(), 0.9, 4, (8,), cfg, capacity=100, double=False, total_steps=100,
+                generator=torch.Generator().manual_seed(0))
+    rng = np.random.default_rng(0)
+    same = []
+    for _ in range(7):
+        agent.update(rng)
+        same.append(all(torch.equal(p, q) for p, q in zip(agent.q.parameters(), agent.target.parameters())))
+    assert same == [False, False, True, False, False, True, False]

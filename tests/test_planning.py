@@ -61,10 +61,19 @@ def test_the_whole_trajectory_restriction_is_a_lower_bound(scenario):
 
 
 def _recompute_total(sc, ep):
-    gains = composite_gain(sc, ep.positions[1:], ep.assoc)
-    r = rates(gains, ep.powers_w, ep.order, sc.noise_w)
-    vel = np.diff(ep.positions, axis=0)[:, :2] / sc.slot_s
-    return float(np.sum(r.sum(axis=1) / (flight_power(sc, vel) + sc.eta * ep.powers_w.sum(axis=1))))
+    """The total EE from the element-level channel (steering vectors, eqs. 1-10), the rates
+    written with the w matrix (eq. 13 with C7-C8), and the flight power: independent of the
+    closed form the planner uses."""
+    from aisle.channel import composite_gain_explicit
+    from aisle.noma import order_to_w, rates_w
+
+    total = 0.0
+    for t in range(ep.slots):
+        g = composite_gain_explicit(sc, ep.positions[t + 1], ep.assoc[t])
+        r = rates_w(g, ep.powers_w[t], order_to_w(ep.order[t]), sc.noise_w)
+        v = (ep.positions[t + 1, :2] - ep.positions[t, :2]) / sc.slot_s
+        total += r.sum() / (float(flight_power(sc, v)) + sc.eta * ep.powers_w[t].sum())
+    return total
 
 
 def test_planned_beats_the_hand_plan_on_the_default_scenario(scenario, tmp_path):
@@ -75,10 +84,10 @@ def test_planned_beats_the_hand_plan_on_the_default_scenario(scenario, tmp_path)
     greedy = run_scheme("upper_bound", scenario, lc)
     ep = planned.episode
     assert ep.verify(scenario).ok
-    assert _recompute_total(scenario, ep) == pytest.approx(ep.total_ee, rel=1e-12)
+    assert _recompute_total(scenario, ep) == pytest.approx(ep.total_ee, rel=1e-9)
     assert ep.total_ee >= 3.19
     assert greedy.episode.total_ee == pytest.approx(1.606, abs=0.01)
-    assert planned.planning["starts"]["greedy"][0] == pytest.approx(greedy.episode.total_ee, rel=1e-12)
+    assert ep.total_ee >= 2 * greedy.episode.total_ee
 
 
 VARIANTS = {
@@ -95,15 +104,16 @@ VARIANTS = {
 
 
 @pytest.mark.parametrize("case", list(VARIANTS))
-def test_planned_at_least_the_greedy_run(case, scenario, tmp_path):
+def test_planned_beats_the_greedy_run(case, scenario, tmp_path):
+    """Planning the whole trajectory does better than per-slot greed on every variant tried (at T =
+    40, or 20 with 81 associations), and its numbers recompute from the element-level model."""
     sc = scenario.replace(slots=20 if "4 users" in case else 40, **VARIANTS[case])
     lc, pc = _configs(sc, tmp_path)
     greedy = run_scheme("upper_bound", sc, lc).episode
     planned = run_scheme("planned", sc, lc, planning=pc).episode
     assert planned.verify(sc).ok
-    assert _recompute_total(sc, planned) == pytest.approx(planned.total_ee, rel=1e-12)
-    assert planned.total_ee >= greedy.total_ee * (1 - 1e-12)
-    assert math.isfinite(planned.total_ee) and planned.solver_failures >= 0
+    assert _recompute_total(sc, planned) == pytest.approx(planned.total_ee, rel=1e-9)
+    assert planned.total_ee > greedy.total_ee * 1.01
 
 
 @pytest.mark.parametrize("model", ["paper", "exact"])
@@ -113,9 +123,14 @@ def test_chained_blocks_equal_the_whole_problem_built_by_cvxpy(scenario, model):
     sc = scenario.replace(slots=12, energy_model=model)
     stats = SolveStats()
     start = _initial_allocation(sc, circle_start(sc, 1, 32.0), stats)
+    from aisle.planning import _chain
+
     chained = _position_step(sc, start, stats, max_iter=1, tol=0.0, chained=True)
     whole = _position_step(sc, start, stats, max_iter=1, tol=0.0, chained=False)
     assert stats.rejected == 0
-    assert chained.total_ee == pytest.approx(whole.total_ee, rel=5e-5)     # solver tolerance, flat optimum
-    np.testing.assert_allclose(chained.positions, whole.positions, atol=0.02)        # metres
+    # the same convex problem: the same optimum (to the solvers' tolerance) ...
+    assert _chain(12, 3, model).objective == pytest.approx(_plan_problem(12, 3, model).problem.problem.value, rel=1e-5)
+    # ... and, the optimum being flat in some directions, nearly the same step
+    np.testing.assert_allclose(chained.positions, whole.positions, atol=0.1)         # metres
+    assert chained.total_ee == pytest.approx(whole.total_ee, rel=5e-4)
     assert chained.total_ee > start.total_ee

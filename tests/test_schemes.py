@@ -135,10 +135,18 @@ def test_hover_stays_and_fsd_keeps_its_order(runs, tiny):
     np.testing.assert_array_equal(fsd["order"], np.tile(want, (sc.slots, 1)))
 
 
-def test_trained_schemes_use_the_expert_file(runs):
+def test_trained_schemes_read_the_expert_set_of_their_scenario(runs, tiny):
+    """The expert file a run names holds, as its first rows, the traversal episode the generator
+    makes from scratch for that scenario."""
+    from aisle.learning.expert import expert_episode
+
+    _, sc, lc = tiny
+    first = expert_episode(lc.train_scenario(sc), lc.expert_seed, 0, warm_start=lc.warm_start)
     for name in TRAINED:
         summary = json.loads((runs / name / "summary.json").read_text())
-        assert summary["expert"]["pairs"] == TINY["learning.expert_pairs"]
+        stored = ExpertData.load(summary["expert"]["path"])
+        np.testing.assert_array_equal(stored.pos[:sc.slots], first.pos)
+        np.testing.assert_array_equal(stored.action[:sc.slots], first.action)
         assert summary["train_wall_s"] > 0
 
 
@@ -170,38 +178,48 @@ def test_serial_or_parallel_expert_generation_same_run(runs, tmp_path):
 
 
 @pytest.mark.parametrize("name", ["aisle", "tps"])
-def test_interrupted_and_resumed_equals_uninterrupted(runs, name, expert_dir, tmp_path, monkeypatch):
+def test_interrupted_and_resumed_equals_uninterrupted(name, expert_dir, tmp_path, monkeypatch):
+    """Four episodes, a checkpoint every two; the run is stopped after the third episode (its line
+    is in training.csv, its checkpoint is not), so the resume rewinds the log to two lines."""
+    extra = ("learning.episodes=4", "learning.checkpoint_every=2")
+    assert run_cli(tmp_path / "whole", name, expert_dir, *extra) == 0
     out = tmp_path / "resumed"
     real_train = schemes.train
 
-    def interrupted(*args, **kwargs):          # stop after the second episode (checkpoint_every = 1)
+    def interrupted(*args, **kwargs):
         def stop(episode, row):
-            if episode == 1:
+            if episode == 2:
                 raise KeyboardInterrupt
         return real_train(*args, **{**kwargs, "on_episode": stop})
 
     monkeypatch.setattr(schemes, "train", interrupted)
-    assert run_cli(out, name, expert_dir) == 130
+    assert run_cli(out, name, expert_dir, *extra) == 130
     assert (out / "checkpoint.pt").is_file() and not (out / "slots.csv").exists()
-    assert len(log_rows(out / "training.csv")) == 2
+    assert len(log_rows(out / "training.csv")) == 3
     monkeypatch.setattr(schemes, "train", real_train)
-    assert main(["run", "--scheme", name, "--params", str(PARAMS), "--out", str(out), "--quiet", "--resume",
-                 "--set", f"learning.expert_dir={expert_dir}"] + sum((["--set", f"{k}={v}"] for k, v in TINY.items()), [])) == 0
-    assert (out / "slots.csv").read_bytes() == (runs / name / "slots.csv").read_bytes()
-    assert _without_wall(out / "training.csv") == _without_wall(runs / name / "training.csv")
+    args = ["run", "--scheme", name, "--params", str(PARAMS), "--out", str(out), "--quiet", "--resume",
+            "--set", f"learning.expert_dir={expert_dir}"]
+    for k, v in {**TINY, "learning.episodes": 4, "learning.checkpoint_every": 2}.items():
+        args += ["--set", f"{k}={v}"]
+    assert main(args) == 0
+    assert (out / "slots.csv").read_bytes() == (tmp_path / "whole" / "slots.csv").read_bytes()
+    assert _without_wall(out / "training.csv") == _without_wall(tmp_path / "whole" / "training.csv")
+    assert len(log_rows(out / "training.csv")) == 4
 
 
-def test_iq_learn_agrees_with_the_expert_on_held_out_states(scenario):
-    """Offline IQ-Learn on four short expert episodes; every fourth state held out."""
+def test_iq_learn_agrees_with_the_expert_on_held_out_episodes(scenario):
+    """Offline IQ-Learn on ten short expert episodes; two whole episodes (other starts) held out.
+    Within an episode the expert mostly keeps one association, so held-out slots of the training
+    episodes would test little: these states come from trajectories the agent never saw."""
     sc = scenario.replace(slots=25)
-    data = ExpertData.concatenate(generate(sc, 11, range(4), workers=1), {})
-    held = (np.arange(len(data)) % 4) == 3
+    data = ExpertData.concatenate(generate(sc, 11, range(12), workers=2, warm_start=True), {})
+    held = np.isin(data.episode, [10, 11])
     train_set, test_set = data.select(~held), data.select(held)
-    assert len(np.unique(data.action)) >= 3                  # several associations to tell apart
+    assert len(np.unique(train_set.action)) >= 3                # several associations to tell apart
     iq = IQConfig("value_expert", 0.01, 0.5, 1e-3, False, 4, 0, 1)
     agent = IQLearn(3, len(all_associations(sc)), train_set.transitions(sc), 0.99, 32, (64, 64), iq,
                     online_capacity=1, learn_start=0, generator=torch.Generator().manual_seed(0))
-    train_offline(agent, 1000, np.random.default_rng(0))
+    train_offline(agent, 1500, np.random.default_rng(0))
     t = test_set.transitions(sc)
     assert np.mean(agent.q_values(t["obs"]).argmax(axis=1) == t["action"]) >= 0.9
 

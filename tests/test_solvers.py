@@ -46,6 +46,7 @@ def test_recorded_data_map_equals_cvxpy_canonicalisation(scenario):
     """The matrices CompiledConic records reproduce cvxpy's problem data at new parameter values."""
     import scipy.sparse as sp
 
+    from aisle.planning import _slot_block
     from aisle.power import _fixed_order_problem, _penalty_problem
     from aisle.trajectory import _trajectory_problem
 
@@ -54,8 +55,12 @@ def test_recorded_data_map_equals_cvxpy_canonicalisation(scenario):
              np.full(3, scenario.p_max_w / 3), np.array([0, 1, 2]))          # compiles P2
     solve_p3(scenario, np.array([1e-11, 2e-11, 3e-11]), "penalty_sca")
     solve_p3(scenario, np.array([1e-11, 2e-11, 3e-11]), "fixed_order")
-    for compiled in (_trajectory_problem(3, "paper").compiled, _penalty_problem(3, False).compiled,
-                     _fixed_order_problem(3, False).compiled):
+    blocks = [_slot_block(3, m).compiled for m in ("paper", "exact")]
+    for b in blocks:
+        b.data_map()                                   # compiles the planning slot blocks
+    quadratic = 0
+    for compiled in [_trajectory_problem(3, "paper").compiled, _penalty_problem(3, False).compiled,
+                     _fixed_order_problem(3, False).compiled] + blocks:
         for name, par in compiled.params.items():      # new, valid random values
             value = rng.uniform(0.1, 2.0, par.shape)
             compiled.set(**{name: -value if par.attributes.get("nonpos") else value})
@@ -66,6 +71,11 @@ def test_recorded_data_map_equals_cvxpy_canonicalisation(scenario):
         np.testing.assert_allclose(a.toarray(), sp.csc_matrix(data["A"]).toarray(), rtol=1e-12, atol=1e-12)
         np.testing.assert_allclose(compiled._mb @ theta, data["b"], rtol=1e-12, atol=1e-12)
         np.testing.assert_allclose(compiled._mq @ theta, data["c"], rtol=1e-12, atol=1e-12)
+        p_rec = compiled._p_pattern.copy(); p_rec.data = compiled._mp @ theta
+        p_ref = sp.triu(data["P"]).toarray() if "P" in data else np.zeros(p_rec.shape)
+        np.testing.assert_allclose(p_rec.toarray(), p_ref, rtol=1e-12, atol=1e-12)
+        quadratic += int(np.any(p_ref != 0))
+    assert quadratic >= 1                              # a parameter-dependent P was among them
 
 
 def test_compiled_problem_rejects_variable_attributes():

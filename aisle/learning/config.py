@@ -212,8 +212,10 @@ class LearningConfig:
             batch=body["batch"],
             hidden=tuple(body["hidden"]), reward_scale=float(body["reward_scale"]),
             checkpoint_every=body["checkpoint_every"],
-            iq=IQConfig(**{k: (float(v) if k in ("temperature", "chi_c", "lr") else v) for k, v in body["iq"].items()}),
-            dqn=DQNConfig(**{k: (v if k in ("target_update", "learn_start") else float(v)) for k, v in dq.items()}),
+            iq=IQConfig(**{k: (float(body["iq"][k]) if k in ("temperature", "chi_c", "lr") else body["iq"].get(k))
+                           for k in LEARNING_SCHEMA["iq"]}),
+            dqn=DQNConfig(**{k: (dq[k] if k in ("target_update", "learn_start") else float(dq[k]))
+                             for k in LEARNING_SCHEMA["dqn"]}),
         )
         if scenario is not None:
             cfg.train_scenario(scenario)
