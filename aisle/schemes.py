@@ -25,6 +25,7 @@ the total EE of each training episode.
 
 from __future__ import annotations
 
+import collections
 import dataclasses
 import time
 from pathlib import Path
@@ -33,7 +34,7 @@ import numpy as np
 import torch
 
 from .config import Scenario
-from .learning.agents import DQN, IQLearn
+from .learning.agents import DQN, GreedyQ, IQLearn
 from .learning.config import LearningConfig
 from .learning.env import UavEnv, move_set
 from .learning.expert import joint_transitions, load_or_generate
@@ -42,7 +43,8 @@ from .planning import PlanningConfig, plan_trajectory, to_episode
 from .pool import SlotPool
 from .results import Episode, time_to_converge
 
-__all__ = ["SCHEMES", "SchemeSpec", "RunResult", "make_env", "run_scheme"]
+__all__ = ["SCHEMES", "SchemeSpec", "RunResult", "Trained", "make_env", "run_scheme", "train_scheme",
+           "evaluate_scheme"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -143,10 +145,154 @@ def _seeds(seed: int) -> tuple[np.random.Generator, torch.Generator]:
     return np.random.default_rng(ss_np), gen
 
 
+@dataclasses.dataclass
+class Trained:
+    """A trained agent, reduced to what evaluation needs, and its training record.
+
+    Attributes
+    ----------
+    scheme : str
+    seed : int
+    q_state : dict
+        The Q-network's state dict (its greedy policy is the scheme's).
+    obs_dim, n_actions : int
+    hidden : tuple of int
+    log : list of dict
+        One line per training episode.
+    train_wall_s : float
+    expert : dict
+        The expert data used (path, pairs, fingerprint, generation time).
+    training_solver_failures : int
+    """
+
+    scheme: str
+    seed: int
+    q_state: dict
+    obs_dim: int
+    n_actions: int
+    hidden: tuple
+    log: list
+    train_wall_s: float
+    expert: dict
+    training_solver_failures: int
+
+    def policy(self) -> GreedyQ:
+        return GreedyQ.from_state(self.obs_dim, self.n_actions, self.hidden, self.q_state)
+
+
+def train_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 0, *, expert=None,
+                 out_dir: str | Path | None = None, resume: bool = False, fingerprint: str | None = None,
+                 progress: bool = False, on_episode=None, cache=None) -> Trained:
+    """Train a learning scheme (``learning.episodes`` episodes from the training start).
+
+    Parameters
+    ----------
+    name : str
+        A trained scheme of :data:`SCHEMES` (aisle, fsd, tdq, tps).
+    scenario : Scenario
+        The run's scenario; training uses ``lcfg.train_scenario(scenario)``.
+    expert : ExpertData, optional
+        The expert transitions to use (default: read or made in ``learning.expert_dir``).
+    out_dir, resume, fingerprint, progress, on_episode :
+        As for :func:`run_scheme`.
+    cache : OrderedDict, optional
+        A slot memo to share with the evaluation env.
+
+    Returns
+    -------
+    Trained
+    """
+    spec = SCHEMES[name]
+    if not spec.trained:
+        raise ValueError(f"scheme {name!r} does not train")
+    rng, torch_gen = _seeds(seed)
+    train_sc = lcfg.train_scenario(scenario)
+    if expert is None:
+        expert, path = load_or_generate(lcfg.expert_dir, train_sc, lcfg.expert_seed, lcfg.expert_pairs,
+                                        lcfg.workers, progress, warm_start=lcfg.warm_start)
+    else:
+        expert, path = expert.prefix(lcfg.expert_pairs), expert.meta.get("path")
+    expert_info = {"path": None if path is None else str(path), "pairs": len(expert),
+                   "fingerprint": expert.meta.get("fingerprint"), "generation_wall_s": expert.meta.get("wall_s")}
+    train_env = make_env(spec, train_sc, lcfg, cache=cache)
+    obs_dim = train_env.observation_space.shape[0]
+    n_actions = int(train_env.action_space.n)
+    if spec.policy == "iq":
+        iq = lcfg.iq
+        agent = IQLearn(obs_dim, n_actions, expert.transitions(train_sc, lcfg.time_feature), lcfg.gamma, lcfg.batch,
+                        lcfg.hidden, iq, online_capacity=iq.online_capacity or len(expert),
+                        learn_start=len(expert) if iq.learn_start is None else iq.learn_start, generator=torch_gen)
+    else:
+        agent = DQN(obs_dim, n_actions, joint_transitions(expert, train_env), lcfg.gamma, lcfg.batch, lcfg.hidden,
+                    lcfg.dqn, capacity=len(expert) + lcfg.episodes * train_sc.slots,
+                    double=spec.policy == "double_dqn", total_steps=lcfg.episodes * train_sc.slots,
+                    generator=torch_gen)
+    out = None if out_dir is None else Path(out_dir)
+    log = train(train_env, agent, lcfg.episodes, rng, checkpoint=None if out is None else out / "checkpoint.pt",
+                checkpoint_every=lcfg.checkpoint_every, resume=resume, fingerprint=fingerprint,
+                log_path=None if out is None else out / "training.csv", progress=progress, on_episode=on_episode)
+    return Trained(scheme=name, seed=seed, q_state={k: v.clone() for k, v in agent.q.state_dict().items()},
+                   obs_dim=obs_dim, n_actions=n_actions, hidden=tuple(lcfg.hidden), log=log,
+                   train_wall_s=float(log[-1]["wall_s"]) if log else 0.0, expert=expert_info,
+                   training_solver_failures=int(sum(row["solver_failures"] for row in log)))
+
+
+def evaluate_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 0, *,
+                    trained: Trained | None = None, planning: PlanningConfig | None = None,
+                    progress: bool = False, cache=None) -> tuple[Episode, float, dict]:
+    """One evaluation episode of ``scenario.slots`` slots from ``scenario.start_xyz``.
+
+    Trained schemes act greedily with ``trained``'s Q-network; the others by their rule (the
+    traversal, a uniform random association from the run's seed, hover, or the plan).
+
+    Returns
+    -------
+    episode : Episode
+    eval_wall_s : float
+    planning : dict
+        For ``planned``: its starts and solves (empty otherwise).
+    """
+    spec = SCHEMES[name]
+    rng, _ = _seeds(seed)
+    eval_env = make_env(spec, scenario, lcfg, cache=cache)
+    plan_info = {}
+    t0 = time.perf_counter()
+    if spec.trained:
+        if trained is None:
+            raise ValueError(f"scheme {name!r} needs a trained agent to evaluate")
+        greedy_episode(eval_env, trained.policy())
+    else:
+        pool = None
+        if spec.policy == "traversal" and spec.motion == "p2" and lcfg.workers > 1 and not lcfg.warm_start:
+            # the paper's cold traversal on all workers (warm slots are too cheap to gain from it)
+            pool = eval_env.pool = SlotPool(scenario, lcfg.workers)
+        try:
+            eval_env.reset()
+            for _ in range(scenario.slots):
+                if spec.policy in ("traversal", "plan"):     # the plan starts from the greedy run
+                    action = eval_env.expert_action()
+                else:
+                    action = int(rng.integers(eval_env.action_space.n))
+                eval_env.step(action)
+        finally:
+            if pool is not None:
+                pool.close()
+    episode = Episode.from_records(scenario.start_xyz, eval_env.records)
+    if spec.policy == "plan":
+        pc = planning or PlanningConfig()
+        plan, info = plan_trajectory(scenario, episode, pc.radius_m, pc.explore_iter, pc.rounds, pc.max_iter,
+                                     pc.tol, progress=progress)
+        episode = to_episode(scenario, plan, episode.solver_failures + info["stats"].rejected)
+        plan_info = {"starts": info["starts"], "best_start": info["best_start"],
+                     "subproblem_solves": info["stats"].solves, "wall_s": info["wall_s"]}
+    return episode, time.perf_counter() - t0, plan_info
+
+
 def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 0, *,
                out_dir: str | Path | None = None, resume: bool = False, fingerprint: str | None = None,
                progress: bool = False, on_episode=None, planning: PlanningConfig | None = None) -> RunResult:
-    """Run one scheme: train it if it learns, then one evaluation episode from the start.
+    """Run one scheme: train it if it learns (:func:`train_scheme`), then one evaluation episode
+    from the start (:func:`evaluate_scheme`).
 
     Parameters
     ----------
@@ -175,67 +321,17 @@ def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 
     RunResult
     """
     spec = SCHEMES[name]
-    rng, torch_gen = _seeds(seed)
-    train_sc = lcfg.train_scenario(scenario)
-    cache = None
-    log, train_wall, expert_info, train_failures, plan_info = [], 0.0, {}, 0, {}
-    eval_env = make_env(spec, scenario, lcfg)
+    cache = collections.OrderedDict()         # training's slot memo serves the evaluation too
+    trained = None
     if spec.trained:
-        expert, path = load_or_generate(lcfg.expert_dir, train_sc, lcfg.expert_seed, lcfg.expert_pairs,
-                                        lcfg.workers, progress, warm_start=lcfg.warm_start)
-        expert_info = {"path": str(path), "pairs": len(expert), "fingerprint": expert.meta["fingerprint"],
-                       "generation_wall_s": expert.meta.get("wall_s")}
-        train_env = make_env(spec, train_sc, lcfg, cache=eval_env._cache)
-        obs_dim = train_env.observation_space.shape[0]
-        n_actions = int(train_env.action_space.n)
-        if spec.policy == "iq":
-            transitions = expert.transitions(train_sc, lcfg.time_feature)
-            iq = lcfg.iq
-            agent = IQLearn(obs_dim, n_actions, transitions, lcfg.gamma, lcfg.batch, lcfg.hidden, iq,
-                            online_capacity=iq.online_capacity or len(expert),
-                            learn_start=len(expert) if iq.learn_start is None else iq.learn_start,
-                            generator=torch_gen)
-        else:
-            seed_tr = joint_transitions(expert, train_env)
-            agent = DQN(obs_dim, n_actions, seed_tr, lcfg.gamma, lcfg.batch, lcfg.hidden, lcfg.dqn,
-                        capacity=len(expert) + lcfg.episodes * train_sc.slots,
-                        double=spec.policy == "double_dqn", total_steps=lcfg.episodes * train_sc.slots,
-                        generator=torch_gen)
-        out = None if out_dir is None else Path(out_dir)
-        log = train(train_env, agent, lcfg.episodes, rng, checkpoint=None if out is None else out / "checkpoint.pt",
-                    checkpoint_every=lcfg.checkpoint_every, resume=resume, fingerprint=fingerprint,
-                    log_path=None if out is None else out / "training.csv", progress=progress, on_episode=on_episode)
-        train_wall = float(log[-1]["wall_s"]) if log else 0.0
-        train_failures = int(sum(row["solver_failures"] for row in log))
-        t0 = time.perf_counter()
-        greedy_episode(eval_env, agent)
-    else:
-        t0 = time.perf_counter()
-        pool = None
-        if spec.policy == "traversal" and spec.motion == "p2" and lcfg.workers > 1 and not lcfg.warm_start:
-            # the paper's cold traversal on all workers (warm slots are too cheap to gain from it)
-            pool = eval_env.pool = SlotPool(scenario, lcfg.workers)
-        try:
-            eval_env.reset()
-            for _ in range(scenario.slots):
-                if spec.policy in ("traversal", "plan"):     # the plan starts from the greedy run
-                    action = eval_env.expert_action()
-                else:
-                    action = int(rng.integers(eval_env.action_space.n))
-                eval_env.step(action)
-        finally:
-            if pool is not None:
-                pool.close()
-    episode = Episode.from_records(scenario.start_xyz, eval_env.records)
-    if spec.policy == "plan":          # the greedy run above is its first start
-        pc = planning or PlanningConfig()
-        plan, info = plan_trajectory(scenario, episode, pc.radius_m, pc.explore_iter, pc.rounds, pc.max_iter,
-                                     pc.tol, progress=progress)
-        episode = to_episode(scenario, plan, episode.solver_failures + info["stats"].rejected)
-        plan_info = {"starts": info["starts"], "best_start": info["best_start"],
-                     "subproblem_solves": info["stats"].solves, "wall_s": info["wall_s"]}
-    eval_wall = time.perf_counter() - t0
+        trained = train_scheme(name, scenario, lcfg, seed, out_dir=out_dir, resume=resume, fingerprint=fingerprint,
+                               progress=progress, on_episode=on_episode, cache=cache)
+    episode, eval_wall, plan_info = evaluate_scheme(name, scenario, lcfg, seed, trained=trained, planning=planning,
+                                                    progress=progress, cache=cache)
+    log = trained.log if trained else []
     conv_ep, conv_wall = time_to_converge(log)
-    return RunResult(scheme=name, seed=seed, episode=episode, log=log, train_wall_s=train_wall,
-                     converge_episode=conv_ep, converge_wall_s=conv_wall, eval_wall_s=eval_wall,
-                     expert=expert_info, training_solver_failures=train_failures, planning=plan_info)
+    return RunResult(scheme=name, seed=seed, episode=episode, log=log,
+                     train_wall_s=trained.train_wall_s if trained else 0.0, converge_episode=conv_ep,
+                     converge_wall_s=conv_wall, eval_wall_s=eval_wall, expert=trained.expert if trained else {},
+                     training_solver_failures=trained.training_solver_failures if trained else 0,
+                     planning=plan_info)

@@ -33,7 +33,7 @@ import torch.nn.functional as F
 from .networks import QNetwork
 from .replay import ReplayBuffer
 
-__all__ = ["soft_value", "iq_loss", "td_loss", "IQLearn", "DQN", "epsilon_at"]
+__all__ = ["soft_value", "iq_loss", "td_loss", "IQLearn", "DQN", "GreedyQ", "epsilon_at"]
 
 
 # ------------------------------------------------------------------------------------------
@@ -293,3 +293,19 @@ class DQN(_QAgent):
         super().load_state_dict(state)
         self.replay.load_state_dict(state["replay"])
         self.steps = int(state["steps"])
+
+
+class GreedyQ(_QAgent):
+    """A trained Q-network alone, acting greedily (what evaluation needs of any agent)."""
+
+    def __init__(self, obs_dim: int, n_actions: int, hidden):
+        super().__init__(obs_dim, n_actions, hidden, 1e-3, torch.Generator().manual_seed(0))
+
+    @classmethod
+    def from_state(cls, obs_dim: int, n_actions: int, hidden, q_state: dict) -> "GreedyQ":
+        agent = cls(obs_dim, n_actions, hidden)
+        agent.q.load_state_dict(q_state)
+        return agent
+
+    def act(self, obs: np.ndarray, rng: np.random.Generator) -> int:
+        return self.greedy(obs)
