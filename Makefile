@@ -1,10 +1,11 @@
-# Two entry points, each doing its own set-up on a fresh machine:
-#   make repro   install the project into .venv, then `dvc repro` the pipeline
+# Entry points, each doing its own set-up on a fresh machine:
+#   make repro   install the project into .venv, then `dvc repro`: every figure at the paper's sizes
+#   make quick   install, then the figure pipeline at the quick profile's sizes (figures/quick/)
 #   make test    install the project into .venv, then run the test suite
 VENV ?= .venv
 BIN := $(VENV)/bin
 
-.PHONY: install repro test
+.PHONY: install repro quick test
 
 install: $(VENV)/.installed
 
@@ -15,6 +16,9 @@ $(VENV)/.installed: pyproject.toml
 
 repro: install
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro
+
+quick: install
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro quick/dvc.yaml
 
 test: install
 	$(BIN)/python -m pytest

@@ -90,6 +90,50 @@ planning:                       # the trajectory-level scheme `planned` (aisle/p
   max_iter: 40                  # position steps per round
   tol: 1.0e-4                   # stop when a round gains less (relative total EE)
 
+experiments:                    # the figure pipeline (aisle/experiments/, docs/pipeline.md)
+  workers: 2                    # independent runs in parallel (joblib, loky processes)
+  scheduler: null               # or a Dask scheduler address (also $AISLE_DASK_SCHEDULER): run on that cluster
+  profiles:                     # overrides of the parameters above, per profile
+    paper: {}                   # the paper's sizes: dvc repro, make repro
+    quick:                      # the whole pipeline in minutes: make quick (figures/quick/)
+      scenario.slots: 40
+      learning.expert_pairs: 160
+      learning.episodes: 6
+      learning.iq.learn_start: 40
+      planning.explore_iter: 4
+      planning.rounds: 3
+
+figures:                        # one section per figure: the schemes drawn, and each profile's sweep and seeds
+  fig4_dataset_size:
+    schemes: [aisle, fsd, tdq, tps]
+    line: upper_bound           # drawn as a line in every panel
+    paper: {expert_pairs: [2000, 3000, 4000, 5000, 6000], seeds: [0]}
+    quick: {expert_pairs: [80, 160], seeds: [0]}
+  fig5_6_elements:
+    schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
+    paper: {elements: [50, 100, 150, 200, 250], seeds: [0]}
+    quick: {elements: [50, 100], seeds: [0]}
+  fig7_power:
+    schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
+    paper: {p_max_dbm: [20, 22, 24, 26, 28, 30], seeds: [0]}
+    quick: {p_max_dbm: [20, 30], seeds: [0]}
+  fig8_slots:                   # agents trained at the profile's T, evaluated over T slots (no time in the state)
+    schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
+    paper: {slots: [200, 400, 600, 800, 1000], seeds: [0]}
+    quick: {slots: [40, 80], seeds: [0]}
+  fig9_start:                   # agents trained from scenario.start_xyz_m, evaluated from each start
+    schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
+    paper: {starts: [[0, 0, 100], [0, 500, 100], [500, 0, 100], [500, 500, 100]], seeds: [0]}
+    quick: {starts: [[0, 0, 100], [500, 500, 100]], seeds: [0]}
+  trajectories:                 # the default point: every scheme's path
+    schemes: [aisle, upper_bound, fsd, tdq, tps, random, hover, planned]
+    paper: {seeds: [0]}
+    quick: {seeds: [0]}
+  qos:                          # what a per-user rate floor costs
+    schemes: [aisle, upper_bound]
+    paper: {min_rate_bps_hz: [0.0, 0.05, 0.1, 0.2, 0.3], seeds: [0]}
+    quick: {min_rate_bps_hz: [0.0, 0.1], seeds: [0]}
+
 notebooks:
   scenario:
     grid_n: 41                  # heat-map grid points per axis

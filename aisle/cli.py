@@ -53,6 +53,20 @@ def _build_parser() -> argparse.ArgumentParser:
     run.add_argument("--out", required=True, help="output directory")
     run.add_argument("--resume", action="store_true", help="continue training from DIR/checkpoint.pt")
 
+    ex = sub.add_parser("experiments", help="the figure pipeline's stages (dvc.yaml runs these)")
+    exsub = ex.add_subparsers(dest="action", required=True, parser_class=_Parser)
+    for action, what in (("expert", "make every expert file the profile's runs need"),
+                         ("runs", "compute every run of the profile's figures (a store keyed by inputs)")):
+        a = exsub.add_parser(action, help=what)
+        a.add_argument("--params", default="params.yaml", help="params file (default: params.yaml)")
+        a.add_argument("--profile", default="paper", help="paper or quick (default: paper)")
+        a.add_argument("--out", required=True, help="output directory")
+        a.add_argument("--quiet", action="store_true", help="no progress bars")
+        if action == "runs":
+            a.add_argument("--expert", required=True, help="the expert stage's directory")
+    pl = exsub.add_parser("pipeline", help="write dvc.yaml and quick/dvc.yaml from aisle/experiments/pipeline.py")
+    pl.add_argument("--check", action="store_true", help="exit 1 if the files differ from what would be written")
+
     expert = sub.add_parser("expert", help="make the expert file of a scenario")
     _common(expert)
     expert.add_argument("--pairs", type=int, default=None,
@@ -173,6 +187,43 @@ def _cmd_expert(args) -> int:
     return 0
 
 
+def _cmd_experiments(args) -> int:
+    if args.action == "pipeline":
+        from .experiments.pipeline import render, write
+        from .sources import ROOT
+
+        if args.check:
+            stale = [rel for prof, rel in (("paper", "dvc.yaml"), ("quick", "quick/dvc.yaml"))
+                     if not (ROOT / rel).is_file() or (ROOT / rel).read_text() != render(prof)]
+            if stale:
+                print(f"aisle: out of date: {', '.join(stale)} (run `aisle experiments pipeline`)", file=sys.stderr)
+                return 1
+            return 0
+        for path in write():
+            print(path)
+        return 0
+    from .experiments.points import PROFILES, load
+
+    if args.profile not in PROFILES:
+        return _fail(f"--profile: unknown profile {args.profile!r}; choose one of {list(PROFILES)}")
+    try:
+        load(args.params)
+    except ParamError as err:
+        return _fail(str(err))
+    from .experiments.runner import expert_stage, runs_stage
+
+    if args.action == "expert":
+        for row in expert_stage(args.params, args.profile, args.out, progress=not args.quiet):
+            print(f"{row['path']}: {row['pairs']} pairs ({row['episodes']} episodes) in {row['wall_s']:.1f} s")
+        return 0
+    try:
+        done = runs_stage(args.params, args.profile, args.expert, args.out, progress=not args.quiet)
+    except FileNotFoundError as err:
+        return _fail(str(err))
+    print(", ".join(f"{k} {v:.1f}" if isinstance(v, float) else f"{k} {v}" for k, v in done.items()))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _build_parser().parse_args(argv)
     if args.command == "params" and args.action == "check":
@@ -193,6 +244,8 @@ def main(argv: list[str] | None = None) -> int:
         return _cmd_run(args)
     if args.command == "expert":
         return _cmd_expert(args)
+    if args.command == "experiments":
+        return _cmd_experiments(args)
     return 2  # pragma: no cover - argparse rejects other commands
 
 

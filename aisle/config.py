@@ -25,7 +25,7 @@ ENERGY_MODELS = ("paper", "exact")
 #: Top-level sections of params.yaml. The first five make the Scenario; the others belong
 #: to the learning and planning code and to the notebooks, which read them themselves.
 SCENARIO_SECTIONS = ("scenario", "channel", "energy", "noma", "metrics")
-OTHER_SECTIONS = ("learning", "planning", "notebooks")
+OTHER_SECTIONS = ("learning", "planning", "experiments", "figures", "notebooks")
 
 SPEED_OF_LIGHT_MPS = 299_792_458.0
 
@@ -97,7 +97,8 @@ def check_kind(key: str, kind: str, x: Any) -> None:
 
     Kinds: ``real``, ``pos`` (> 0), ``nonneg``, ``int_pos``, ``int_nonneg``, ``xy_pos``, ``xyz``,
     ``xyz_list``, ``prob`` (in (0, 1)), ``unit`` (in [0, 1]), ``bool``, ``str`` (non-empty),
-    ``int_pos_list`` (non-empty list of integers >= 1), ``enum(what):a|b|c``; a kind ending in
+    ``int_pos_list`` (non-empty list of integers >= 1), ``int_nonneg_list``, ``real_list``,
+    ``str_list``, ``mapping``, ``enum(what):a|b|c``; a kind ending in
     ``_or_null`` also admits null.
     """
     if kind.endswith("_or_null"):
@@ -141,6 +142,18 @@ def check_kind(key: str, kind: str, x: Any) -> None:
     elif kind == _INT_POS_LIST:
         if not (isinstance(x, list) and x and all(_is_int(v) and v >= 1 for v in x)):
             raise ParamError(key, f"must be a non-empty list of integers >= 1 (got {x!r})")
+    elif kind == "int_nonneg_list":
+        if not (isinstance(x, list) and x and all(_is_int(v) and v >= 0 for v in x)):
+            raise ParamError(key, f"must be a non-empty list of integers >= 0 (got {x!r})")
+    elif kind == "real_list":
+        if not (isinstance(x, list) and x and all(_is_real(v) for v in x)):
+            raise ParamError(key, f"must be a non-empty list of finite numbers (got {x!r})")
+    elif kind == "str_list":
+        if not (isinstance(x, list) and x and all(isinstance(v, str) and v for v in x)):
+            raise ParamError(key, f"must be a non-empty list of names (got {x!r})")
+    elif kind == "mapping":
+        if not isinstance(x, dict):
+            raise ParamError(key, f"must be a mapping (got {x!r})")
     else:  # pragma: no cover - schema bug
         raise AssertionError(kind)
 

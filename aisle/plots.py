@@ -8,7 +8,8 @@ from .config import Scenario
 from .energy import flight_power, min_power_speed
 from .maps import AltitudeMap
 
-__all__ = ["scenario_figure", "slot_solvers_figure", "trajectories_figure"]
+__all__ = ["scenario_figure", "slot_solvers_figure", "trajectories_figure", "fig4_figure", "sweep_figure",
+           "qos_figure", "SCHEME_STYLE"]
 
 
 def _draw_sites(ax, scenario: Scenario) -> None:
@@ -177,4 +178,110 @@ def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
         ax.legend(fontsize=8)
     if title:
         fig.suptitle(title)
+    return fig
+
+
+#: One colour and marker per scheme, the same in every figure.
+SCHEME_STYLE = {
+    "aisle": ("tab:red", "o"), "upper_bound": ("k", "s"), "fsd": ("tab:blue", "^"), "tdq": ("tab:green", "v"),
+    "tps": ("tab:purple", "D"), "random": ("tab:gray", "x"), "hover": ("tab:brown", "+"),
+    "planned": ("tab:orange", "*"),
+}
+SCHEME_LABEL = {"aisle": "AISLE", "upper_bound": "upper bound (per-slot greedy)", "fsd": "FSD", "tdq": "TDQ",
+                "tps": "TPS", "random": "random association", "hover": "hover", "planned": "planned (whole trajectory)"}
+
+
+def _style(scheme):
+    colour, marker = SCHEME_STYLE.get(scheme, ("tab:cyan", "."))
+    return dict(color=colour, marker=marker, label=SCHEME_LABEL.get(scheme, scheme))
+
+
+def fig4_figure(curves, points, line: str = "upper_bound"):
+    """Fig. 4: (a-e) total EE per training episode at each dataset size, the line scheme's total EE
+    as a horizontal line; (f) time to converge against the dataset size (hollow: not converged by
+    the definition, plotted at the whole training time)."""
+    import matplotlib.pyplot as plt
+
+    sizes = sorted(curves.expert_pairs.unique())
+    n = len(sizes) + 1
+    cols = 3
+    rows = int(np.ceil(n / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), constrained_layout=True, squeeze=False)
+    axes = axes.ravel()
+    line_ee = points[points.scheme == line].total_ee.mean() if (points.scheme == line).any() else None
+    for k, size in enumerate(sizes):
+        ax = axes[k]
+        for scheme, g in curves[curves.expert_pairs == size].groupby("scheme", sort=False):
+            g = g.groupby("episode").total_ee.mean()
+            st = _style(scheme)
+            ax.plot(g.index, g.values, color=st["color"], lw=1.1, label=st["label"])
+        if line_ee is not None:
+            ax.axhline(line_ee, color="k", ls="--", lw=1.0, label=SCHEME_LABEL.get(line, line))
+        ax.set(title=f"({chr(97 + k)}) {size} expert pairs", xlabel="training episode", ylabel="total EE (bit/J/Hz)")
+        if k == 0:
+            ax.legend(fontsize=7)
+    ax = axes[len(sizes)]
+    for scheme, g in points[points.expert_pairs.notna()].groupby("scheme", sort=False):
+        g = g.groupby("expert_pairs").agg(conv=("converge_wall_s", "mean"), train=("train_wall_s", "mean"))
+        st = _style(scheme)
+        conv = g.conv.to_numpy(float)
+        ax.plot(g.index, np.where(np.isnan(conv), np.nan, conv), color=st["color"], marker=st["marker"], label=st["label"])
+        miss = np.isnan(conv)
+        if miss.any():
+            ax.plot(g.index[miss], g.train.to_numpy(float)[miss], ls="none", marker=st["marker"], mfc="none",
+                    color=st["color"])
+    ax.set(title=f"({chr(97 + len(sizes))}) time to converge", xlabel="expert dataset size (pairs)",
+           ylabel="wall time (s)")
+    ax.legend(fontsize=7)
+    for ax in axes[n:]:
+        ax.set_visible(False)
+    return fig
+
+
+def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),), title: str = ""):
+    """Each scheme's mean (over seeds) of each panel's column against the sweep value; a
+    categorical sweep (starts) is drawn as grouped bars."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 4.2), constrained_layout=True, squeeze=False)
+    categorical = bool(df.x.map(lambda v: isinstance(v, (list, tuple))).any())
+    labels = list(dict.fromkeys(df.x_label))
+    schemes = list(dict.fromkeys(df.scheme))
+    for ax, (col, ylabel) in zip(axes.ravel(), panels):
+        if categorical:
+            width = 0.8 / max(1, len(schemes))
+            for k, scheme in enumerate(schemes):
+                g = df[df.scheme == scheme].groupby("x_label", sort=False)[col].mean().reindex(labels)
+                st = _style(scheme)
+                ax.bar(np.arange(len(labels)) + (k - (len(schemes) - 1) / 2) * width, g.values, width,
+                       color=st["color"], label=st["label"])
+            ax.set_xticks(np.arange(len(labels)), labels)
+        else:
+            for scheme in schemes:
+                g = df[df.scheme == scheme].groupby("x")[col].mean()
+                st = _style(scheme)
+                ax.plot(g.index.astype(float), g.values, **st)
+        ax.set(xlabel=x_label, ylabel=ylabel)
+        ax.grid(alpha=0.3)
+    axes.ravel()[0].legend(fontsize=7)
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def qos_figure(df):
+    """What a rate floor costs: total EE and the weakest user's mean rate against the floor."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+    for scheme, g in df.groupby("scheme", sort=False):
+        g = g.groupby("min_rate_bps_hz")[["total_ee", "weakest_user_mean_rate"]].mean()
+        st = _style(scheme)
+        axes[0].plot(g.index, g.total_ee, **st)
+        axes[1].plot(g.index, g.weakest_user_mean_rate, **st)
+    axes[0].set(xlabel="rate floor per user (bit/s/Hz)", ylabel="total EE (bit/J/Hz)", title="Total EE")
+    axes[1].set(xlabel="rate floor per user (bit/s/Hz)", ylabel="bit/s/Hz", title="Weakest user's mean rate")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
     return fig

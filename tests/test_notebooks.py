@@ -1,55 +1,79 @@
-"""Notebooks: committed clean with a parameters cell; executed by papermill with tiny parameters."""
+"""Notebooks: jupytext sources with one parameters cell, no outputs in git, and each executed by
+papermill with tiny parameters (the figure notebooks on a quick-profile run store)."""
 
 from __future__ import annotations
 
 import json
+import subprocess
 
+import jupytext
 import pandas as pd
-
 import papermill as pm
 import pytest
 import yaml
 
 from .conftest import PARAMS, ROOT
 
-NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.py"))
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
-def test_source_notebook_is_clean(path):
-    nb = json.loads(path.read_text())
-    code = [c for c in nb["cells"] if c["cell_type"] == "code"]
-    assert all(not c.get("outputs") and c.get("execution_count") is None for c in code)
-    assert sum("parameters" in c.get("metadata", {}).get("tags", []) for c in nb["cells"]) == 1
+def test_source_is_a_paired_script_with_one_parameters_cell(path):
+    nb = jupytext.read(path)
+    assert nb.metadata["jupytext"]["formats"] == "ipynb,py:percent"
+    assert nb.metadata["kernelspec"]["name"] == "python3"
+    assert sum("parameters" in c.metadata.get("tags", []) for c in nb.cells) == 1
+    assert all(not c.get("outputs") for c in nb.cells if c.cell_type == "code")
+
+
+def test_no_notebook_outputs_are_tracked():
+    tracked = subprocess.run(["git", "ls-files", "notebooks"], cwd=ROOT, capture_output=True, text=True).stdout.split()
+    assert tracked and all(t.endswith(".py") for t in tracked)
+    assert "notebooks/*.ipynb" in (ROOT / ".gitignore").read_text().splitlines()
 
 
 def test_every_notebook_is_a_dvc_stage():
-    stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
+    stages = {**yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"],
+              **{f"quick:{k}": v for k, v in yaml.safe_load((ROOT / "quick" / "dvc.yaml").read_text())["stages"].items()}}
     deps = {d for st in stages.values() for d in st["deps"]}
     for nb in NOTEBOOKS:
         assert f"notebooks/{nb.name}" in deps
     for st in stages.values():
         for dep in st["deps"]:
-            assert (ROOT / dep).exists(), dep
+            if not dep.startswith(("results/", "figures/")):
+                assert (ROOT / dep).exists(), dep
+
+
+def _run(name, tmp_path, **parameters):
+    src = tmp_path / f"{name}.src.ipynb"
+    jupytext.write(jupytext.read(ROOT / "notebooks" / f"{name}.py"), src)
+    pm.execute_notebook(str(src), str(tmp_path / f"{name}.ipynb"), parameters=parameters, kernel_name="python3",
+                        cwd=str(ROOT / "notebooks"), progress_bar=False)
+
+
+def test_a_notebook_run_by_hand_writes_nothing(tmp_path):
+    """Defaults come from params.yaml and go nowhere: only the executed copy appears."""
+    before = sorted(p.name for p in (ROOT / "figures").iterdir()) if (ROOT / "figures").is_dir() else []
+    _run("scenario", tmp_path, params_path=str(PARAMS), grid_n=5)
+    after = sorted(p.name for p in (ROOT / "figures").iterdir()) if (ROOT / "figures").is_dir() else []
+    assert before == after and sorted(p.name for p in tmp_path.iterdir()) == ["scenario.ipynb", "scenario.src.ipynb"]
+    code = [c for c in json.loads((tmp_path / "scenario.ipynb").read_text())["cells"] if c["cell_type"] == "code"]
+    printed = "".join("".join(o.get("text", "")) for c in code for o in c.get("outputs", []))
+    assert "N=3 users" in printed
 
 
 def test_scenario_notebook_writes_its_figure(tmp_path):
     out_png = tmp_path / "scenario.png"
-    pm.execute_notebook(str(ROOT / "notebooks" / "scenario.ipynb"), str(tmp_path / "scenario.ipynb"),
-                        parameters=dict(params_path=str(PARAMS), grid_n=5, altitude_m=80.0,
-                                        out_png=str(out_png)),
-                        kernel_name="python3", cwd=str(ROOT / "notebooks"), progress_bar=False)
+    _run("scenario", tmp_path, params_path=str(PARAMS), grid_n=5, altitude_m=80.0, out_png=str(out_png))
     data = out_png.read_bytes()
     assert data.startswith(PNG_MAGIC) and len(data) > 10_000
 
 
 def test_slot_solvers_notebook_writes_figure_and_numbers(tmp_path):
     out_png, out_csv = tmp_path / "slot_solvers.png", tmp_path / "slot_solvers.csv"
-    pm.execute_notebook(str(ROOT / "notebooks" / "slot_solvers.ipynb"), str(tmp_path / "slot_solvers.ipynb"),
-                        parameters=dict(params_path=str(PARAMS), n_p2_states=2, n_p3_states=3,
-                                        out_png=str(out_png), out_csv=str(out_csv)),
-                        kernel_name="python3", cwd=str(ROOT / "notebooks"), progress_bar=False)
+    _run("slot_solvers", tmp_path, params_path=str(PARAMS), n_p2_states=2, n_p3_states=3, out_png=str(out_png),
+         out_csv=str(out_csv))
     assert out_png.read_bytes().startswith(PNG_MAGIC)
     table = pd.read_csv(out_csv)
     assert sorted(table.study.unique()) == ["p2_vs_dense", "p3_sca_vs_exact"]
@@ -59,13 +83,80 @@ def test_slot_solvers_notebook_writes_figure_and_numbers(tmp_path):
 
 def test_planning_notebook_writes_figure_and_numbers(tmp_path):
     out_png, out_csv = tmp_path / "planning.png", tmp_path / "planning.csv"
-    pm.execute_notebook(str(ROOT / "notebooks" / "planning.ipynb"), str(tmp_path / "planning.ipynb"),
-                        parameters=dict(params_path=str(PARAMS), overrides={"scenario.slots": 8},
-                                        out_png=str(out_png), out_csv=str(out_csv)),
-                        kernel_name="python3", cwd=str(ROOT / "notebooks"), progress_bar=False)
+    _run("planning", tmp_path, params_path=str(PARAMS), overrides={"scenario.slots": 8}, out_png=str(out_png),
+         out_csv=str(out_csv))
     assert out_png.read_bytes().startswith(PNG_MAGIC)
     table = pd.read_csv(out_csv)
     assert sorted(table.scheme.unique()) == ["greedy (upper bound)", "planned"]
     assert (table.scheme == "planned").sum() == 8
     totals = table.groupby("scheme").ee.sum()
     assert totals["planned"] >= totals["greedy (upper bound)"] * (1 - 1e-12)
+
+
+@pytest.fixture(scope="module")
+def tiny_store(tmp_path_factory):
+    """A run store of a tiny profile: 3 slots' worth of every figure's points."""
+    from aisle.experiments.runner import expert_stage, runs_stage
+
+    from .test_experiments import tiny_params
+
+    root = tmp_path_factory.mktemp("store")
+    params = tiny_params(root / "params.yaml")
+    expert_stage(params, "quick", root / "expert", workers=1)
+    runs_stage(params, "quick", root / "expert", root / "runs", workers=2)
+    return params, root
+
+
+FIGURES = {
+    "fig4_dataset_size": ("expert_pairs", {"aisle", "fsd", "tdq", "tps", "upper_bound"}),
+    "fig5_6_elements": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
+    "fig7_power": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
+    "fig8_slots": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
+    "fig9_start": ("x_label", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
+    "trajectories": (None, {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "hover", "planned"}),
+    "qos": ("min_rate_bps_hz", {"aisle", "upper_bound"}),
+}
+
+
+@pytest.fixture(scope="module")
+def figure_outputs(tiny_store, tmp_path_factory):
+    """Every figure notebook executed once on the tiny store."""
+    params, root = tiny_store
+    work = tmp_path_factory.mktemp("figs")
+    out = work / "figs"
+    for name in FIGURES:
+        _run(name, work, params_path=str(params), profile="quick", runs_dir=str(root / "runs"), out_dir=str(out))
+    return params, out, work
+
+
+@pytest.mark.parametrize("name", list(FIGURES))
+def test_figure_notebook_writes_png_csv_metrics(name, figure_outputs):
+    params, out, _ = figure_outputs
+    assert (out / f"{name}.png").read_bytes().startswith(PNG_MAGIC)
+    assert (out / f"{name}.pdf").read_bytes().startswith(b"%PDF")
+    metrics = json.loads((out / f"{name}.json").read_text())
+    assert metrics
+    table = pd.read_csv(out / f"{name}.csv")
+    col, schemes = FIGURES[name]
+    assert set(table.scheme) == schemes
+    raw = yaml.safe_load(params.read_text())
+    sweep = {"fig4_dataset_size": "expert_pairs", "fig5_6_elements": "elements", "fig7_power": "p_max_dbm",
+             "fig8_slots": "slots", "fig9_start": "starts", "qos": "min_rate_bps_hz"}.get(name)
+    if sweep:
+        want = raw["figures"][name]["quick"][sweep]
+        got = table[col].dropna().unique()
+        if name == "fig9_start":
+            assert sorted(got) == sorted("(%g, %g)" % (s[0], s[1]) for s in want)
+        else:
+            assert sorted(float(v) for v in got) == sorted(float(v) for v in want)
+
+
+def test_claims_notebook_sets_each_claim_beside_ours(figure_outputs):
+    params, out, work = figure_outputs
+    _run("claims", work, params_path=str(params), profile="quick", out_dir=str(out))
+    table = pd.read_csv(out / "claims.csv")
+    assert {"claim", "paper", "ours", "note"} <= set(table.columns)
+    assert table.claim.str.contains("ordering").any() and table.claim.str.contains("upper bound").any()
+    assert table.ours.notna().all() and table.note.str.len().min() > 20
+    md = (out / "claims.md").read_text()
+    assert md.count("\n|") >= len(table) + 1

@@ -117,18 +117,11 @@ class ExpertData:
         return cls(**{a: np.concatenate([getattr(p, a) for p in parts]) for a in _ARRAYS}, meta=meta)
 
 
-#: Modules whose code decides the expert data (relative to the package root).
-_CODE = ("config.py", "channel.py", "noma.py", "energy.py", "association.py", "solvers.py", "trajectory.py",
-         "power.py", "slot.py", "learning/env.py", "learning/expert.py")
-
-
 def code_version() -> str:
-    """Hash of the source of the modules the expert data come from (16 hex digits)."""
-    root = Path(__file__).resolve().parents[1]
-    h = hashlib.sha256()
-    for name in _CODE:
-        h.update(name.encode() + b"\0" + (root / name).read_bytes())
-    return h.hexdigest()[:16]
+    """Hash of the source of every module the expert data come from (this one, transitively)."""
+    from ..sources import code_version as _code_version
+
+    return _code_version(["aisle.learning.expert"])
 
 
 def fingerprint_inputs(scenario: Scenario, expert_seed: int, warm_start: bool = False) -> dict:
@@ -203,11 +196,13 @@ def generate(scenario: Scenario, expert_seed: int, episodes: range, workers: int
 
 
 def load_or_generate(expert_dir: str | Path, scenario: Scenario, expert_seed: int, pairs: int,
-                     workers: int = 1, progress: bool = False, warm_start: bool = False) -> tuple[ExpertData, Path]:
+                     workers: int = 1, progress: bool = False, warm_start: bool = False,
+                     allow_generate: bool = True) -> tuple[ExpertData, Path]:
     """The first ``pairs`` expert transitions for ``scenario`` (its ``slots`` is the episode length).
 
     Reads ``<expert_dir>/expert-<fingerprint>.npz``; if it holds fewer episodes than needed, the
-    missing ones are generated and the file is rewritten with all of them.
+    missing ones are generated and the file is rewritten with all of them (with
+    ``allow_generate=False``, FileNotFoundError instead).
 
     Returns
     -------
@@ -222,6 +217,9 @@ def load_or_generate(expert_dir: str | Path, scenario: Scenario, expert_seed: in
     if have is not None and have.meta.get("fingerprint") != fp:
         have = None                                   # a stale or foreign file: make it again
     have_eps = have.n_episodes if have is not None else 0
+    if have_eps < need and not allow_generate:
+        raise FileNotFoundError(f"{path}: the expert set of this scenario holds {have_eps} of the {need} episodes "
+                                f"needed (run the expert stage first)")
     if have_eps < need:
         t0 = time.perf_counter()
         parts = generate(scenario, expert_seed, range(have_eps, need), workers, progress, warm_start)

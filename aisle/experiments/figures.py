@@ -1,0 +1,146 @@
+"""The numbers behind each figure, read from the run store (:mod:`aisle.experiments.runner`).
+
+Every function returns tidy pandas DataFrames (what the figure plots, written as its CSV) and a
+dict of headline numbers (its metrics JSON). Notebooks call these and :mod:`aisle.plots`; they hold
+no model code.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..results import Episode, read_slots_csv
+
+__all__ = ["load_index", "fig4_data", "sweep_data", "trajectories_data", "qos_data", "figure_metrics",
+           "write_outputs", "wide", "X_LABEL"]
+
+#: The x-axis of each sweep figure.
+X_LABEL = {"fig4_dataset_size": "expert dataset size (pairs)", "fig5_6_elements": "reflecting elements (J_b = J_I)",
+           "fig7_power": "p_max (dBm)", "fig8_slots": "slots T", "fig9_start": "UAV start", "qos": "rate floor (bit/s/Hz)"}
+
+
+def load_index(runs_dir: str | Path) -> pd.DataFrame:
+    """Every point with its evaluation's summary numbers (one row per point)."""
+    runs_dir = Path(runs_dir)
+    index = json.loads((runs_dir / "index.json").read_text())
+    rows = []
+    for p in index["points"]:
+        s = json.loads((runs_dir / "eval" / p["eval_key"] / "summary.json").read_text())
+        rows.append({"figure": p["figure"], "x": p["x"], "scheme": p["scheme"], "seed": p["seed"],
+                     "eval_key": p["eval_key"], "train_key": p["train_key"], "total_ee": s["total_ee"],
+                     "avg_effective_throughput": s["avg_effective_throughput"], "train_wall_s": s["train_wall_s"],
+                     "converge_wall_s": s["converge_wall_s"], "converge_episode": s["converge_episode"],
+                     "solver_failures": s["solver_failures"], "constraint_violations": s["constraint_violations"],
+                     "slots": s["slots"]})
+    return pd.DataFrame(rows)
+
+
+def _x_text(x) -> str:
+    return "(%g, %g)" % (x[0], x[1]) if isinstance(x, list) else str(x)
+
+
+def sweep_data(runs_dir: str | Path, figure: str) -> pd.DataFrame:
+    """Total EE and average effective throughput of every scheme at every sweep value (and seed)."""
+    df = load_index(runs_dir)
+    df = df[df.figure == figure].copy()
+    df["x_label"] = df.x.map(_x_text)
+    cols = ["figure", "scheme", "x", "x_label", "seed", "total_ee", "avg_effective_throughput", "slots",
+            "train_wall_s", "converge_wall_s", "solver_failures", "constraint_violations"]
+    return df[cols].reset_index(drop=True)
+
+
+def fig4_data(runs_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Fig. 4: every trained scheme's training curve at every dataset size, and its time to
+    converge; the line scheme's (the upper bound's) total EE.
+
+    Returns
+    -------
+    curves : DataFrame
+        scheme, expert_pairs, seed, episode, total_ee, wall_s.
+    points : DataFrame
+        One row per point: scheme, expert_pairs (None for the line), seed, total_ee (greedy
+        evaluation), converge_wall_s, converge_episode, train_wall_s.
+    """
+    runs_dir = Path(runs_dir)
+    df = load_index(runs_dir)
+    df = df[df.figure == "fig4_dataset_size"]
+    curves = []
+    for _, r in df[df.train_key.notna()].iterrows():
+        with open(runs_dir / "train" / r.train_key / "training.csv", newline="") as fh:
+            for row in csv.DictReader(fh):
+                curves.append({"scheme": r.scheme, "expert_pairs": r.x, "seed": r.seed, "episode": int(row["episode"]),
+                               "total_ee": float(row["total_ee"]), "wall_s": float(row["wall_s"])})
+    points = df.rename(columns={"x": "expert_pairs"})[["scheme", "expert_pairs", "seed", "total_ee", "converge_wall_s",
+                                                       "converge_episode", "train_wall_s"]]
+    return pd.DataFrame(curves), points.reset_index(drop=True)
+
+
+def trajectories_data(runs_dir: str | Path, start_xyz) -> dict[str, Episode]:
+    """Every scheme's evaluation episode at the default point (seed 0 or the first seed)."""
+    runs_dir = Path(runs_dir)
+    df = load_index(runs_dir)
+    df = df[df.figure == "trajectories"].sort_values("seed")
+    out = {}
+    for _, r in df.drop_duplicates("scheme").iterrows():
+        t = read_slots_csv(runs_dir / "eval" / r.eval_key / "slots.csv")
+        vel = t["velocity"]
+        out[r.scheme] = Episode(positions=np.vstack([np.asarray(start_xyz, float)[None], t["position"]]),
+                                assoc=t["assoc"], order=t["order"], powers_w=t["powers_w"], gains_w=t["gains_w"],
+                                rates_bps_hz=t["rates_bps_hz"], flight_power_w=t["p_flight_w"],
+                                transmit_power_w=t["p_comm_w"], ee=t["ee"], solver_failures=int(r.solver_failures))
+        del vel
+    return out
+
+
+def qos_data(runs_dir: str | Path) -> pd.DataFrame:
+    """Per rate floor: total EE and the weakest user's mean rate for each scheme (and seed)."""
+    runs_dir = Path(runs_dir)
+    df = load_index(runs_dir)
+    df = df[df.figure == "qos"]
+    rows = []
+    for _, r in df.iterrows():
+        t = read_slots_csv(runs_dir / "eval" / r.eval_key / "slots.csv")
+        rates = t["rates_bps_hz"]
+        rows.append({"scheme": r.scheme, "min_rate_bps_hz": r.x, "seed": r.seed, "total_ee": r.total_ee,
+                     "weakest_user_mean_rate": float(rates.mean(axis=0).min()),
+                     "slots_all_users_served": float(np.mean(np.all(rates > 1e-6, axis=1)))})
+    return pd.DataFrame(rows)
+
+
+def figure_metrics(df: pd.DataFrame, value: str = "total_ee") -> dict:
+    """Headline numbers of a sweep: every scheme's mean ``value`` at every x (over seeds)."""
+    out = {}
+    for (scheme, xl), g in df.groupby(["scheme", "x_label"], sort=False):
+        out.setdefault(scheme, {})[xl] = float(g[value].mean())
+    return out
+
+
+def wide(df: pd.DataFrame, index: str, value: str, columns: str = "scheme") -> pd.DataFrame:
+    """Means over seeds, one column per scheme (what ``dvc plots`` draws)."""
+    return df.pivot_table(index=index, columns=columns, values=value, aggfunc="mean", sort=False).reset_index()
+
+
+def write_outputs(out_dir: str | Path | None, name: str, fig, table: pd.DataFrame, metrics: dict,
+                  plot_tables: dict | None = None) -> list[Path]:
+    """``<out_dir>/<name>.png``, ``.pdf``, ``.csv`` (every number plotted, tidy) and ``.json``
+    (the headline numbers: DVC metrics), and ``<name>_<key>.csv`` for each of ``plot_tables`` (wide
+    tables for ``dvc plots``). Nothing when ``out_dir`` is None (an interactive run: the notebook
+    only shows its figure)."""
+    if out_dir is None:
+        return []
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = [out_dir / f"{name}.{ext}" for ext in ("png", "pdf", "csv", "json")]
+    fig.savefig(paths[0], dpi=110, metadata={"Software": None})
+    fig.savefig(paths[1], metadata={"Creator": None, "Producer": None, "CreationDate": None})
+    table.to_csv(paths[2], index=False)
+    paths[3].write_text(json.dumps(metrics, indent=2, sort_keys=True, default=float) + "\n")
+    for key, t in (plot_tables or {}).items():
+        paths.append(out_dir / f"{name}_{key}.csv")
+        t.to_csv(paths[-1], index=False)
+    return paths

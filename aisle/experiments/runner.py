@@ -1,0 +1,222 @@
+"""The pipeline's two computing stages: expert data for every scenario variant, then every run.
+
+``expert``: for each training scenario a trained point needs (one per variant: elements, power,
+rate floor, ...), the expert file holding the most pairs any point asks for of it, made once into
+``results/<profile>/expert/`` (:func:`aisle.learning.expert.load_or_generate`); smaller dataset
+sizes read prefixes.
+
+``runs``: every point of every figure (:mod:`aisle.experiments.points`), each computed once:
+trainings first (one per training key), then evaluations (one per evaluation key), both in parallel
+(:func:`aisle.experiments.executor.parallel_map`). The store, ``results/<profile>/runs/``:
+
+- ``train/<key>/``: ``q.pt`` (the Q-network), ``training.csv``, ``trained.json``;
+- ``eval/<key>/``: ``slots.csv`` and ``summary.json`` (the schema of ``aisle run``);
+- ``index.json``: every point with its keys.
+
+The keys hash every number a run depends on and the source of the modules that compute it, so
+the store (a DVC ``persist`` output) keeps what is still valid between two ``dvc repro``: a
+changed sweep computes only its new points; a changed solver computes everything again. Entries
+no point refers to are removed.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import shutil
+import time
+from pathlib import Path
+
+import torch
+
+from ..learning.expert import ExpertData, load_or_generate
+from ..learning.loop import LOG_COLUMNS, format_row
+from ..results import time_to_converge, write_json, write_slots_csv, write_text
+from ..schemes import SCHEMES, Trained, evaluate_scheme, train_scheme
+from ..sources import code_version
+from .executor import parallel_map, scheduler_address
+from .points import all_points, keys, load, resolve
+
+__all__ = ["expert_stage", "runs_stage", "runs_code_version", "Store"]
+
+#: Modules whose code decides a run's numbers.
+RUN_MODULES = ("aisle.schemes", "aisle.experiments.runner")
+
+
+def runs_code_version() -> str:
+    return code_version(RUN_MODULES)
+
+
+class Store:
+    """The run store under ``root`` (see the module docstring)."""
+
+    def __init__(self, root: str | Path):
+        self.root = Path(root)
+
+    def train_dir(self, key: str) -> Path:
+        return self.root / "train" / key
+
+    def eval_dir(self, key: str) -> Path:
+        return self.root / "eval" / key
+
+    def has_train(self, key: str) -> bool:
+        return (self.train_dir(key) / "trained.json").is_file()
+
+    def has_eval(self, key: str) -> bool:
+        return (self.eval_dir(key) / "summary.json").is_file()
+
+    def save_trained(self, key: str, tr: Trained) -> None:
+        d = self.train_dir(key)
+        d.mkdir(parents=True, exist_ok=True)
+        buf = io.BytesIO()
+        torch.save(tr.q_state, buf)
+        (d / "q.pt").write_bytes(buf.getvalue())
+        lines = [",".join(LOG_COLUMNS)] + [format_row(row[c] for c in LOG_COLUMNS) for row in tr.log]
+        write_text(d / "training.csv", "\n".join(lines) + "\n")
+        conv_ep, conv_wall = time_to_converge(tr.log)
+        write_json(d / "trained.json", {"scheme": tr.scheme, "seed": tr.seed, "obs_dim": tr.obs_dim,
+                                        "n_actions": tr.n_actions, "hidden": list(tr.hidden),
+                                        "train_wall_s": tr.train_wall_s, "converge_episode": conv_ep,
+                                        "converge_wall_s": conv_wall, "expert": tr.expert,
+                                        "training_solver_failures": tr.training_solver_failures,
+                                        "episodes": len(tr.log)})
+
+    def load_trained(self, key: str) -> Trained:
+        d = self.train_dir(key)
+        meta = json.loads((d / "trained.json").read_text())
+        q_state = torch.load(io.BytesIO((d / "q.pt").read_bytes()), weights_only=True)
+        import csv
+
+        with open(d / "training.csv", newline="") as fh:
+            log = [{k: (float(v) if k not in ("episode", "updates", "solver_failures") else int(float(v)))
+                    for k, v in row.items()} for row in csv.DictReader(fh)]
+        return Trained(scheme=meta["scheme"], seed=meta["seed"], q_state=q_state, obs_dim=meta["obs_dim"],
+                       n_actions=meta["n_actions"], hidden=tuple(meta["hidden"]), log=log,
+                       train_wall_s=meta["train_wall_s"], expert=meta["expert"],
+                       training_solver_failures=meta["training_solver_failures"])
+
+    def prune(self, train_keys: set, eval_keys: set) -> int:
+        """Remove entries no point refers to; returns how many."""
+        gone = 0
+        for sub, keep in (("train", train_keys), ("eval", eval_keys)):
+            base = self.root / sub
+            if base.is_dir():
+                for d in base.iterdir():
+                    if d.name not in keep:
+                        shutil.rmtree(d)
+                        gone += 1
+        return gone
+
+
+def expert_stage(params_path: str | Path, profile: str, out_dir: str | Path, workers: int | None = None,
+                 progress: bool = False) -> list[dict]:
+    """Make every expert file the profile's trained points need (see the module docstring).
+
+    Returns
+    -------
+    list of dict
+        One per file: path, pairs, episodes, generation wall time.
+    """
+    raw = load(params_path)
+    need: dict[str, tuple] = {}
+    for point in all_points(raw, profile):
+        if not SCHEMES[point.scheme].trained:
+            continue
+        r = resolve(raw, profile, point, expert_dir=out_dir)
+        train_sc = r.lcfg.train_scenario(r.scenario)
+        from ..learning.expert import fingerprint
+
+        fp = fingerprint(train_sc, r.lcfg.expert_seed, r.lcfg.warm_start)
+        pairs = max(r.lcfg.expert_pairs, need.get(fp, (None, None, 0))[2])
+        need[fp] = (train_sc, r.lcfg, pairs)
+    out = []
+    for fp, (train_sc, lcfg, pairs) in need.items():
+        t0 = time.perf_counter()
+        data, path = load_or_generate(out_dir, train_sc, lcfg.expert_seed, pairs,
+                                      workers or lcfg.workers, progress, warm_start=lcfg.warm_start)
+        out.append({"path": str(path), "pairs": len(data), "episodes": data.n_episodes,
+                    "wall_s": time.perf_counter() - t0})
+    return out
+
+
+def _train_task(task):
+    scheme, scenario, lcfg, seed, expert = task
+    return train_scheme(scheme, scenario, lcfg, seed, expert=expert)
+
+
+def _eval_task(task):
+    scheme, scenario, lcfg, pcfg, seed, trained = task
+    return evaluate_scheme(scheme, scenario, lcfg, seed, trained=trained, planning=pcfg)
+
+
+def runs_stage(params_path: str | Path, profile: str, expert_dir: str | Path, out_dir: str | Path,
+               workers: int | None = None, scheduler: str | None = None, progress: bool = False) -> dict:
+    """Compute every point not in the store yet (see the module docstring).
+
+    Returns
+    -------
+    dict
+        Counts (points, trainings and evaluations done and reused, pruned) and wall times.
+    """
+    raw = load(params_path)
+    store = Store(out_dir)
+    code = runs_code_version()
+    ex = raw["experiments"]
+    workers = workers or ex["workers"]
+    scheduler = scheduler_address(scheduler or ex.get("scheduler"))
+    points = all_points(raw, profile)
+    resolved = [resolve(raw, profile, p, expert_dir=expert_dir) for p in points]
+    keyed = [(r, *keys(r, code)) for r in resolved]
+    t0 = time.perf_counter()
+    # trainings, one per key
+    todo_train, seen = [], set()
+    for r, tk, _ in keyed:
+        if tk is None or tk in seen or store.has_train(tk):
+            continue
+        seen.add(tk)
+        train_sc = r.lcfg.train_scenario(r.scenario)
+        expert, _ = load_or_generate(expert_dir, train_sc, r.lcfg.expert_seed, r.lcfg.expert_pairs,
+                                     warm_start=r.lcfg.warm_start, allow_generate=False)
+        todo_train.append((tk, (r.point.scheme, r.scenario, r.lcfg, r.point.seed, expert)))
+    trained = parallel_map(_train_task, [t for _, t in todo_train], workers, scheduler, progress, "train")
+    for (tk, _), tr in zip(todo_train, trained):
+        store.save_trained(tk, tr)
+    t1 = time.perf_counter()
+    # evaluations, one per key
+    todo_eval, seen = [], set()
+    for r, tk, ek in keyed:
+        if ek in seen or store.has_eval(ek):
+            continue
+        seen.add(ek)
+        tr = store.load_trained(tk) if tk is not None else None
+        todo_eval.append((ek, tk, r, (r.point.scheme, r.scenario, r.lcfg, r.pcfg, r.point.seed, tr)))
+    evaluated = parallel_map(_eval_task, [t for *_, t in todo_eval], workers, scheduler, progress, "evaluate")
+    for (ek, tk, r, task), (episode, eval_wall, plan_info) in zip(todo_eval, evaluated):
+        _save_eval(store, ek, tk, r, task[5], episode, eval_wall, plan_info)
+    t2 = time.perf_counter()
+    train_keys = {tk for _, tk, _ in keyed if tk is not None}
+    eval_keys = {ek for _, _, ek in keyed}
+    pruned = store.prune(train_keys, eval_keys)
+    index = [{**r.point.as_dict(), "train_key": tk, "eval_key": ek} for r, tk, ek in keyed]
+    write_json(store.root / "index.json", {"profile": profile, "code": code, "points": index})
+    return {"points": len(points), "trainings": len(todo_train), "trainings_reused": len(train_keys) - len(todo_train),
+            "evaluations": len(todo_eval), "evaluations_reused": len(eval_keys) - len(todo_eval), "pruned": pruned,
+            "train_wall_s": t1 - t0, "eval_wall_s": t2 - t1}
+
+
+def _save_eval(store: Store, ek, tk, r, trained, episode, eval_wall, plan_info) -> None:
+    d = store.eval_dir(ek)
+    d.mkdir(parents=True, exist_ok=True)
+    write_slots_csv(d / "slots.csv", r.scenario, episode)
+    report = episode.verify(r.scenario)
+    conv_ep, conv_wall = time_to_converge(trained.log) if trained else (None, None)
+    write_json(d / "summary.json", {
+        "scheme": r.point.scheme, "seed": r.point.seed, "slots": episode.slots, "n_users": r.scenario.n_users,
+        "total_ee": episode.total_ee, "avg_effective_throughput": episode.effective_throughput(r.scenario),
+        "train_wall_s": trained.train_wall_s if trained else 0.0, "converge_wall_s": conv_wall,
+        "converge_episode": conv_ep, "training_episodes": len(trained.log) if trained else 0,
+        "eval_wall_s": eval_wall, "solver_failures": episode.solver_failures,
+        "training_solver_failures": trained.training_solver_failures if trained else 0,
+        "constraint_violations": len(report.violations), "constraint_report": str(report),
+        "expert": trained.expert if trained else {}, "planning": plan_info, "train_key": tk, "eval_key": ek,
+        "params": r.raw})

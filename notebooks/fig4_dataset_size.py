@@ -1,0 +1,59 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Fig. 4: convergence with the expert dataset size
+#
+# Every trained scheme (AISLE, FSD, TDQ, TPS) trained with each expert dataset size of
+# `figures.fig4_dataset_size` (the first pairs of one expert set: `aisle/learning/expert.py`). Panels
+# (a)-(e): the total EE of each training episode (the behaviour policy's: IQ-Learn's soft policy,
+# DQN's epsilon-greedy), the paper's upper bound (the traversal from L0, the per-slot greedy optimum)
+# as a dashed line. Last panel: the wall time until the first episode after which every episode stays
+# within 1 % of the mean of the last five; a hollow marker is a scheme that never settled by that
+# definition, drawn at its whole training time.
+
+# %% tags=["parameters"]
+# Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
+# uses the paper profile's results and writes nothing (it shows its figure).
+params_path = "../params.yaml"
+profile = "paper"
+runs_dir = None              # default: ../results/<profile>/runs
+out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
+
+# %%
+from pathlib import Path
+
+from aisle.experiments import figures as F
+from aisle.experiments.points import load
+from aisle import plots
+
+raw = load(params_path)
+runs = Path(runs_dir) if runs_dir else Path(params_path).parent / "results" / profile / "runs"
+print(f"profile {profile}; runs from {runs}")
+
+# %%
+curves, points = F.fig4_data(runs)
+line = raw["figures"]["fig4_dataset_size"]["line"]
+fig = plots.fig4_figure(curves, points, line)
+ub = points[points.scheme == line].total_ee.mean()
+metrics = {"upper_bound_total_ee": float(ub), "by_size": {}}
+for (scheme, size), g in points[points.expert_pairs.notna()].groupby(["scheme", "expert_pairs"]):
+    metrics["by_size"].setdefault(scheme, {})[str(int(size))] = {
+        "total_ee": float(g.total_ee.mean()), "gap_to_upper_bound_pct": float(100 * (ub - g.total_ee.mean()) / ub),
+        "converge_wall_s": None if g.converge_wall_s.isna().all() else float(g.converge_wall_s.mean()),
+        "train_wall_s": float(g.train_wall_s.mean())}
+table = curves.assign(kind="curve").merge(points.assign(kind="point"), how="outer")
+curves_wide = F.wide(curves.assign(series=curves.scheme + "_" + curves.expert_pairs.astype(int).astype(str)),
+                     "episode", "total_ee", "series")
+F.write_outputs(out_dir, "fig4_dataset_size", fig, table, metrics, {"plot": curves_wide})
+points

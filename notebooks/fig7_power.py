@@ -1,0 +1,44 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Fig. 7: total EE against the transmit power
+#
+# p_max of `figures.fig7_power`; trained schemes trained at each power. One greedy evaluation episode per scheme and seed; the mean over seeds is drawn.
+
+# %% tags=["parameters"]
+# Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
+# uses the paper profile's results and writes nothing (it shows its figure).
+params_path = "../params.yaml"
+profile = "paper"
+runs_dir = None              # default: ../results/<profile>/runs
+out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
+
+# %%
+from pathlib import Path
+
+from aisle.experiments import figures as F
+from aisle.experiments.points import load
+from aisle import plots
+
+raw = load(params_path)
+runs = Path(runs_dir) if runs_dir else Path(params_path).parent / "results" / profile / "runs"
+print(f"profile {profile}; runs from {runs}")
+
+# %%
+df = F.sweep_data(runs, "fig7_power")
+fig = plots.sweep_figure(df, F.X_LABEL["fig7_power"], (("total_ee", "total EE (bit/J/Hz)"),))
+metrics = {"total_ee": F.figure_metrics(df, "total_ee"),
+           "avg_effective_throughput": F.figure_metrics(df, "avg_effective_throughput")}
+F.write_outputs(out_dir, "fig7_power", fig, df, metrics, {"plot": F.wide(df, "x", "total_ee")})
+df.pivot_table(index="scheme", columns="x_label", values="total_ee", sort=False)

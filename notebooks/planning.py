@@ -1,0 +1,97 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # The paper's upper bound is per-slot greedy: planning the whole trajectory
+#
+# The paper's "upper bound" runs the traversal from L0: in every slot, every association with P2
+# (the slot's position, Dinkelbach + SCA) and P3 (order and powers), the best kept. Each slot sees only
+# its own reachable ball of τV_max = 20 m. The scheme `planned` (`aisle/planning.py`) optimises all T
+# positions at once, alternating a convex restriction of the whole trajectory (the per-slot P2
+# restriction coupled by C4, the sum of ratios by the quadratic transform) with the best association
+# and P3 per slot, from the greedy run and from a fly-to-the-user-and-circle plan for each user.
+#
+# This notebook runs both on the scenario of `params.yaml` and shows where they fly.
+
+# %% tags=["parameters"]
+# Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook writes nothing
+# (it shows its figure).
+params_path = "../params.yaml"
+overrides = {}
+out_png = None            # where to write the figure (None: nowhere)
+out_csv = None            # where to write its numbers (None: nowhere)
+
+# %%
+import numpy as np
+import pandas as pd
+
+from aisle import Scenario
+from aisle.config import load_params
+from aisle.learning.config import LearningConfig
+from aisle.planning import PlanningConfig
+from aisle.plots import trajectories_figure
+from aisle.schemes import run_scheme
+
+raw = load_params(params_path, overrides)
+scenario = Scenario.from_dict(raw)
+lcfg, pcfg = LearningConfig.from_dict(raw, scenario), PlanningConfig.from_dict(raw)
+print(scenario.summary())
+
+# %%
+greedy = run_scheme("upper_bound", scenario, lcfg)
+planned = run_scheme("planned", scenario, lcfg, planning=pcfg)
+episodes = {"greedy (upper bound)": greedy.episode, "planned": planned.episode}
+for name, ep in episodes.items():
+    print(f"{name}: C1-C11: {ep.verify(scenario)}")
+starts = pd.DataFrame([{"start": k, "total EE of the start": v[0], "after its first round": v[1]}
+                       for k, v in planned.planning["starts"].items()])
+print(f"planning: best start {planned.planning['best_start']}, {planned.planning['subproblem_solves']} subproblem solves, "
+      f"{planned.planning['wall_s']:.1f} s")
+starts
+
+# %% [markdown]
+# ## Totals
+
+# %%
+totals = pd.DataFrame([{"scheme": name, "total EE (bit/J/Hz)": ep.total_ee,
+                        "avg effective throughput (bit/s/Hz)": ep.effective_throughput(scenario),
+                        "last position (m)": np.round(ep.positions[-1], 1).tolist(),
+                        "mean slot EE, last quarter": ep.ee[-max(1, ep.slots // 4):].mean()}
+                       for name, ep in episodes.items()])
+totals
+
+# %%
+rows = []
+for name, ep in episodes.items():
+    served = np.argmax(ep.rates_bps_hz, axis=1)
+    for t in range(ep.slots):
+        x, y, z = ep.positions[t + 1]
+        rows.append(dict(scheme=name, t=t, x=x, y=y, z=z, served_user=int(served[t]), ee=ep.ee[t]))
+if out_csv:
+    pd.DataFrame(rows).to_csv(out_csv, index=False)
+fig = trajectories_figure(scenario, episodes, "Per-slot greedy (the paper's upper bound) and the planned trajectory")
+if out_png:
+    fig.savefig(out_png, dpi=110, metadata={"Software": None})
+
+# %% [markdown]
+# ## What it means for the paper's upper bound
+#
+# On the default scenario (T = 200) the greedy run flies towards user 1, reaches IRS 1 at
+# (250, 0, 30) m around slot 30 and stays there, serving user 1 from about 140 m away: near an IRS the
+# reflected gain of a user alone on it grows as 1/d_UR², so within a 20 m ball staying is the best
+# move, slot after slot. The planned trajectory flies on to user 1 and stays within a few metres of
+# the point above it at the lowest altitude, and its total EE is more than twice the greedy one (the
+# numbers are in the table above and in docs/benchmarks.md). The paper's "upper bound" is therefore
+# the per-slot optimum of its decomposition, not a bound on what the system can reach, and the gaps
+# the paper reports against it (AISLE about 0.8 % below it) measure how well a scheme imitates the
+# per-slot greedy, not how far it is from the best trajectory.

@@ -1,0 +1,48 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # What fairness costs (beyond the paper)
+#
+# Without a per-user rate floor P3 gives all power to the strongest user (docs/model.md), so the
+# paper's schemes serve one user at a time. With `noma.min_rate_bps_hz` every user must get at least
+# that rate (where no power split can, P3 says so and falls back to the best split without it).
+# AISLE (trained with expert data made at each floor) and the upper bound, at each floor of
+# `figures.qos`: total EE, and the mean rate of the worst-served user.
+
+# %% tags=["parameters"]
+# Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
+# uses the paper profile's results and writes nothing (it shows its figure).
+params_path = "../params.yaml"
+profile = "paper"
+runs_dir = None              # default: ../results/<profile>/runs
+out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
+
+# %%
+from pathlib import Path
+
+from aisle.experiments import figures as F
+from aisle.experiments.points import load
+from aisle import plots
+
+raw = load(params_path)
+runs = Path(runs_dir) if runs_dir else Path(params_path).parent / "results" / profile / "runs"
+print(f"profile {profile}; runs from {runs}")
+
+# %%
+df = F.qos_data(runs)
+fig = plots.qos_figure(df)
+metrics = {s: {str(r.min_rate_bps_hz): {"total_ee": r.total_ee, "weakest_user_mean_rate": r.weakest_user_mean_rate}
+               for r in g.itertuples()} for s, g in df.groupby("scheme")}
+F.write_outputs(out_dir, "qos", fig, df, metrics)
+df

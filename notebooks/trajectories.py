@@ -1,0 +1,58 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Where each scheme flies (beyond the paper)
+#
+# Every scheme's evaluation episode at the default point: its path on the area map with the users
+# and IRSs, its altitude, the user it serves (the one with the highest rate) and its slot EE.
+
+# %% tags=["parameters"]
+# Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
+# uses the paper profile's results and writes nothing (it shows its figure).
+params_path = "../params.yaml"
+profile = "paper"
+runs_dir = None              # default: ../results/<profile>/runs
+out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
+
+# %%
+from pathlib import Path
+
+from aisle.experiments import figures as F
+from aisle.experiments.points import load
+from aisle import plots
+
+raw = load(params_path)
+runs = Path(runs_dir) if runs_dir else Path(params_path).parent / "results" / profile / "runs"
+print(f"profile {profile}; runs from {runs}")
+
+# %%
+import numpy as np
+import pandas as pd
+
+from aisle import Scenario
+from aisle.experiments.points import resolve, figure_points
+
+default = resolve(raw, profile, figure_points(raw, profile, "trajectories")[0]).scenario
+episodes = F.trajectories_data(runs, default.start_xyz)
+fig = plots.trajectories_figure(default, episodes)
+rows = []
+for name, ep in episodes.items():
+    served = np.argmax(ep.rates_bps_hz, axis=1)
+    for t in range(ep.slots):
+        x, y, z = ep.positions[t + 1]
+        rows.append(dict(scheme=name, t=t, x=x, y=y, z=z, served_user=int(served[t]), ee=ep.ee[t]))
+table = pd.DataFrame(rows)
+metrics = {name: {"total_ee": ep.total_ee, "last_position_m": ep.positions[-1].tolist()} for name, ep in episodes.items()}
+F.write_outputs(out_dir, "trajectories", fig, table, metrics)
+pd.DataFrame(metrics).T

@@ -1,0 +1,190 @@
+"""The figure pipeline: one registry of runs, a store keyed by inputs, parallel and Dask execution,
+and stage deps that cover every module a stage imports."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from aisle.experiments import runner
+from aisle.experiments.points import all_points, figure_points, keys, load, resolve
+from aisle.sources import ROOT, dependency_files
+
+from .conftest import PARAMS
+
+TINY_PROFILE = {"scenario.slots": 4, "learning.expert_pairs": 8, "learning.episodes": 2, "learning.iq.learn_start": 4,
+                "learning.workers": 1, "planning.explore_iter": 2, "planning.rounds": 1, "planning.max_iter": 3}
+TINY_SWEEPS = {"fig4_dataset_size": {"expert_pairs": [4, 8]}, "fig5_6_elements": {"elements": [50, 100]},
+               "fig7_power": {"p_max_dbm": [20, 30]}, "fig8_slots": {"slots": [4, 6]},
+               "fig9_start": {"starts": [[0, 0, 100], [500, 500, 100]]}, "trajectories": {},
+               "qos": {"min_rate_bps_hz": [0.0, 0.1]}}
+
+
+def tiny_params(path: Path, sweeps: dict | None = None, profile: dict | None = None) -> Path:
+    """params.yaml with a tiny quick profile (4 slots, 8 expert pairs, 2 episodes) and sweeps."""
+    raw = yaml.safe_load(PARAMS.read_text())
+    raw["experiments"]["profiles"]["quick"] = {**TINY_PROFILE, **(profile or {})}
+    for fig, sweep in {**TINY_SWEEPS, **(sweeps or {})}.items():
+        raw["figures"][fig]["quick"] = {**sweep, "seeds": [0]}
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    return path
+
+
+def test_the_default_point_is_one_run_shared_by_the_figures():
+    raw = load(PARAMS)
+    by_key = {}
+    for p in all_points(raw, "paper"):
+        tk, ek = keys(resolve(raw, "paper", p), "code")
+        by_key.setdefault((p.scheme, ek), set()).add((p.figure, json.dumps(p.x)))
+    for scheme in ("aisle", "upper_bound", "planned"):
+        shared = [figs for (s, _), figs in by_key.items() if s == scheme and len({f for f, _ in figs}) >= 4]
+        assert len(shared) == 1, scheme
+        figs = {f for f, _ in shared[0]}
+        assert {"fig5_6_elements", "fig7_power", "fig8_slots", "fig9_start", "trajectories"} <= figs
+    # Fig. 8 and Fig. 9 evaluate the default point's trained agents: one training key for all
+    train = {keys(resolve(raw, "paper", p), "code")[0] for p in figure_points(raw, "paper", "fig8_slots")
+             + figure_points(raw, "paper", "fig9_start") if p.scheme == "aisle"}
+    default = [p for p in figure_points(raw, "paper", "fig7_power") if p.scheme == "aisle" and p.x == 20][0]
+    assert train == {keys(resolve(raw, "paper", default), "code")[0]}
+
+
+def test_keys_follow_what_the_numbers_depend_on():
+    raw = load(PARAMS)
+    p = [q for q in figure_points(raw, "paper", "fig7_power") if q.scheme == "aisle" and q.x == 20][0]
+    base = keys(resolve(raw, "paper", p), "code")
+    raw2 = load(PARAMS)
+    raw2["learning"]["workers"] = 1                          # how, not what: same keys
+    raw2["learning"]["checkpoint_every"] = 3
+    assert keys(resolve(raw2, "paper", p), "code") == base
+    raw3 = load(PARAMS)
+    raw3["learning"]["gamma"] = 0.95                         # training changes: both keys
+    k3 = keys(resolve(raw3, "paper", p), "code")
+    assert k3[0] != base[0] and k3[1] != base[1]
+    assert keys(resolve(raw, "paper", p), "other code") != base
+
+
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    root = tmp_path_factory.mktemp("tiny")
+    params = tiny_params(root / "params.yaml")
+    runner.expert_stage(params, "quick", root / "expert", workers=1)
+    done = runner.runs_stage(params, "quick", root / "expert", root / "runs", workers=2)
+    return params, root, done
+
+
+def test_every_point_is_computed_once_and_passes_the_verifier(tiny_run):
+    params, root, done = tiny_run
+    index = json.loads((root / "runs" / "index.json").read_text())["points"]
+    assert done["points"] == len(index)
+    assert done["evaluations"] == len({p["eval_key"] for p in index}) < len(index)
+    assert done["trainings"] == len({p["train_key"] for p in index if p["train_key"]})
+    for p in index:
+        s = json.loads((root / "runs" / "eval" / p["eval_key"] / "summary.json").read_text())
+        assert s["constraint_violations"] == 0 and s["scheme"] == p["scheme"] and np.isfinite(s["total_ee"])
+
+
+def test_a_second_run_computes_nothing_and_a_new_point_only_itself(tiny_run, tmp_path):
+    import shutil
+
+    params, root, _ = tiny_run
+    store = tmp_path / "runs"
+    shutil.copytree(root / "runs", store)
+    again = runner.runs_stage(params, "quick", root / "expert", store, workers=1)
+    assert again["trainings"] == again["evaluations"] == again["pruned"] == 0
+    more = tiny_params(tmp_path / "params.yaml", {"fig7_power": {"p_max_dbm": [20, 30, 25]}})
+    runner.expert_stage(more, "quick", root / "expert", workers=1)
+    grown = runner.runs_stage(more, "quick", root / "expert", store, workers=1)
+    schemes = yaml.safe_load(more.read_text())["figures"]["fig7_power"]["schemes"]
+    trained = sum(1 for s in schemes if s in ("aisle", "fsd", "tdq", "tps"))
+    assert grown["evaluations"] == len(schemes) and grown["trainings"] == trained and grown["pruned"] == 0
+    fewer = tiny_params(tmp_path / "params2.yaml", {"fig7_power": {"p_max_dbm": [20]}})
+    shrunk = runner.runs_stage(fewer, "quick", root / "expert", store, workers=1)
+    assert shrunk["trainings"] == shrunk["evaluations"] == 0 and shrunk["pruned"] > 0
+
+
+def test_dask_cluster_gives_the_serial_numbers(tmp_path):
+    """A small sweep (Fig. 7's two powers, every scheme) on a distributed.LocalCluster of two
+    worker processes equals the serial run, file for file (wall times aside)."""
+    from distributed import LocalCluster
+
+    params = tiny_params(tmp_path / "params.yaml")
+    raw = yaml.safe_load(params.read_text())
+    for fig in raw["figures"]:                      # every other figure: only the cheap hover scheme
+        if fig != "fig7_power":
+            raw["figures"][fig]["schemes"] = ["hover"]
+    raw["figures"]["fig4_dataset_size"]["line"] = "hover"
+    params.write_text(yaml.safe_dump(raw, sort_keys=False))
+    runner.expert_stage(params, "quick", tmp_path / "expert", workers=1)
+    serial = runner.runs_stage(params, "quick", tmp_path / "expert", tmp_path / "serial", workers=1)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        dask = runner.runs_stage(params, "quick", tmp_path / "expert", tmp_path / "dask", scheduler=cluster.scheduler_address)
+    assert serial["evaluations"] == dask["evaluations"] > 0 and serial["trainings"] == dask["trainings"] > 0
+    for sub in ("eval", "train"):
+        keys_s = sorted(p.name for p in (tmp_path / "serial" / sub).iterdir())
+        assert keys_s == sorted(p.name for p in (tmp_path / "dask" / sub).iterdir())
+    for key in (tmp_path / "serial" / "eval").iterdir():
+        assert (key / "slots.csv").read_bytes() == (tmp_path / "dask" / "eval" / key.name / "slots.csv").read_bytes()
+    for key in (tmp_path / "serial" / "train").iterdir():
+        a = [line.split(",")[:3] + line.split(",")[4:] for line in (key / "training.csv").read_text().splitlines()]
+        b = [line.split(",")[:3] + line.split(",")[4:]
+             for line in (tmp_path / "dask" / "train" / key.name / "training.csv").read_text().splitlines()]
+        assert a == b                      # every column but wall_s
+
+
+def test_pipeline_files_are_what_the_description_writes():
+    proc = subprocess.run([str(Path(sys.executable).with_name("aisle")), "experiments", "pipeline", "--check"],
+                          cwd=ROOT, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+
+
+_RUNTIME = """
+import json, sys
+sys.argv = ["x"]
+{body}
+print(json.dumps(sorted(m.__file__ for name, m in list(sys.modules.items())
+                        if name == "aisle" or name.startswith("aisle.") if getattr(m, "__file__", None))))
+"""
+
+
+def _runtime_files(body: str) -> set:
+    """The aisle source files a fresh interpreter has loaded after running ``body``."""
+    out = subprocess.run([sys.executable, "-c", _RUNTIME.format(body=body)], cwd=ROOT, capture_output=True, text=True,
+                         check=True).stdout
+    return {str(Path(f).resolve().relative_to(ROOT)) for f in json.loads(out.strip().splitlines()[-1])}
+
+
+def test_every_stage_depends_on_every_module_it_imports(tiny_run):
+    """Independent of the source reading that writes the deps: what a fresh interpreter really
+    loads running the stage's code must all be in the stage's deps."""
+    params, root, _ = tiny_run
+    stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
+    body = (f"from aisle.cli import main\n"
+            f"main(['experiments', 'expert', '--params', {str(params)!r}, '--profile', 'quick', '--out', {str(root / 'expert')!r}, '--quiet'])\n"
+            f"main(['experiments', 'runs', '--params', {str(params)!r}, '--profile', 'quick', '--expert', {str(root / 'expert')!r}, '--out', {str(root / 'runs2')!r}, '--quiet'])")
+    loaded = _runtime_files(body)
+    for stage in ("expert", "runs"):
+        missing = loaded - set(stages[stage]["deps"])
+        assert not missing, (stage, missing)
+    quick = yaml.safe_load((ROOT / "quick" / "dvc.yaml").read_text())["stages"]
+    for stage in ("expert", "runs"):
+        assert set(quick[stage]["deps"]) - {d for d in quick[stage]["deps"] if d.startswith("results/")} \
+            == set(stages[stage]["deps"]) - {d for d in stages[stage]["deps"] if d.startswith("results/")}
+    for name, st in list(stages.items()) + list(quick.items()):
+        if "jupytext" in st["cmd"]:
+            src = (ROOT / "notebooks" / f"{name}.py").read_text()
+            imports = "\n".join(line for line in src.splitlines() if line.startswith(("import ", "from ")))
+            missing = _runtime_files(imports) - set(st["deps"])
+            assert not missing, (name, missing)
+
+
+def test_dependency_files_are_transitive():
+    files = dependency_files(["aisle.experiments.figures"])
+    assert "aisle/results.py" in files and "aisle/verify.py" in files          # figures -> results -> verify
+    assert "aisle/schemes.py" not in files                                      # figures never import a solver run
