@@ -153,7 +153,8 @@ stages:
     - experiments
     - figures
     outs:
-    - results/paper/expert
+    - results/paper/expert:
+        persist: true
   runs:
     cmd: aisle experiments runs --profile paper --expert results/paper/expert --out results/paper/runs --quiet
     deps:

@@ -47,7 +47,8 @@ stages:
     - experiments
     - figures
     outs:
-    - results/quick/expert
+    - results/quick/expert:
+        persist: true
     wdir: ..
   runs:
     cmd: aisle experiments runs --profile quick --expert results/quick/expert --out results/quick/runs --quiet

@@ -101,3 +101,17 @@ def test_set_reads_yaml_lists_numbers_and_strings(tmp_path, capsys):
     assert summary["params"]["scenario"]["irs_xyz_m"] == [[250, 250, 30], [100, 400, 20]]
     assert summary["params"]["energy"]["model"] == "exact" and summary["params"]["scenario"]["p_max_dbm"] == 25.0
     assert summary["slots"] == 3 and summary["constraint_violations"] == 0
+
+
+def test_experiments_commands_refuse_bad_input(tmp_path, capsys, write_params):
+    out = tmp_path / "out"
+    assert main(["experiments", "runs", "--params", str(PARAMS), "--profile", "huge", "--expert", str(tmp_path),
+                 "--out", str(out)]) == 2
+    assert "--profile" in capsys.readouterr().err and not out.exists()
+    bad = write_params({"figures.fig7_power.schemes": ["aisle", "greedy"]})
+    assert main(["experiments", "expert", "--params", str(bad), "--profile", "quick", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "figures.fig7_power.schemes" in err[0] and not out.exists()
+    assert main(["experiments", "runs", "--params", str(PARAMS), "--profile", "quick", "--expert", str(tmp_path / "none"),
+                 "--out", str(out), "--quiet"]) == 2
+    assert "expert stage" in capsys.readouterr().err

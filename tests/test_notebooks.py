@@ -160,3 +160,27 @@ def test_claims_notebook_sets_each_claim_beside_ours(figure_outputs):
     assert table.ours.notna().all() and table.note.str.len().min() > 20
     md = (out / "claims.md").read_text()
     assert md.count("\n|") >= len(table) + 1
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_a_jupyterlab_save_leaves_the_source_as_it_is(path, tmp_path):
+    """Opened in JupyterLab, run and autosaved (outputs, execution counts, the kernel's
+    language_info), a notebook is written back through jupytext's pairing: the .py must come out
+    byte for byte the same, so exploring dirties no DVC stage (the outputs go to the git-ignored
+    .ipynb)."""
+    import nbformat
+    from jupytext.config import load_jupytext_config
+
+    config = load_jupytext_config(str(ROOT))
+    nb = jupytext.read(path)
+    nb.metadata["language_info"] = {"name": "python", "version": "3.11.7", "mimetype": "text/x-python",
+                                    "codemirror_mode": {"name": "ipython", "version": 3}}
+    for k, cell in enumerate(c for c in nb.cells if c.cell_type == "code"):
+        cell.execution_count = k + 1
+        cell.outputs = [nbformat.v4.new_output("stream", text="run by hand\n")]
+    saved = tmp_path / path.name
+    jupytext.write(nb, saved, fmt="py:percent", config=config)
+    assert saved.read_text() == path.read_text()
+    paired = tmp_path / path.with_suffix(".ipynb").name
+    jupytext.write(nb, paired, fmt="ipynb", config=config)
+    assert "run by hand" in paired.read_text()                    # the outputs live in the .ipynb only

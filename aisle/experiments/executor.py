@@ -32,7 +32,7 @@ def _single_threaded(fn: Callable, item):
 
 
 def parallel_map(fn: Callable, items: Iterable, workers: int = 1, scheduler: str | None = None,
-                 progress: bool = False, desc: str = "runs") -> list:
+                 progress: bool = False, desc: str = "runs", on_result: Callable | None = None) -> list:
     """``[fn(item) for item in items]``, in parallel; results in item order.
 
     Parameters
@@ -46,34 +46,35 @@ def parallel_map(fn: Callable, items: Iterable, workers: int = 1, scheduler: str
         A Dask scheduler address: run there instead (joblib's Dask backend).
     progress : bool
         A tqdm bar over finished items.
+    on_result : callable(index, result), optional
+        Called in this process as each result arrives (in item order), e.g. to save it at once.
     """
     from joblib import Parallel, delayed, parallel_config
     from tqdm.auto import tqdm
 
     items = list(items)
     bar = tqdm(total=len(items), desc=desc, unit="run", disable=not progress, leave=False)
+    out = []
+
+    def collect(results):
+        for r in results:
+            if on_result is not None:
+                on_result(len(out), r)
+            out.append(r)
+            bar.update(1)
+        return out
+
     try:
         if scheduler:
             from dask.distributed import Client
 
             with Client(scheduler) as client, parallel_config(backend="dask", wait_for_workers_timeout=60):
                 del client
-                out = []
-                for r in Parallel(n_jobs=-1, return_as="generator")(delayed(_single_threaded)(fn, it) for it in items):
-                    out.append(r)
-                    bar.update(1)
-                return out
+                return collect(Parallel(n_jobs=-1, return_as="generator")(
+                    delayed(_single_threaded)(fn, it) for it in items))
         if workers <= 1 or len(items) <= 1:
-            out = []
-            for it in items:
-                out.append(_single_threaded(fn, it))
-                bar.update(1)
-            return out
-        out = []
-        for r in Parallel(n_jobs=min(workers, len(items)), backend="loky", return_as="generator")(
-                delayed(_single_threaded)(fn, it) for it in items):
-            out.append(r)
-            bar.update(1)
-        return out
+            return collect(_single_threaded(fn, it) for it in items)
+        return collect(Parallel(n_jobs=min(workers, len(items)), backend="loky", return_as="generator")(
+            delayed(_single_threaded)(fn, it) for it in items))
     finally:
         bar.close()

@@ -72,7 +72,7 @@ def _figure_stages(profile: str) -> dict:
             "cmd": f"aisle experiments expert --profile {profile} --out {res}/expert --quiet",
             "deps": run_deps,
             "params": _MODEL_SECTIONS + ["experiments", "figures"],
-            "outs": [f"{res}/expert"],
+            "outs": [{f"{res}/expert": {"persist": True}}],
         },
         "runs": {
             "cmd": f"aisle experiments runs --profile {profile} --expert {res}/expert --out {res}/runs --quiet",

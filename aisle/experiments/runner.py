@@ -3,7 +3,8 @@
 ``expert``: for each training scenario a trained point needs (one per variant: elements, power,
 rate floor, ...), the expert file holding the most pairs any point asks for of it, made once into
 ``results/<profile>/expert/`` (:func:`aisle.learning.expert.load_or_generate`); smaller dataset
-sizes read prefixes.
+sizes read prefixes. The directory is a DVC ``persist`` output too: a file whose fingerprint
+(scenario, seed, code) still matches is kept, files no point needs are removed.
 
 ``runs``: every point of every figure (:mod:`aisle.experiments.points`), each computed once:
 trainings first (one per training key), then evaluations (one per evaluation key), both in parallel
@@ -39,12 +40,21 @@ from .points import all_points, keys, load, resolve
 
 __all__ = ["expert_stage", "runs_stage", "runs_code_version", "Store"]
 
-#: Modules whose code decides a run's numbers.
-RUN_MODULES = ("aisle.schemes", "aisle.experiments.runner")
+#: Modules whose code decides a run's numbers (their source, transitively, is hashed into the keys).
+RUN_MODULES = ("aisle.schemes",)
+#: The store's layout; bump it when what is stored for a run changes.
+STORE_FORMAT = 1
 
 
 def runs_code_version() -> str:
-    return code_version(RUN_MODULES)
+    return f"{code_version(RUN_MODULES)}-{STORE_FORMAT}"
+
+
+def _cost(r) -> float:
+    """A rough cost of evaluating a point (slots, and the whole-trajectory planning), to start the
+    longest first."""
+    spec = SCHEMES[r.point.scheme]
+    return r.scenario.slots * (40.0 if spec.policy == "plan" else 1.0)
 
 
 class Store:
@@ -129,13 +139,17 @@ def expert_stage(params_path: str | Path, profile: str, out_dir: str | Path, wor
         fp = fingerprint(train_sc, r.lcfg.expert_seed, r.lcfg.warm_start)
         pairs = max(r.lcfg.expert_pairs, need.get(fp, (None, None, 0))[2])
         need[fp] = (train_sc, r.lcfg, pairs)
-    out = []
+    out, keep = [], set()
     for fp, (train_sc, lcfg, pairs) in need.items():
         t0 = time.perf_counter()
         data, path = load_or_generate(out_dir, train_sc, lcfg.expert_seed, pairs,
                                       workers or lcfg.workers, progress, warm_start=lcfg.warm_start)
+        keep.add(path.name)
         out.append({"path": str(path), "pairs": len(data), "episodes": data.n_episodes,
                     "wall_s": time.perf_counter() - t0})
+    for stale in Path(out_dir).glob("expert-*.npz"):      # made for another scenario or other code
+        if stale.name not in keep:
+            stale.unlink()
     return out
 
 
@@ -178,9 +192,8 @@ def runs_stage(params_path: str | Path, profile: str, expert_dir: str | Path, ou
         expert, _ = load_or_generate(expert_dir, train_sc, r.lcfg.expert_seed, r.lcfg.expert_pairs,
                                      warm_start=r.lcfg.warm_start, allow_generate=False)
         todo_train.append((tk, (r.point.scheme, r.scenario, r.lcfg, r.point.seed, expert)))
-    trained = parallel_map(_train_task, [t for _, t in todo_train], workers, scheduler, progress, "train")
-    for (tk, _), tr in zip(todo_train, trained):
-        store.save_trained(tk, tr)
+    parallel_map(_train_task, [t for _, t in todo_train], workers, scheduler, progress, "train",
+                 on_result=lambda i, tr: store.save_trained(todo_train[i][0], tr))      # saved as they come
     t1 = time.perf_counter()
     # evaluations, one per key
     todo_eval, seen = [], set()
@@ -190,9 +203,13 @@ def runs_stage(params_path: str | Path, profile: str, expert_dir: str | Path, ou
         seen.add(ek)
         tr = store.load_trained(tk) if tk is not None else None
         todo_eval.append((ek, tk, r, (r.point.scheme, r.scenario, r.lcfg, r.pcfg, r.point.seed, tr)))
-    evaluated = parallel_map(_eval_task, [t for *_, t in todo_eval], workers, scheduler, progress, "evaluate")
-    for (ek, tk, r, task), (episode, eval_wall, plan_info) in zip(todo_eval, evaluated):
-        _save_eval(store, ek, tk, r, task[5], episode, eval_wall, plan_info)
+    todo_eval.sort(key=lambda e: -_cost(e[2]))                                  # the longest first
+
+    def save(i, result):
+        ek, tk, r, task = todo_eval[i]
+        _save_eval(store, ek, tk, r, task[5], *result)
+
+    parallel_map(_eval_task, [t for *_, t in todo_eval], workers, scheduler, progress, "evaluate", on_result=save)
     t2 = time.perf_counter()
     train_keys = {tk for _, tk, _ in keyed if tk is not None}
     eval_keys = {ek for _, _, ek in keyed}
