@@ -131,8 +131,8 @@ figures:                        # one section per figure: the schemes drawn, and
     quick: {seeds: [0]}
   qos:                          # what a per-user rate floor costs
     schemes: [aisle, upper_bound]
-    paper: {min_rate_bps_hz: [0.0, 0.05, 0.1, 0.2, 0.3], seeds: [0]}
-    quick: {min_rate_bps_hz: [0.0, 0.1], seeds: [0]}
+    paper: {min_rate_bps_hz: [0.0, 0.0025, 0.005, 0.01, 0.02], seeds: [0]}
+    quick: {min_rate_bps_hz: [0.0, 0.01], seeds: [0]}
 
 notebooks:
   scenario:

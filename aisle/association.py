@@ -10,7 +10,7 @@ import numpy as np
 from .channel import irs_load
 from .config import Scenario
 
-__all__ = ["all_associations", "traverse", "Traversal"]
+__all__ = ["all_associations", "best_index", "traverse", "Traversal"]
 
 
 def all_associations(scenario: Scenario) -> np.ndarray:
@@ -29,6 +29,30 @@ def all_associations(scenario: Scenario) -> np.ndarray:
     return grid[keep]
 
 
+def best_index(ee: np.ndarray, floor_met: np.ndarray) -> int:
+    """The traversal's pick among candidate associations (SPEC §7, with the rate floor).
+
+    The highest slot EE among those whose powers meet the rate floor ``noma.min_rate_bps_hz``
+    (P3 reports it); if none meets it, the highest EE of all (P3 then gives each candidate its best
+    split without the floor). With no floor every candidate meets it, so this is the plain argmax.
+    Ties go to the lowest index.
+
+    Parameters
+    ----------
+    ee : ndarray, shape (K,)
+        Slot EE of each candidate (bit/J/Hz).
+    floor_met : bool ndarray, shape (K,)
+        Whether each candidate's powers give every user at least the floor.
+
+    Returns
+    -------
+    int
+    """
+    ee = np.asarray(ee, dtype=float)
+    met = np.asarray(floor_met, dtype=bool)
+    return int(np.argmax(np.where(met, ee, -np.inf))) if met.any() else int(np.argmax(ee))
+
+
 @dataclasses.dataclass
 class Traversal:
     """Outcome of :func:`traverse`: every association's slot record and the best one.
@@ -36,7 +60,7 @@ class Traversal:
     Attributes
     ----------
     best : int
-        Index into ``assocs`` of the highest-EE association.
+        Index into ``assocs`` of the association kept (:func:`best_index`).
     assocs : int ndarray, shape (K, N)
     records : list of SlotRecord
     """
@@ -57,7 +81,7 @@ class Traversal:
 def traverse(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None,
              **slot_kwargs) -> Traversal:
     """The expert (traversal) step: run the slot for every association allowed by C1-C3 and keep
-    the best EE (SPEC §7). ``slot_kwargs`` go to :func:`aisle.slot.run_slot`.
+    the best EE (SPEC §7) among those that meet the rate floor (:func:`best_index`). ``slot_kwargs`` go to :func:`aisle.slot.run_slot`.
 
     Returns
     -------
@@ -67,5 +91,5 @@ def traverse(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
 
     assocs = all_associations(scenario)
     records = [run_slot(scenario, uav_xyz, prev_velocity, a, **slot_kwargs) for a in assocs]
-    best = int(np.argmax([r.ee for r in records]))
+    best = best_index([r.ee for r in records], [r.min_rate_met for r in records])
     return Traversal(best=best, assocs=assocs, records=records)

@@ -270,18 +270,25 @@ def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),)
 
 
 def qos_figure(df):
-    """What a rate floor costs: total EE and the weakest user's mean rate against the floor."""
+    """What a rate floor costs: total EE, the weakest user's mean rate and the share of slots in which
+    every user gets the floor, against the floor."""
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+    cols = ["total_ee", "weakest_user_mean_rate", "slots_floor_met"]
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2), constrained_layout=True)
     for scheme, g in df.groupby("scheme", sort=False):
-        g = g.groupby("min_rate_bps_hz")[["total_ee", "weakest_user_mean_rate"]].mean()
+        g = g.groupby("min_rate_bps_hz")[cols].mean()
         st = _style(scheme)
-        axes[0].plot(g.index, g.total_ee, **st)
-        axes[1].plot(g.index, g.weakest_user_mean_rate, **st)
+        for ax, c in zip(axes, cols):
+            ax.plot(g.index, g[c], **st)
+    floors = np.sort(df.min_rate_bps_hz.unique())
+    axes[1].plot(floors, floors, "k:", lw=1, label="the floor")
     axes[0].set(xlabel="rate floor per user (bit/s/Hz)", ylabel="total EE (bit/J/Hz)", title="Total EE")
     axes[1].set(xlabel="rate floor per user (bit/s/Hz)", ylabel="bit/s/Hz", title="Weakest user's mean rate")
+    axes[2].set(xlabel="rate floor per user (bit/s/Hz)", ylabel="share of slots", ylim=(-0.03, 1.03),
+                title="Slots in which every user gets the floor")
     for ax in axes:
+        ax.xaxis.set_major_locator(plt.MaxNLocator(5))
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     return fig

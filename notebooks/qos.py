@@ -17,9 +17,12 @@
 #
 # Without a per-user rate floor P3 gives all power to the strongest user (docs/model.md), so the
 # paper's schemes serve one user at a time. With `noma.min_rate_bps_hz` every user must get at least
-# that rate (where no power split can, P3 says so and falls back to the best split without it).
-# AISLE (trained with expert data made at each floor) and the upper bound, at each floor of
-# `figures.qos`: total EE, and the mean rate of the worst-served user.
+# that rate: the traversal keeps the best association among those whose P3 meets it, and where none
+# can (far from the users the SNR is too low), the best split without it. AISLE (trained with expert
+# data made at each floor) and the upper bound, at each floor of `figures.qos`: total EE, the mean
+# rate of the worst-served user, and the share of slots in which every user gets the floor. The
+# floors are small because the SNR here is low: where the per-slot greedy UAV settles, beside IRS 1,
+# no split gives every user more than about 0.03 bit/s/Hz (docs/model.md).
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
@@ -43,7 +46,8 @@ print(f"profile {profile}; runs from {runs}")
 # %%
 df = F.qos_data(runs)
 fig = plots.qos_figure(df)
-metrics = {s: {str(r.min_rate_bps_hz): {"total_ee": r.total_ee, "weakest_user_mean_rate": r.weakest_user_mean_rate}
+metrics = {s: {str(r.min_rate_bps_hz): {"total_ee": r.total_ee, "weakest_user_mean_rate": r.weakest_user_mean_rate,
+                                         "slots_floor_met": r.slots_floor_met}
                for r in g.itertuples()} for s, g in df.groupby("scheme")}
 F.write_outputs(out_dir, "qos", fig, df, metrics)
 df

@@ -72,6 +72,18 @@ def test_expert_action_is_the_traversal(small):
     assert env.slot_record(tr.best).ee == tr.best_record.ee
 
 
+def test_expert_action_honours_the_rate_floor(scenario):
+    """At L0 with a 0.01 bit/s/Hz floor the highest-EE association misses it; the expert's pick,
+    like the traversal's, is one that meets it."""
+    s = scenario.replace(min_rate_bps_hz=0.01)
+    env = UavEnv(s)
+    env.reset()
+    recs = env.all_records()
+    a = env.expert_action()
+    assert a == traverse(s, s.start_xyz, None).best
+    assert recs[a].min_rate_met and not recs[int(np.argmax([r.ee for r in recs]))].min_rate_met
+
+
 def test_memo_keys_on_every_input_of_a_slot(small):
     """A memoised record is returned only for the same inputs: a change of the last velocity, of
     FSD's order or of the warm start gives the fresh result of those inputs, not the memo."""

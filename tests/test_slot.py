@@ -67,6 +67,30 @@ def test_traverse_keeps_the_best(scenario):
     assert len(set(np.round(ees, 12))) > 1          # associations do differ
 
 
+@pytest.mark.parametrize("floor, uav, premise", [
+    (0.01, [0.0, 0.0, 100.0], "the highest EE misses the floor, others meet it"),
+    (0.02, [0.0, 0.0, 100.0], "no association meets the floor"),
+])
+def test_traverse_keeps_the_best_that_meets_the_rate_floor(scenario, floor, uav, premise):
+    """Oracle: every association's slot run on its own, the floor checked from the rates of eq. (13)
+    recomputed from the record's gains, powers and order; the kept one is the highest EE of those
+    meeting it, or of all when none does."""
+    s = scenario.replace(min_rate_bps_hz=floor)
+    uav = np.array(uav)
+    recs = [run_slot(s, uav, None, a) for a in all_associations(s)]
+    ee = np.array([r.ee for r in recs])
+    met = np.array([np.all(rates(r.gains_w, r.powers_w, r.order, s.noise_w) >= floor - 1e-7) for r in recs])
+    if met.any():
+        assert not met[np.argmax(ee)], premise
+        want = int(np.flatnonzero(met)[np.argmax(ee[met])])
+    else:
+        want = int(np.argmax(ee))
+    assert (premise == "no association meets the floor") == (not met.any())
+    tr = traverse(s, uav, None)
+    assert tr.best == want
+    assert tr.best_record.ee == ee[want]
+
+
 def test_same_inputs_same_numbers(scenario):
     uav = np.array([50.0, 400.0, 70.0])
     a = run_slot(scenario, uav, np.array([5.0, 5.0]), np.array([1, 0, 1]))

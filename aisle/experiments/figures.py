@@ -98,7 +98,8 @@ def trajectories_data(runs_dir: str | Path, start_xyz) -> dict[str, Episode]:
 
 
 def qos_data(runs_dir: str | Path) -> pd.DataFrame:
-    """Per rate floor: total EE and the weakest user's mean rate for each scheme (and seed)."""
+    """Per rate floor: total EE, the weakest user's mean rate and the share of slots in which every
+    user gets the floor (to 1e-7 bit/s/Hz, P3's own tolerance), for each scheme (and seed)."""
     runs_dir = Path(runs_dir)
     df = load_index(runs_dir)
     df = df[df.figure == "qos"]
@@ -108,6 +109,7 @@ def qos_data(runs_dir: str | Path) -> pd.DataFrame:
         rates = t["rates_bps_hz"]
         rows.append({"scheme": r.scheme, "min_rate_bps_hz": r.x, "seed": r.seed, "total_ee": r.total_ee,
                      "weakest_user_mean_rate": float(rates.mean(axis=0).min()),
+                     "slots_floor_met": float(np.mean(np.all(rates >= r.x - 1e-7, axis=1))),
                      "slots_all_users_served": float(np.mean(np.all(rates > 1e-6, axis=1)))})
     return pd.DataFrame(rows)
 

@@ -29,7 +29,7 @@ import math
 import gymnasium as gym
 import numpy as np
 
-from ..association import all_associations
+from ..association import all_associations, best_index
 from ..channel import composite_gain
 from ..config import Scenario
 from ..energy import flight_power, min_power_speed
@@ -277,8 +277,10 @@ class UavEnv(gym.Env):
         return recs
 
     def expert_action(self) -> int:
-        """The traversal's choice: the action of highest slot EE (ties: the lowest index)."""
-        return int(np.argmax([r.ee for r in self.all_records()]))
+        """The traversal's choice: the action of highest slot EE among those meeting the rate floor
+        (:func:`aisle.association.best_index`; ties: the lowest index)."""
+        recs = self.all_records()
+        return best_index([r.ee for r in recs], [r.min_rate_met for r in recs])
 
     @property
     def total_ee(self) -> float:

@@ -1,0 +1,45 @@
+"""The claims table read from the committed paper-profile figures."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from aisle.experiments.claims import claims_table
+
+FIGURES = Path(__file__).resolve().parents[1] / "figures"
+CLAIMS = ["ordering", "0.8 %", "12,619 s", "FSD converges faster", "+49.9 %", "more elements", "1.4 to 0.9",
+          "+55.6 %", "+7 bit/J/Hz", "0.08 to 1.55", "FSD close to AISLE", "TPS above TDQ", "upper bound bounds"]
+
+
+@pytest.fixture(scope="module")
+def table():
+    if not (FIGURES / "fig5_6_elements.csv").exists():
+        pytest.skip("no paper-profile figures committed")
+    return claims_table(FIGURES)
+
+
+def test_every_claim_of_section_iv_has_its_row(table):
+    for key in CLAIMS:
+        assert table.claim.str.contains(key, regex=False).sum() == 1, key
+    assert table.ours.str.len().min() > 0 and table.note.str.len().min() > 40
+
+
+def test_percentages_recompute_from_the_sweep_csvs(table):
+    """Oracle: the sweep CSV read directly, points picked by their numeric x."""
+    for name, claim, lo, hi in (("fig5_6_elements", "+49.9 %", 100, 250), ("fig7_power", "+55.6 %", 20, 30)):
+        df = pd.read_csv(FIGURES / f"{name}.csv")
+        a = df[df.scheme == "aisle"].astype({"x": float}).groupby("x").total_ee.mean()
+        want = 100 * (a[hi] / a[lo] - 1)
+        got = table.loc[table.claim.str.contains(claim, regex=False), "ours"].item()
+        assert float(got.rstrip(" %")) == pytest.approx(want, abs=0.051)
+
+
+def test_ordering_is_the_mean_over_figs_5_to_8(table):
+    df = pd.concat(pd.read_csv(FIGURES / f"{n}.csv") for n in ("fig5_6_elements", "fig7_power", "fig8_slots"))
+    m = df.groupby("scheme").total_ee.mean()
+    want = " > ".join({"aisle": "AISLE", "fsd": "FSD", "tdq": "TDQ", "tps": "TPS"}[s]
+                      for s in m[["aisle", "fsd", "tdq", "tps"]].sort_values(ascending=False).index)
+    assert table.loc[table.claim.str.contains("ordering"), "ours"].item() == want
