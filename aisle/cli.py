@@ -119,6 +119,9 @@ def _cmd_run(args) -> int:
         raw, scenario, lcfg, pcfg = _load(args)
     except ParamError as err:
         return _fail(str(err))
+    if args.scheme == "planned" and scenario.min_rate_bps_hz > 0:
+        # its association step ranks by sum rate alone (docs/model.md): a floor would be ignored
+        return _fail(f"noma.min_rate_bps_hz: the planned scheme takes no rate floor (got {scenario.min_rate_bps_hz:g})")
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         return _fail(f"--out: {out} exists and is not a directory")

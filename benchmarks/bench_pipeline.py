@@ -2,7 +2,8 @@
 
 Clones the repository's committed HEAD into a temporary directory (no results, no DVC cache: every
 expert set, training and evaluation is computed) and reproduces the profile's pipeline one stage at
-a time in the order ``dvc dag`` gives, timing each ``dvc repro --single-item`` call. The executed
+a time, each after the stages whose outputs it reads, timing each ``dvc repro --single-item`` call.
+The clone's own package is imported (PYTHONPATH), not the editable install's. The executed
 clone is then deleted; nothing is written into the repository but the JSON.
 
 Usage: python benchmarks/bench_pipeline.py [--profile quick|paper] [--out benchmarks/pipeline_<profile>.json]
@@ -64,6 +65,10 @@ def main() -> None:
         subprocess.run(["git", "clone", "-q", str(ROOT), str(repo)], check=True)
         commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=repo, capture_output=True, text=True,
                                 check=True).stdout.strip()
+        env["PYTHONPATH"] = str(repo)
+        where = subprocess.run([sys.executable, "-c", "import aisle; print(aisle.__file__)"], cwd=repo / "notebooks",
+                               env=env, capture_output=True, text=True, check=True).stdout.strip()
+        assert Path(where).resolve().is_relative_to(repo.resolve()), f"aisle imported from {where}, not the clone"
         t_all = time.perf_counter()
         for stage in stage_order(repo, dvcfile):
             target = stage if args.profile == "paper" else f"{dvcfile}:{stage}"

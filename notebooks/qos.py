@@ -22,7 +22,7 @@
 # data made at each floor) and the upper bound, at each floor of `figures.qos`: total EE, the mean
 # rate of the worst-served user, and the share of slots in which every user gets the floor. The
 # floors are small because the SNR here is low: where the per-slot greedy UAV settles, beside IRS 1,
-# no split gives every user more than about 0.03 bit/s/Hz (docs/model.md).
+# no split gives every user more than about 0.04 bit/s/Hz (docs/model.md).
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,

@@ -43,3 +43,24 @@ def test_ordering_is_the_mean_over_figs_5_to_8(table):
     want = " > ".join({"aisle": "AISLE", "fsd": "FSD", "tdq": "TDQ", "tps": "TPS"}[s]
                       for s in m[["aisle", "fsd", "tdq", "tps"]].sort_values(ascending=False).index)
     assert table.loc[table.claim.str.contains("ordering"), "ours"].item() == want
+
+
+def test_a_figure_without_a_scheme_or_with_float_points_drops_only_its_claims(table, tmp_path):
+    """Figures drawn without the upper bound, and a power sweep written as floats (20.0 dBm): the
+    table is still made, the claims that need the upper bound are left out, the rest keep their
+    numbers."""
+    import shutil
+
+    shutil.copytree(FIGURES, tmp_path / "f", ignore=shutil.ignore_patterns("*.png", "*.pdf", "quick"))
+    d = tmp_path / "f"
+    for name in ("fig5_6_elements", "fig7_power", "fig8_slots"):
+        df = pd.read_csv(d / f"{name}.csv")
+        df = df[df.scheme != "upper_bound"]
+        if name == "fig7_power":
+            df = df.assign(x=df.x.astype(float), x_label=df.x.astype(float).astype(str))
+        df.to_csv(d / f"{name}.csv", index=False)
+    other = claims_table(d)
+    assert not other.claim.str.contains("more elements").any()
+    for key in ("+55.6 %", "+49.9 %", "+7 bit/J/Hz"):
+        got = other.loc[other.claim.str.contains(key, regex=False), "ours"].item()
+        assert got == table.loc[table.claim.str.contains(key, regex=False), "ours"].item()

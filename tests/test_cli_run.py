@@ -33,6 +33,8 @@ BAD = {
     "resume without checkpoint": (["--scheme", "aisle", "--resume"], "--resume"),
     "resume an untrained scheme": (["--scheme", "hover", "--resume"], "--resume"),
     "climb faster than V_max": (["--scheme", "tdq", "--set", "learning.dqn.climb_mps=25"], "learning.dqn.climb_mps"),
+    "planned with a rate floor": (["--scheme", "planned", "--set", "noma.min_rate_bps_hz=0.01"],
+                                  "noma.min_rate_bps_hz"),
     "training start outside": (["--scheme", "aisle", "--set", "learning.train_start_xyz_m=[0,0,10]"],
                                "learning.train_start_xyz_m"),
 }

@@ -24,11 +24,14 @@ def _sweep(figures_dir: Path, name: str) -> pd.DataFrame:
     return pd.read_csv(figures_dir / f"{name}.csv")
 
 
-def _mean(df, scheme, col="total_ee"):
-    """Mean over seeds per sweep point, indexed by the point's label as text ("100", "(0, 0)")."""
-    g = df[df.scheme == scheme].groupby("x_label", sort=False)[col].mean()
-    g.index = g.index.astype(str)
-    return g
+def _mean(df, scheme, col="total_ee", by="x"):
+    """Mean over seeds per sweep point of one scheme, NaN dropped: by numeric ``x`` (sorted) or by
+    the point's text label (``by="x_label"``, e.g. the starts "(0, 0)")."""
+    g = df[df.scheme == scheme]
+    if by == "x":
+        g = g.assign(x=pd.to_numeric(g.x, errors="coerce")).dropna(subset=["x"])
+        return g.groupby("x")[col].mean().sort_index().dropna()
+    return g.groupby(g.x_label.astype(str), sort=False)[col].mean().dropna()
 
 
 def _pct(a, b):
@@ -40,36 +43,43 @@ def _where(keys) -> str:
     return ", ".join(keys) if keys else "none"
 
 
+def _num(x: float) -> str:
+    return f"{x:g}"
+
+
 def claims_table(figures_dir: str | Path) -> pd.DataFrame:
     """The claims table (columns claim, figure, paper, ours, note); every number in a note is read
-    from the figures' CSVs and metrics."""
+    from the figures' CSVs and metrics. A claim whose points or schemes the figures lack is left out."""
     d = Path(figures_dir)
     rows = []
 
     def add(claim, figure, paper, ours, note):
         rows.append({"claim": claim, "figure": figure, "paper": paper, "ours": ours, "note": note})
 
+    f4 = json.loads((d / "fig4_dataset_size.json").read_text())
+    conv = {s: {int(k): v.get("converge_wall_s") for k, v in by.items()} for s, by in f4["by_size"].items()}
+    unsettled = [_NAMES[s] for s in ("tdq", "tps") if s in conv and all(v is None for v in conv[s].values())]
     # ordering over Figs. 5-8
     sweeps = {f: _sweep(d, f) for f in ("fig5_6_elements", "fig7_power", "fig8_slots")}
-    means = pd.concat(sweeps.values()).groupby("scheme").total_ee.mean().sort_values(ascending=False)
+    means = pd.concat(sweeps.values()).groupby("scheme").total_ee.mean().dropna().sort_values(ascending=False)
     order = [s for s in means.index if s in _PAPER_ORDER]
-    full = " > ".join(f"{_NAMES[s]} {means[s]:.2f}" for s in means.index)
-    note = f"Mean total EE over every sweep point: {full}. "
-    if order == _PAPER_ORDER:
-        note += "The order matches."
-    else:
-        above = [_NAMES[s] for s in means.index if s in ("fsd", "random", "planned") and means[s] > means["aisle"]]
-        if above:
-            note += (f"AISLE imitates the per-slot greedy expert (upper bound {means['upper_bound']:.3g}), which the "
-                     f"reflected gain holds at an IRS; {', '.join(above)}, not held there, do better. ")
-        weak = [_NAMES[s] for s in ("tdq", "tps") if s in means and means[s] < means["upper_bound"]]
-        if weak:
-            note += f"{' and '.join(weak)} stay below the upper bound: their greedy paths do not reach the users."
-    add("scheme ordering (Figs. 5-8): AISLE > FSD ≈ TDQ > TPS", "5-8", "AISLE > FSD ≈ TDQ > TPS",
-        " > ".join(_NAMES[s] for s in order), note.strip())
+    if order:
+        full = " > ".join(f"{_NAMES.get(s, s)} {means[s]:.2f}" for s in means.index)
+        note = f"Mean total EE over every sweep point: {full}. "
+        if order == _PAPER_ORDER:
+            note += "The order matches."
+        elif "aisle" in means:
+            above = [_NAMES[s] for s in means.index if s in ("fsd", "random", "planned") and means[s] > means["aisle"]]
+            if above and "upper_bound" in means:
+                note += (f"AISLE imitates the per-slot greedy expert (upper bound {means['upper_bound']:.2f}), which "
+                         f"the reflected gain holds at an IRS (docs/model.md); {', '.join(above)} do better. ")
+            if unsettled:
+                note += f"{' and '.join(unsettled)}: training curves that do not settle in the episodes given (Fig. 4)."
+        add("scheme ordering (Figs. 5-8): AISLE > FSD ≈ TDQ > TPS", "5-8", "AISLE > FSD ≈ TDQ > TPS",
+            " > ".join(_NAMES[s] for s in order), note.strip())
     # AISLE vs the upper bound (Fig. 4)
-    f4 = json.loads((d / "fig4_dataset_size.json").read_text())
-    gaps = {int(k): v["gap_to_upper_bound_pct"] for k, v in f4["by_size"].get("aisle", {}).items()}
+    gaps = {int(k): v["gap_to_upper_bound_pct"] for k, v in f4["by_size"].get("aisle", {}).items()
+            if v.get("gap_to_upper_bound_pct") is not None}
     if gaps:
         smallest = min(gaps)
         add("AISLE about 0.8 % from the upper bound (Fig. 4)", "4", "0.8 %",
@@ -78,79 +88,80 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             "Same size of gap: AISLE learns the traversal's associations, and with the expert's associations the "
             "episode is the upper bound's; the remaining gap is slots where the greedy policy picks another one.")
     # convergence time
-    conv = {s: {int(k): v["converge_wall_s"] for k, v in by.items()} for s, by in f4["by_size"].items()}
     a = conv.get("aisle", {})
     if a:
         lo, hi = min(a), max(a)
         fmt = lambda v: "not converged" if v is None else f"{v:.0f} s"            # noqa: E731
         curve = pd.read_csv(d / "fig4_dataset_size.csv")
         curve = curve[(curve.kind == "curve") & (curve.scheme == "aisle") & (curve.expert_pairs == lo)]
-        n_ep = int(curve.episode.max()) + 1
-        train_s = f4["by_size"]["aisle"][str(lo)]["train_wall_s"]
-        slots = int(_sweep(d, "fig8_slots").slots.min())
+        train_s = f4["by_size"]["aisle"][str(lo)].get("train_wall_s")
+        how = (f"Training here takes {train_s:.0f} s for {int(curve.episode.max()) + 1} episodes at {lo} pairs "
+               "(convex subproblems compiled once and warm-started, repeated slots memoised; docs/benchmarks.md), "
+               "against the paper's hours; " if len(curve) and train_s is not None else "")
         add("AISLE converges in 12,619 s at 2000 pairs, 11,658 s at 6000", "4(f)", "12,619 s → 11,658 s",
             f"{fmt(a[lo])} at {lo} → {fmt(a[hi])} at {hi}",
-            f"Training here takes {train_s:.0f} s for {n_ep} episodes of {slots} slots "
-            f"({1e3 * train_s / (n_ep * slots):.1f} ms per slot: convex subproblems compiled once and warm-started, "
-            "repeated slots memoised), against the paper's hours; when it counts as converged depends on when the "
-            "soft policy stops straying from the expert (the spikes of Fig. 4).")
+            how + "when it counts as converged depends on when the soft policy stops straying from the expert "
+            "(the spikes of Fig. 4), and learning starts only once the online replay holds as many transitions as "
+            "the expert set.")
         f_ = conv.get("fsd", {})
         faster = [k for k in a if f_.get(k) is not None and a[k] is not None and f_[k] < a[k]]
         add("FSD converges faster than AISLE (Fig. 4(f))", "4(f)", "at every size",
-            f"at {len(faster)} of {len(a)} sizes ({_where(str(k) for k in sorted(faster))} pairs)",
+            f"at {len(faster)} of {len(a)} sizes" + (f" ({', '.join(str(k) for k in sorted(faster))} pairs)" if faster else ""),
             "FSD's P3 keeps one order and only optimises powers, so its slots are cheaper; whether it also settles "
             "in fewer episodes depends on when its soft policy stops straying.")
     # elements
     f5 = sweeps["fig5_6_elements"]
     ae, ue = _mean(f5, "aisle"), _mean(f5, "upper_bound")
-    if "100" in ae.index and "250" in ae.index:
-        trapped = "50" in ue.index and ue["100"] < ue["50"]
-        add("+49.9 % EE from 100² to 250² elements (AISLE, Fig. 5)", "5", "+49.9 %", f"{_pct(ae['100'], ae['250']):+.1f} %",
-            f"From {ae['100']:.3g} to {ae['250']:.3g} bit/J/Hz" + (
-                ": at 100² AISLE's expert settles beside IRS 1, far from the users (below its own "
-                f"{ue['50']:.3g} at 50²), so the sweep starts low and the relative rise is large." if trapped else
+    if {100, 250} <= set(ae.index):
+        trapped = {50, 100} <= set(ue.index) and ue[100] < ue[50]
+        add("+49.9 % EE from 100² to 250² elements (AISLE, Fig. 5)", "5", "+49.9 %", f"{_pct(ae[100], ae[250]):+.1f} %",
+            f"From {ae[100]:.3g} to {ae[250]:.3g} bit/J/Hz" + (
+                f": at 100² the upper bound (AISLE's expert) is below its own {ue[50]:.3g} at 50² (the trap, "
+                "docs/model.md), so the sweep starts low and the relative rise is large." if trapped else
                 ": the reflected term grows as the square of the element count."))
     if len(ue) > 1:
-        falls = [f"{k0}² → {k1}²" for k0, k1 in zip(ue.index[:-1], ue.index[1:]) if ue[k1] < ue[k0]]
+        falls = [f"{_num(k0)}² → {_num(k1)}²" for k0, k1 in zip(ue.index[:-1], ue.index[1:]) if ue[k1] < ue[k0]]
         add("more elements, more EE (Fig. 5)", "5", "rises at every step",
             "upper bound " + " → ".join(f"{v:.3g}" for v in ue.to_numpy()),
-            ("Falls at " + ", ".join(falls) + ": with more elements the reflected gain near an IRS is strong enough to "
-             "hold the per-slot greedy UAV there (docs/model.md, the trap).") if falls else
+            ("Falls at " + ", ".join(falls) + ": with more elements the reflected gain near an IRS can hold the "
+             "per-slot greedy UAV there (docs/model.md, the trap).") if falls else
             f"Rises at every step, as in the paper ({ue.iloc[0]:.3g} → {ue.iloc[-1]:.3g} bit/J/Hz).")
     thr = _mean(f5, "aisle", "avg_effective_throughput")
-    steps = np.diff(thr.to_numpy())
-    add("effective-throughput steps shrink from 1.4 to 0.9 bit/s/Hz (Fig. 6)", "6", "1.4 → 0.9",
-        " → ".join(f"{s:+.2f}" for s in steps) if len(steps) else "-",
-        "Our SNR is far lower than the paper's (about 0 dB at 100 m with all power, docs/model.md), so fewer slots "
-        "clear R_min = 1 bit/s/Hz and the steps follow where the UAV ends up, not a saturating probability.")
+    if len(thr) > 1:
+        add("effective-throughput steps shrink from 1.4 to 0.9 bit/s/Hz (Fig. 6)", "6", "1.4 → 0.9",
+            " → ".join(f"{s:+.2f}" for s in np.diff(thr.to_numpy())),
+            "Our SNR is far lower than the paper's (about 0 dB at 100 m with all power, docs/model.md), so fewer "
+            "slots clear R_min = 1 bit/s/Hz and the steps follow where the UAV ends up, not a saturating probability.")
     # power
     f7 = sweeps["fig7_power"]
     ap, up = _mean(f7, "aisle"), _mean(f7, "upper_bound")
-    if "20" in ap.index and "30" in ap.index:
-        off = [f"{k} dBm" for k in ap.index if k in up.index and abs(_pct(up[k], ap[k])) > 5]
-        add("+55.6 % EE from 20 to 30 dBm (AISLE, Fig. 7)", "7", "+55.6 %", f"{_pct(ap['20'], ap['30']):+.1f} %",
-            f"The upper bound rises {_pct(up['20'], up['30']):+.0f} % too: at low SNR the rate grows almost linearly "
-            "with the transmit power, which stays far below the flight power"
-            + (f"; AISLE departs from its expert by more than 5 % at {_where(off)}." if off else "."))
+    if {20, 30} <= set(ap.index):
+        note = ""
+        if {20, 30} <= set(up.index):
+            off = [f"{_num(k)} dBm" for k in ap.index if k in up.index and abs(_pct(up[k], ap[k])) > 5]
+            note = (f"The upper bound rises {_pct(up[20], up[30]):+.0f} % too: at low SNR the rate grows almost "
+                    "linearly with the transmit power, which stays far below the flight power"
+                    + (f"; AISLE departs from its expert by more than 5 % at {_where(off)}." if off else "."))
+        add("+55.6 % EE from 20 to 30 dBm (AISLE, Fig. 7)", "7", "+55.6 %", f"{_pct(ap[20], ap[30]):+.1f} %",
+            note or "The upper bound is not in this figure.")
     # slots
     f8 = sweeps["fig8_slots"]
-    a8 = f8[f8.scheme == "aisle"].groupby("x").total_ee.mean().sort_index()
-    t8 = f8[f8.scheme == "tdq"].groupby("x").total_ee.mean().sort_index()
+    a8, t8 = _mean(f8, "aisle"), _mean(f8, "tdq")
     if len(a8) > 1:
         per200 = float(np.mean(np.diff(a8.to_numpy()) / np.diff(a8.index.to_numpy()) * 200))
         add("about +7 bit/J/Hz per extra 200 slots (AISLE, Fig. 8)", "8", "+7 per 200 slots", f"{per200:+.2f} per 200 slots",
-            f"A settled slot gives {per200 / 200:.4f} bit/J/Hz here (beside the IRS that holds the greedy expert) "
-            "against the paper's 7/200 = 0.035: the SPEC's constants give a far lower SNR.")
-    if len(a8) > 1 and len(t8) == len(a8):
+            f"A settled slot gives {per200 / 200:.4f} bit/J/Hz here against the paper's 7/200 = 0.035: the SPEC's "
+            "constants give a far lower SNR (docs/model.md).")
+    if len(a8) > 1 and a8.index.equals(t8.index):
         g = (a8 - t8).to_numpy()
         add("AISLE − TDQ gap widens from 0.08 to 1.55 bit/J/Hz (Fig. 8)", "8", "0.08 → 1.55", f"{g[0]:.2f} → {g[-1]:.2f}",
             "Widens because both per-slot EEs are roughly constant once settled; its size follows how far from the "
             "users TDQ's greedy path settles.")
     # starts
     f9 = _sweep(d, "fig9_start")
-    a9, s9 = _mean(f9, "aisle"), _mean(f9, "fsd")
-    if len(a9):
-        rel = {k: _pct(a9[k], s9[k]) for k in a9.index if k in s9.index}
+    a9, s9 = _mean(f9, "aisle", by="x_label"), _mean(f9, "fsd", by="x_label")
+    rel = {k: _pct(a9[k], s9[k]) for k in a9.index if k in s9.index and a9[k] != 0}
+    if rel:
         close = [k for k, v in rel.items() if abs(v) <= 10]
         above = [k for k, v in rel.items() if v > 10]
         below = [k for k, v in rel.items() if v < -10]
@@ -159,11 +170,13 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             f"Within 10 % from {_where(close)}; FSD above AISLE from {_where(above)}, below from {_where(below)}. "
             "FSD keeps the order of the first slot for the whole flight and AISLE imitates the greedy expert, so "
             "which is ahead follows which of them an IRS holds from that start.")
-        tp, td = _mean(f9, "tps"), _mean(f9, "tdq")
-        above = [k for k in tp.index if k in td.index and tp[k] > td[k]]
+    tp, td = _mean(f9, "tps", by="x_label"), _mean(f9, "tdq", by="x_label")
+    common = [k for k in tp.index if k in td.index]
+    if common:
+        above = [k for k in common if tp[k] > td[k]]
         add("TPS above TDQ only from (0, 500) (Fig. 9)", "9", "(0, 500) only", _where(above),
-            "Both DQN baselines are undertrained in the episodes given (Fig. 4's curves do not settle); their "
-            "ordering from a start is not stable across seeds (docs/benchmarks.md).")
+            ("Both DQN baselines' training curves do not settle in the episodes given (Fig. 4); " if unsettled else "")
+            + "their ordering from a start is not stable across seeds (docs/benchmarks.md).")
     # the upper bound against the trajectory-level result
     tj = json.loads((d / "trajectories.json").read_text())
     if "planned" in tj and "upper_bound" in tj:
@@ -171,7 +184,8 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
         add("the upper bound bounds the schemes (Figs. 4-9)", "4-9, trajectories", "an upper bound",
             f"planned {tj['planned']['total_ee']:.3g} = {ratio:.2f} × upper bound {tj['upper_bound']['total_ee']:.3g}",
             "The paper's upper bound is the per-slot greedy optimum: planning all slots at once (aisle/planning.py) "
-            "flies past the IRS that holds it and serves the user from above.")
+            "flies past the IRS that holds it and serves the user from above." if ratio > 1 else
+            "The trajectory-level plan does not beat the per-slot greedy run here.")
     return pd.DataFrame(rows)
 
 
