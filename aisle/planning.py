@@ -43,7 +43,7 @@ from .energy import flight_power, min_power_speed
 from .noma import order_by_gain, rates
 from .power import ZETAS, solve_p3
 from .results import Episode
-from .solvers import CachedProblem, CompiledConic, SolveStats, solve
+from .solvers import CachedProblem, CompiledConic, SolveStats, clarabel_status, solve
 from .trajectory import LENGTH_SCALE_M, _gain_tangent
 
 __all__ = ["Plan", "PlanningConfig", "plan_trajectory", "circle_start", "evaluate", "improve", "to_episode"]
@@ -368,15 +368,12 @@ class _Chain:
         Pm = sp.csc_matrix((p_vals[self.p_k, self.p_t], self.p_indices, self.p_indptr),
                            shape=(self.n_global, self.n_global))
         solver = self._clarabel.DefaultSolver(Pm, q, A, b.T.ravel(), self.cones, dm["settings"])
-        import time as _time
-
-        t0 = _time.perf_counter()
+        t0 = time.perf_counter()
         sol = solver.solve()
-        self.solve_time_s = _time.perf_counter() - t0
-        status = str(sol.status)
-        if status != "Solved":
-            return {"AlmostSolved": cp.OPTIMAL_INACCURATE, "PrimalInfeasible": cp.INFEASIBLE,
-                    "DualInfeasible": cp.UNBOUNDED}.get(status, cp.SOLVER_ERROR)
+        self.solve_time_s = time.perf_counter() - t0
+        status = clarabel_status(sol)
+        if status != cp.OPTIMAL:
+            return status
         x = np.asarray(sol.x, float)
         self.values = {"L": x[self.l_global]}
         self.objective = -float(sol.obj_val)      # the blocks' objective has no constant: max f = -min(-f)

@@ -274,10 +274,9 @@ class CompiledConic:
         t0 = time.perf_counter()
         sol = self._solver.solve()
         self.solve_time_s = time.perf_counter() - t0
-        status = str(sol.status)
-        if status != "Solved":
-            return {"AlmostSolved": cp.OPTIMAL_INACCURATE, "PrimalInfeasible": cp.INFEASIBLE,
-                    "DualInfeasible": cp.UNBOUNDED}.get(status, cp.SOLVER_ERROR)
+        status = clarabel_status(sol)
+        if status != cp.OPTIMAL:
+            return status
         x = np.asarray(sol.x, float)
         self.values = {name: x[c:c + size].reshape(shape, order="F") for name, (c, size, shape) in self._var_cols.items()}
         return cp.OPTIMAL
@@ -289,15 +288,27 @@ class CompiledConic:
         cvxpy canonicalises it from scratch: the cost of not compiling once.
         """
         self._push_to_cvxpy()
-        problem = cp.Problem(self.problem.objective, self.problem.constraints) if rebuild else self.problem
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", UserWarning)
-            problem.solve(solver=cp.CLARABEL, **CLARABEL_OPTIONS)
-        stats = problem.solver_stats
-        self.solve_time_s = float(stats.solve_time or 0.0) if stats is not None else 0.0
-        if problem.status == cp.OPTIMAL:
-            self.values = {name: np.asarray(v.value, float) for name, v in self.variables.items()}
-        return problem.status
+        return _solve_through_cvxpy(self, rebuild)
+
+
+def clarabel_status(sol) -> str:
+    """A Clarabel solution's status as cvxpy's status string (what :func:`solve` checks)."""
+    return {"Solved": cp.OPTIMAL, "AlmostSolved": cp.OPTIMAL_INACCURATE, "PrimalInfeasible": cp.INFEASIBLE,
+            "DualInfeasible": cp.UNBOUNDED}.get(str(sol.status), cp.SOLVER_ERROR)
+
+
+def _solve_through_cvxpy(owner, rebuild: bool) -> str:
+    """``owner.problem.solve`` with Clarabel (a fresh Problem if ``rebuild``); fills ``owner.values``
+    and ``owner.solve_time_s`` as the compiled path does."""
+    problem = cp.Problem(owner.problem.objective, owner.problem.constraints) if rebuild else owner.problem
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        problem.solve(solver=cp.CLARABEL, **CLARABEL_OPTIONS)
+    stats = problem.solver_stats
+    owner.solve_time_s = float(stats.solve_time or 0.0) if stats is not None else 0.0
+    if problem.status == cp.OPTIMAL:
+        owner.values = {name: np.asarray(v.value, float) for name, v in owner.variables.items()}
+    return problem.status
 
 
 class CachedProblem:
@@ -332,15 +343,7 @@ class CachedProblem:
         return self.solve_with_cvxpy()
 
     def solve_with_cvxpy(self, rebuild: bool = False) -> str:
-        problem = cp.Problem(self.problem.objective, self.problem.constraints) if rebuild else self.problem
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", UserWarning)
-            problem.solve(solver=cp.CLARABEL, **CLARABEL_OPTIONS)
-        stats = problem.solver_stats
-        self.solve_time_s = float(stats.solve_time or 0.0) if stats is not None else 0.0
-        if problem.status == cp.OPTIMAL:
-            self.values = {name: np.asarray(v.value, float) for name, v in self.variables.items()}
-        return problem.status
+        return _solve_through_cvxpy(self, rebuild)
 
 
 #: How :func:`solve` calls the solver: "fast" (CompiledConic.run), "cvxpy" (problem.solve with
