@@ -12,13 +12,22 @@ __all__ = ["scenario_figure", "slot_solvers_figure", "trajectories_figure", "fig
            "qos_figure", "SCHEME_STYLE"]
 
 
-def _draw_sites(ax, scenario: Scenario) -> None:
+def _draw_sites(ax, scenario: Scenario, labels: bool = False, irs_altitude: bool = False) -> None:
+    """Users, IRSs and the UAV start on an area map; with ``labels`` each user and IRS named
+    (``irs_altitude``: the IRS's height in its label)."""
     ax.scatter(scenario.users_xyz[:, 0], scenario.users_xyz[:, 1], marker="o", c="tab:blue",
                edgecolors="k", label="users", zorder=3)
     ax.scatter(scenario.irs_xyz[:, 0], scenario.irs_xyz[:, 1], marker="X", s=90, c="tab:red",
                edgecolors="k", label="IRSs", zorder=3)
     ax.scatter([scenario.start_xyz[0]], [scenario.start_xyz[1]], marker="^", s=90, c="tab:green",
                edgecolors="k", label="UAV start", zorder=3)
+    if not labels:
+        return
+    for i, u in enumerate(scenario.users_xyz):
+        ax.annotate(f"user {i}", u[:2], textcoords="offset points", xytext=(5, 5))
+    for s, r in enumerate(scenario.irs_xyz):
+        ax.annotate(f"IRS {s} ({r[2]:g} m)" if irs_altitude else f"IRS {s}", r[:2], textcoords="offset points",
+                    xytext=(6, 6) if irs_altitude else (6, -12))
 
 
 def scenario_figure(scenario: Scenario, amap: AltitudeMap, speeds_mps: np.ndarray | None = None):
@@ -35,11 +44,7 @@ def scenario_figure(scenario: Scenario, amap: AltitudeMap, speeds_mps: np.ndarra
         speeds_mps = np.linspace(0.0, scenario.v_max_mps * 1.5, 301)
     fig, axes = plt.subplots(2, 2, figsize=(11, 9), constrained_layout=True)
     ax = axes[0, 0]
-    _draw_sites(ax, scenario)
-    for i, u in enumerate(scenario.users_xyz):
-        ax.annotate(f"user {i}", u[:2], textcoords="offset points", xytext=(5, 5))
-    for s, r in enumerate(scenario.irs_xyz):
-        ax.annotate(f"IRS {s} ({r[2]:g} m)", r[:2], textcoords="offset points", xytext=(6, 6))
+    _draw_sites(ax, scenario, labels=True, irs_altitude=True)
     ax.set(xlim=(-10, scenario.area_m[0] + 10), ylim=(-10, scenario.area_m[1] + 10),
            xlabel="x (m)", ylabel="y (m)", title="Area", aspect="equal")
     ax.legend(loc="upper left", fontsize=8)
@@ -150,11 +155,7 @@ def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
 
     fig, axes = plt.subplots(2, 2, figsize=(12, 9), constrained_layout=True)
     ax = axes[0, 0]
-    _draw_sites(ax, scenario)
-    for i, u in enumerate(scenario.users_xyz):
-        ax.annotate(f"user {i}", u[:2], textcoords="offset points", xytext=(5, 5))
-    for s, r in enumerate(scenario.irs_xyz):
-        ax.annotate(f"IRS {s}", r[:2], textcoords="offset points", xytext=(6, -12))
+    _draw_sites(ax, scenario, labels=True)
     for name, ep in episodes.items():
         p = ep.positions
         line, = ax.plot(p[:, 0], p[:, 1], lw=1.2, label=f"{name} ({ep.total_ee:.3f} bit/J/Hz)")

@@ -30,14 +30,6 @@ out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: 
 # %%
 from pathlib import Path
 
-from aisle.experiments import figures as F
-from aisle.experiments.points import load
-from aisle import plots
-
-raw = load(params_path)
-runs = Path(runs_dir) if runs_dir else Path(params_path).parent / "results" / profile / "runs"
-print(f"profile {profile}; runs from {runs}")
-
 # %%
 from aisle.experiments.claims import claims_table, claims_markdown
 

@@ -32,14 +32,12 @@ runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
 # %%
-from pathlib import Path
-
 from aisle.experiments import figures as F
 from aisle.experiments.points import load
 from aisle import plots
 
 raw = load(params_path)
-runs = Path(runs_dir) if runs_dir else Path(params_path).parent / "results" / profile / "runs"
+runs = F.runs_path(params_path, profile, runs_dir)
 print(f"profile {profile}; runs from {runs}")
 
 # %%

@@ -27,20 +27,11 @@ runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
 # %%
-from pathlib import Path
-
 from aisle.experiments import figures as F
-from aisle.experiments.points import load
-from aisle import plots
 
-raw = load(params_path)
-runs = Path(runs_dir) if runs_dir else Path(params_path).parent / "results" / profile / "runs"
+runs = F.runs_path(params_path, profile, runs_dir)
 print(f"profile {profile}; runs from {runs}")
 
 # %%
-df = F.sweep_data(runs, "fig9_start")
-fig = plots.sweep_figure(df, F.X_LABEL["fig9_start"], (("total_ee", "total EE (bit/J/Hz)"),))
-metrics = {"total_ee": F.figure_metrics(df, "total_ee"),
-           "avg_effective_throughput": F.figure_metrics(df, "avg_effective_throughput")}
-F.write_outputs(out_dir, "fig9_start", fig, df, metrics)
+df = F.sweep_outputs(runs, "fig9_start", out_dir, plot_tables=False)   # the starts are not a numeric axis
 df.pivot_table(index="scheme", columns="x_label", values="total_ee", sort=False)

@@ -38,6 +38,7 @@ import pandas as pd
 
 from aisle import Scenario
 from aisle.config import load_params
+from aisle.experiments.figures import episode_table
 from aisle.learning.config import LearningConfig
 from aisle.planning import PlanningConfig
 from aisle.plots import trajectories_figure
@@ -72,14 +73,8 @@ totals = pd.DataFrame([{"scheme": name, "total EE (bit/J/Hz)": ep.total_ee,
 totals
 
 # %%
-rows = []
-for name, ep in episodes.items():
-    served = np.argmax(ep.rates_bps_hz, axis=1)
-    for t in range(ep.slots):
-        x, y, z = ep.positions[t + 1]
-        rows.append(dict(scheme=name, t=t, x=x, y=y, z=z, served_user=int(served[t]), ee=ep.ee[t]))
 if out_csv:
-    pd.DataFrame(rows).to_csv(out_csv, index=False)
+    episode_table(episodes).to_csv(out_csv, index=False)
 fig = trajectories_figure(scenario, episodes, "Per-slot greedy (the paper's upper bound) and the planned trajectory")
 if out_png:
     fig.savefig(out_png, dpi=110, metadata={"Software": None})

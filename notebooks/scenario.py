@@ -34,7 +34,7 @@ out_png = None            # where to write the figure (None: nowhere)
 import numpy as np
 import pandas as pd
 
-from aisle import Scenario, w_to_dbm
+from aisle import Scenario
 from aisle.association import all_associations
 from aisle.channel import gain_parts
 from aisle.energy import flight_power, min_power_speed

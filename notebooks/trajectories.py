@@ -27,33 +27,23 @@ runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
 # %%
-from pathlib import Path
-
 from aisle.experiments import figures as F
 from aisle.experiments.points import load
 from aisle import plots
 
 raw = load(params_path)
-runs = Path(runs_dir) if runs_dir else Path(params_path).parent / "results" / profile / "runs"
+runs = F.runs_path(params_path, profile, runs_dir)
 print(f"profile {profile}; runs from {runs}")
 
 # %%
-import numpy as np
 import pandas as pd
 
-from aisle import Scenario
 from aisle.experiments.points import resolve, figure_points
 
 default = resolve(raw, profile, figure_points(raw, profile, "trajectories")[0]).scenario
 episodes = F.trajectories_data(runs, default.start_xyz)
 fig = plots.trajectories_figure(default, episodes)
-rows = []
-for name, ep in episodes.items():
-    served = np.argmax(ep.rates_bps_hz, axis=1)
-    for t in range(ep.slots):
-        x, y, z = ep.positions[t + 1]
-        rows.append(dict(scheme=name, t=t, x=x, y=y, z=z, served_user=int(served[t]), ee=ep.ee[t]))
-table = pd.DataFrame(rows)
+table = F.episode_table(episodes)
 metrics = {name: {"total_ee": ep.total_ee, "last_position_m": ep.positions[-1].tolist()} for name, ep in episodes.items()}
 F.write_outputs(out_dir, "trajectories", fig, table, metrics)
 pd.DataFrame(metrics).T

@@ -2,16 +2,12 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 
-from aisle.channel import composite_gain
 from aisle.config import load_params
 from aisle.energy import flight_power
 from aisle.learning.config import LearningConfig
-from aisle.noma import rates
 from aisle.planning import (LN2, PlanningConfig, _initial_allocation, _plan_problem, _position_step, circle_start,
                             evaluate)
 from aisle.schemes import run_scheme

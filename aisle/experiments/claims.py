@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-__all__ = ["claims_table", "claims_markdown"]
+__all__ = ["claims_table", "claims_markdown", "write_claims"]
 
 _PAPER_ORDER = ["aisle", "fsd", "tdq", "tps"]
 _NAMES = {"aisle": "AISLE", "fsd": "FSD", "tdq": "TDQ", "tps": "TPS", "upper_bound": "upper bound",
@@ -196,3 +196,14 @@ def claims_markdown(table: pd.DataFrame, profile: str) -> str:
     for r in table.itertuples():
         lines.append(f"| {r.claim} | {r.figure} | {r.paper} | {r.ours} | {r.note} |")
     return "\n".join(lines) + "\n"
+
+
+def write_claims(table: pd.DataFrame, out_dir: str | Path | None, profile: str) -> None:
+    """``claims.csv``, ``claims.md`` and ``claims.json`` (claim -> paper, ours: DVC metrics) in
+    ``out_dir``; nothing when it is None (an interactive run)."""
+    if out_dir is None:
+        return
+    out = Path(out_dir)
+    table.to_csv(out / "claims.csv", index=False)
+    (out / "claims.md").write_text(claims_markdown(table, profile))
+    (out / "claims.json").write_text(table.set_index("claim")[["paper", "ours"]].to_json(indent=2) + "\n")

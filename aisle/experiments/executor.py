@@ -68,8 +68,7 @@ def parallel_map(fn: Callable, items: Iterable, workers: int = 1, scheduler: str
         if scheduler:
             from dask.distributed import Client
 
-            with Client(scheduler) as client, parallel_config(backend="dask", wait_for_workers_timeout=60):
-                del client
+            with Client(scheduler), parallel_config(backend="dask", wait_for_workers_timeout=60):
                 return collect(Parallel(n_jobs=-1, return_as="generator")(
                     delayed(_single_threaded)(fn, it) for it in items))
         if workers <= 1 or len(items) <= 1:

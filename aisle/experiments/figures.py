@@ -14,14 +14,21 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .. import plots
 from ..results import Episode, read_slots_csv
 
-__all__ = ["load_index", "fig4_data", "sweep_data", "trajectories_data", "qos_data", "figure_metrics",
-           "write_outputs", "wide", "X_LABEL"]
+__all__ = ["runs_path", "load_index", "fig4_data", "sweep_data", "sweep_outputs", "trajectories_data",
+           "episode_table", "qos_data", "figure_metrics", "write_outputs", "wide", "X_LABEL"]
 
 #: The x-axis of each sweep figure.
 X_LABEL = {"fig4_dataset_size": "expert dataset size (pairs)", "fig5_6_elements": "reflecting elements (J_b = J_I)",
            "fig7_power": "p_max (dBm)", "fig8_slots": "slots T", "fig9_start": "UAV start", "qos": "rate floor (bit/s/Hz)"}
+
+
+def runs_path(params_path: str | Path, profile: str, runs_dir: str | Path | None = None) -> Path:
+    """The run store a notebook reads: ``runs_dir`` if given, else ``results/<profile>/runs`` beside
+    the params file."""
+    return Path(runs_dir) if runs_dir else Path(params_path).parent / "results" / profile / "runs"
 
 
 def load_index(runs_dir: str | Path) -> pd.DataFrame:
@@ -88,13 +95,23 @@ def trajectories_data(runs_dir: str | Path, start_xyz) -> dict[str, Episode]:
     out = {}
     for _, r in df.drop_duplicates("scheme").iterrows():
         t = read_slots_csv(runs_dir / "eval" / r.eval_key / "slots.csv")
-        vel = t["velocity"]
         out[r.scheme] = Episode(positions=np.vstack([np.asarray(start_xyz, float)[None], t["position"]]),
                                 assoc=t["assoc"], order=t["order"], powers_w=t["powers_w"], gains_w=t["gains_w"],
                                 rates_bps_hz=t["rates_bps_hz"], flight_power_w=t["p_flight_w"],
                                 transmit_power_w=t["p_comm_w"], ee=t["ee"], solver_failures=int(r.solver_failures))
-        del vel
     return out
+
+
+def episode_table(episodes: dict[str, Episode]) -> pd.DataFrame:
+    """One row per scheme and slot: position after the slot (m), the served user (highest rate) and
+    the slot EE, as the trajectory views plot them."""
+    rows = []
+    for name, ep in episodes.items():
+        served = np.argmax(ep.rates_bps_hz, axis=1)
+        for t in range(ep.slots):
+            x, y, z = ep.positions[t + 1]
+            rows.append(dict(scheme=name, t=t, x=x, y=y, z=z, served_user=int(served[t]), ee=ep.ee[t]))
+    return pd.DataFrame(rows)
 
 
 def qos_data(runs_dir: str | Path) -> pd.DataFrame:
@@ -112,6 +129,24 @@ def qos_data(runs_dir: str | Path) -> pd.DataFrame:
                      "slots_floor_met": float(np.mean(np.all(rates >= r.x - 1e-7, axis=1))),
                      "slots_all_users_served": float(np.mean(np.all(rates > 1e-6, axis=1)))})
     return pd.DataFrame(rows)
+
+
+#: Panels of a sweep figure: column, axis label, and the name of its wide table for ``dvc plots``.
+SWEEP_PANELS = {"total_ee": ("total EE (bit/J/Hz)", "plot"),
+                "avg_effective_throughput": ("average effective throughput (bit/s/Hz)", "throughput_plot")}
+
+
+def sweep_outputs(runs_dir: str | Path, figure: str, out_dir: str | Path | None, panels=("total_ee",),
+                  plot_tables: bool = True) -> pd.DataFrame:
+    """A sweep figure end to end (Figs. 5-9): its data, one panel per column of ``panels`` against
+    the sweep's x, metrics for total EE and effective throughput, and (``plot_tables``, for a
+    numeric x) a wide table per panel; written by :func:`write_outputs`. Returns the tidy table."""
+    df = sweep_data(runs_dir, figure)
+    fig = plots.sweep_figure(df, X_LABEL[figure], tuple((c, SWEEP_PANELS[c][0]) for c in panels))
+    metrics = {c: figure_metrics(df, c) for c in SWEEP_PANELS}
+    tables = {SWEEP_PANELS[c][1]: wide(df, "x", c) for c in panels} if plot_tables else None
+    write_outputs(out_dir, figure, fig, df, metrics, tables)
+    return df
 
 
 def figure_metrics(df: pd.DataFrame, value: str = "total_ee") -> dict:

@@ -30,7 +30,7 @@ from pathlib import Path
 
 import torch
 
-from ..learning.expert import ExpertData, load_or_generate
+from ..learning.expert import load_or_generate
 from ..learning.loop import LOG_COLUMNS, format_row
 from ..results import time_to_converge, write_json, write_slots_csv, write_text
 from ..schemes import SCHEMES, Trained, evaluate_scheme, train_scheme
