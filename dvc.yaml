@@ -74,6 +74,7 @@ stages:
     - aisle/channel.py
     - aisle/config.py
     - aisle/energy.py
+    - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
@@ -503,7 +504,19 @@ stages:
       --no-progress-bar -p params_path ../params.yaml -p profile paper -p out_dir ../figures
     deps:
     - notebooks/claims.py
+    - aisle/__init__.py
+    - aisle/association.py
+    - aisle/channel.py
+    - aisle/config.py
+    - aisle/energy.py
+    - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
+    - aisle/noma.py
+    - aisle/power.py
+    - aisle/slot.py
+    - aisle/solvers.py
+    - aisle/trajectory.py
+    - aisle/verify.py
     - figures/fig4_dataset_size.csv
     - figures/fig4_dataset_size.json
     - figures/fig5_6_elements.csv

@@ -24,19 +24,14 @@
 # uses the paper profile's results and writes nothing (it shows its figure).
 params_path = "../params.yaml"
 profile = "paper"
-runs_dir = None              # default: ../results/<profile>/runs
-out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
+out_dir = None               # where to write claims.md/.csv/.json; None: write nothing
 
 # %%
 from pathlib import Path
 
-# %%
-from aisle.experiments.claims import claims_table, claims_markdown
+from aisle.experiments import claims as C
 
 figures_dir = Path(out_dir) if out_dir else Path(params_path).parent / "figures" / ("" if profile == "paper" else profile)
-table = claims_table(figures_dir)
-if out_dir is not None:
-    table.to_csv(Path(out_dir) / "claims.csv", index=False)
-    (Path(out_dir) / "claims.md").write_text(claims_markdown(table, profile))
-    (Path(out_dir) / "claims.json").write_text(table.set_index("claim")[["paper", "ours"]].to_json(indent=2) + "\n")
+table = C.claims_table(figures_dir)
+C.write_claims(table, out_dir, profile)
 table

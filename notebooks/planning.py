@@ -38,7 +38,7 @@ import pandas as pd
 
 from aisle import Scenario
 from aisle.config import load_params
-from aisle.experiments.figures import episode_table
+from aisle.experiments import figures as F
 from aisle.learning.config import LearningConfig
 from aisle.planning import PlanningConfig
 from aisle.plots import trajectories_figure
@@ -74,7 +74,7 @@ totals
 
 # %%
 if out_csv:
-    episode_table(episodes).to_csv(out_csv, index=False)
+    F.episode_table(episodes).to_csv(out_csv, index=False)
 fig = trajectories_figure(scenario, episodes, "Per-slot greedy (the paper's upper bound) and the planned trajectory")
 if out_png:
     fig.savefig(out_png, dpi=110, metadata={"Software": None})

@@ -405,7 +405,19 @@ stages:
       --no-progress-bar -p params_path ../params.yaml -p profile quick -p out_dir ../figures/quick
     deps:
     - notebooks/claims.py
+    - aisle/__init__.py
+    - aisle/association.py
+    - aisle/channel.py
+    - aisle/config.py
+    - aisle/energy.py
+    - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
+    - aisle/noma.py
+    - aisle/power.py
+    - aisle/slot.py
+    - aisle/solvers.py
+    - aisle/trajectory.py
+    - aisle/verify.py
     - figures/quick/fig4_dataset_size.csv
     - figures/quick/fig4_dataset_size.json
     - figures/quick/fig5_6_elements.csv

@@ -48,7 +48,8 @@ def notebook_modules(name: str) -> list[str]:
                 cand = f"{node.module}.{a.name}"
                 if (ROOT / Path(*cand.split("."))).with_suffix(".py").is_file():
                     out.add(cand)
-    return sorted(out)
+    # importing a.b.c runs a/__init__ and a/b/__init__ too (as aisle.sources.package_imports counts them)
+    return sorted({".".join(m.split(".")[:k]) for m in out for k in range(1, m.count(".") + 2)})
 
 
 def _notebook_cmd(name: str, profile: str, params: dict) -> str:
