@@ -9,18 +9,18 @@ stages:
     deps:
     - notebooks/scenario.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/noma.py
     params:
     - scenario
     - channel
@@ -38,19 +38,26 @@ stages:
     deps:
     - notebooks/slot_solvers.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/studies.py
-    - aisle/trajectory.py
-    - aisle/verify.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/analysis/studies.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/noma.py
+    - aisle/slot/__init__.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/slot/traversal.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
     params:
     - scenario
     - channel
@@ -70,33 +77,41 @@ stages:
     deps:
     - notebooks/planning.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
-    - aisle/learning/config.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/planning.py
-    - aisle/plots.py
-    - aisle/pool.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/planning/__init__.py
+    - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot.py
-    - aisle/solvers.py
+    - aisle/slot/__init__.py
+    - aisle/slot/pool.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
     - aisle/sources.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     params:
     - scenario
     - channel
@@ -115,11 +130,11 @@ stages:
     cmd: aisle experiments expert --profile paper --out results/paper/expert --quiet
     deps:
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
     - aisle/cli.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
@@ -127,23 +142,30 @@ stages:
     - aisle/experiments/runner.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
-    - aisle/learning/config.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
-    - aisle/noma.py
-    - aisle/planning.py
-    - aisle/pool.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/planning/__init__.py
+    - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot.py
-    - aisle/solvers.py
+    - aisle/slot/__init__.py
+    - aisle/slot/pool.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
     - aisle/sources.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     params:
     - scenario
     - channel
@@ -162,11 +184,11 @@ stages:
     deps:
     - results/paper/expert
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
     - aisle/cli.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
@@ -174,23 +196,30 @@ stages:
     - aisle/experiments/runner.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
-    - aisle/learning/config.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
-    - aisle/noma.py
-    - aisle/planning.py
-    - aisle/pool.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/planning/__init__.py
+    - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot.py
-    - aisle/solvers.py
+    - aisle/slot/__init__.py
+    - aisle/slot/pool.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
     - aisle/sources.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     params:
     - scenario
     - channel
@@ -212,34 +241,42 @@ stages:
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
-    - aisle/learning/config.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/planning.py
-    - aisle/plots.py
-    - aisle/pool.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/planning/__init__.py
+    - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot.py
-    - aisle/solvers.py
+    - aisle/slot/__init__.py
+    - aisle/slot/pool.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
     - aisle/sources.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/paper/runs
     params:
     - figures.fig4_dataset_size
@@ -264,21 +301,23 @@ stages:
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/paper/runs
     params:
     - figures.fig5_6_elements
@@ -305,21 +344,23 @@ stages:
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/paper/runs
     params:
     - figures.fig7_power
@@ -344,21 +385,23 @@ stages:
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/paper/runs
     params:
     - figures.fig8_slots
@@ -383,21 +426,23 @@ stages:
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/paper/runs
     params:
     - figures.fig9_start
@@ -420,34 +465,42 @@ stages:
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
-    - aisle/learning/config.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/planning.py
-    - aisle/plots.py
-    - aisle/pool.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/planning/__init__.py
+    - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot.py
-    - aisle/solvers.py
+    - aisle/slot/__init__.py
+    - aisle/slot/pool.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
     - aisle/sources.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/paper/runs
     params:
     - figures.trajectories
@@ -469,21 +522,23 @@ stages:
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/paper/runs
     params:
     - figures.qos
@@ -505,18 +560,12 @@ stages:
     deps:
     - notebooks/claims.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
-    - aisle/noma.py
-    - aisle/power.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - figures/fig4_dataset_size.csv
     - figures/fig4_dataset_size.json
     - figures/fig5_6_elements.csv

@@ -1,13 +1,14 @@
 """AISLE workbench: multi-IRS assisted UAV NOMA downlink (IEEE TWC 2024), reference implementation.
 
-Modules, one per physical concept: :mod:`aisle.config` (the Scenario), :mod:`aisle.channel`
-(eqs. 1-12), :mod:`aisle.noma` (eq. 13, C7-C9), :mod:`aisle.energy` (eq. 15, EE),
-:mod:`aisle.verify` (C1-C11), :mod:`aisle.association` (the association set).
+The package is layered; each layer is a folder and imports only from the layers below it
+(docs/architecture.md; ``tests/test_layers.py`` checks it):
+
+``config`` (params.yaml, typed) -> ``model`` (eqs. 1-16, C1-C11) -> ``solvers`` (compiled conic
+problems) -> ``slot`` (P2, P3, one slot, the traversal) -> ``learning`` and ``planning`` ->
+``schemes`` -> ``analysis`` -> ``experiments`` -> ``cli``.
 """
 
-from . import association, channel, energy, noma, verify
 from .config import ParamError, Scenario, dbm_to_w, w_to_dbm
 
-__all__ = ["Scenario", "ParamError", "dbm_to_w", "w_to_dbm", "channel", "noma", "energy",
-           "verify", "association"]
+__all__ = ["Scenario", "ParamError", "dbm_to_w", "w_to_dbm"]
 __version__ = "0.1.0"

@@ -93,8 +93,8 @@ def run_fingerprint(raw: dict, scheme: str, seed: int) -> str:
 def _load(args):
     """Params with overrides -> (raw tree, Scenario, LearningConfig, PlanningConfig); ParamError on
     bad input."""
-    from .learning.config import LearningConfig
-    from .planning import PlanningConfig
+    from .config.learning import LearningConfig
+    from .planning.planner import PlanningConfig
 
     overrides = dict(parse_override(item) for item in args.overrides)
     raw = load_params(args.params, overrides)
@@ -230,8 +230,8 @@ def _cmd_experiments(args) -> int:
 def main(argv: list[str] | None = None) -> int:
     args = _build_parser().parse_args(argv)
     if args.command == "params" and args.action == "check":
-        from .learning.config import LearningConfig
-        from .planning import PlanningConfig
+        from .config.learning import LearningConfig
+        from .planning.planner import PlanningConfig
 
         try:
             scenario = Scenario.from_yaml(args.path)

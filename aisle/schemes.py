@@ -33,15 +33,14 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from .config import Scenario
+from .config import LearningConfig, PlanningConfig, Scenario
 from .learning.agents import DQN, GreedyQ, IQLearn
-from .learning.config import LearningConfig
 from .learning.env import UavEnv, move_set
 from .learning.expert import joint_transitions, load_or_generate
-from .learning.loop import greedy_episode, train
-from .planning import PlanningConfig, plan_trajectory, to_episode
-from .pool import SlotPool
-from .results import Episode, time_to_converge
+from .learning.loop import greedy_episode, time_to_converge, train
+from .model.episode import Episode
+from .planning.planner import plan_trajectory, to_episode
+from .slot.pool import SlotPool
 
 __all__ = ["SCHEMES", "SchemeSpec", "RunResult", "Trained", "make_env", "run_scheme", "train_scheme",
            "evaluate_scheme"]

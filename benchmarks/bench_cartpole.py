@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from aisle.learning.agents import IQLearn  # noqa: E402
-from aisle.learning.config import IQConfig  # noqa: E402
+from aisle.config.learning import IQConfig  # noqa: E402
 from aisle.learning.loop import train_offline  # noqa: E402
 from aisle.learning.networks import QNetwork  # noqa: E402
 

@@ -22,8 +22,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from aisle.config import Scenario, load_params  # noqa: E402
-from aisle.learning.config import LearningConfig  # noqa: E402
-from aisle.planning import PlanningConfig  # noqa: E402
+from aisle.config.learning import LearningConfig  # noqa: E402
+from aisle.config.planning import PlanningConfig  # noqa: E402
 from aisle.schemes import run_scheme  # noqa: E402
 
 

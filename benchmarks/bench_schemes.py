@@ -25,7 +25,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from aisle.config import Scenario, load_params, parse_override  # noqa: E402
-from aisle.learning.config import LearningConfig  # noqa: E402
+from aisle.config.learning import LearningConfig  # noqa: E402
 from aisle.learning.expert import load_or_generate  # noqa: E402
 from aisle.schemes import SCHEMES, run_scheme  # noqa: E402
 

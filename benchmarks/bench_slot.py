@@ -25,16 +25,16 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-import aisle.solvers as solvers  # noqa: E402
+import aisle.solvers.compiled as solvers  # noqa: E402
 from aisle import Scenario  # noqa: E402
-from aisle.association import traverse  # noqa: E402
-from aisle.channel import composite_gain  # noqa: E402
-from aisle.noma import order_by_gain  # noqa: E402
-from aisle.power import solve_p3  # noqa: E402
-from aisle.slot import run_slot  # noqa: E402
+from aisle.slot.traversal import traverse  # noqa: E402
+from aisle.model.channel import composite_gain  # noqa: E402
+from aisle.model.noma import order_by_gain  # noqa: E402
+from aisle.slot.power import solve_p3  # noqa: E402
+from aisle.slot.run import run_slot  # noqa: E402
 from aisle.learning.env import UavEnv  # noqa: E402
-from aisle.pool import SlotPool  # noqa: E402
-from aisle.trajectory import solve_p2  # noqa: E402
+from aisle.slot.pool import SlotPool  # noqa: E402
+from aisle.slot.position import solve_p2  # noqa: E402
 
 
 def states(scenario, n, seed):

@@ -26,9 +26,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from aisle import Scenario  # noqa: E402
-from aisle.association import all_associations  # noqa: E402
+from aisle.model.associations import all_associations  # noqa: E402
 from aisle.learning.expert import episode_start  # noqa: E402
-from aisle.slot import run_slot  # noqa: E402
+from aisle.slot.run import run_slot  # noqa: E402
 
 
 def main() -> None:

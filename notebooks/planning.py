@@ -39,9 +39,9 @@ import pandas as pd
 from aisle import Scenario
 from aisle.config import load_params
 from aisle.experiments import figures as F
-from aisle.learning.config import LearningConfig
-from aisle.planning import PlanningConfig
-from aisle.plots import trajectories_figure
+from aisle.config.learning import LearningConfig
+from aisle.config.planning import PlanningConfig
+from aisle.analysis.plots import trajectories_figure
 from aisle.schemes import run_scheme
 
 raw = load_params(params_path, overrides)

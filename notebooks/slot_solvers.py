@@ -44,12 +44,12 @@ import numpy as np
 import pandas as pd
 
 from aisle import Scenario
-from aisle.association import traverse
-from aisle.channel import composite_gain
-from aisle.noma import order_by_gain, rates
-from aisle.plots import slot_solvers_figure
-from aisle.power import solve_p3
-from aisle.studies import min_rate_sweep, p2_gap_study, p2_trace, p3_gap_study
+from aisle.slot.traversal import traverse
+from aisle.model.channel import composite_gain
+from aisle.model.noma import order_by_gain, rates
+from aisle.analysis.plots import slot_solvers_figure
+from aisle.slot.power import solve_p3
+from aisle.analysis.studies import min_rate_sweep, p2_gap_study, p2_trace, p3_gap_study
 
 from aisle.config import load_params
 

@@ -29,7 +29,7 @@ out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: 
 # %%
 from aisle.experiments import figures as F
 from aisle.experiments.points import load
-from aisle import plots
+from aisle.analysis import plots
 
 raw = load(params_path)
 runs = F.runs_path(params_path, profile, runs_dir)

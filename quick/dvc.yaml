@@ -7,11 +7,11 @@ stages:
     cmd: aisle experiments expert --profile quick --out results/quick/expert --quiet
     deps:
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
     - aisle/cli.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
@@ -19,23 +19,30 @@ stages:
     - aisle/experiments/runner.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
-    - aisle/learning/config.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
-    - aisle/noma.py
-    - aisle/planning.py
-    - aisle/pool.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/planning/__init__.py
+    - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot.py
-    - aisle/solvers.py
+    - aisle/slot/__init__.py
+    - aisle/slot/pool.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
     - aisle/sources.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     params:
     - scenario
     - channel
@@ -55,11 +62,11 @@ stages:
     deps:
     - results/quick/expert
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
     - aisle/cli.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
@@ -67,23 +74,30 @@ stages:
     - aisle/experiments/runner.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
-    - aisle/learning/config.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
-    - aisle/noma.py
-    - aisle/planning.py
-    - aisle/pool.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/planning/__init__.py
+    - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot.py
-    - aisle/solvers.py
+    - aisle/slot/__init__.py
+    - aisle/slot/pool.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
     - aisle/sources.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     params:
     - scenario
     - channel
@@ -106,34 +120,42 @@ stages:
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
-    - aisle/learning/config.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/planning.py
-    - aisle/plots.py
-    - aisle/pool.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/planning/__init__.py
+    - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot.py
-    - aisle/solvers.py
+    - aisle/slot/__init__.py
+    - aisle/slot/pool.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
     - aisle/sources.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/quick/runs
     params:
     - figures.fig4_dataset_size
@@ -159,21 +181,23 @@ stages:
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/quick/runs
     params:
     - figures.fig5_6_elements
@@ -201,21 +225,23 @@ stages:
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/quick/runs
     params:
     - figures.fig7_power
@@ -241,21 +267,23 @@ stages:
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/quick/runs
     params:
     - figures.fig8_slots
@@ -281,21 +309,23 @@ stages:
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/quick/runs
     params:
     - figures.fig9_start
@@ -319,34 +349,42 @@ stages:
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
-    - aisle/learning/config.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/planning.py
-    - aisle/plots.py
-    - aisle/pool.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/planning/__init__.py
+    - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot.py
-    - aisle/solvers.py
+    - aisle/slot/__init__.py
+    - aisle/slot/pool.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
     - aisle/sources.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/quick/runs
     params:
     - figures.trajectories
@@ -369,21 +407,23 @@ stages:
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/maps.py
-    - aisle/noma.py
-    - aisle/plots.py
-    - aisle/power.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - results/quick/runs
     params:
     - figures.qos
@@ -406,18 +446,12 @@ stages:
     deps:
     - notebooks/claims.py
     - aisle/__init__.py
-    - aisle/association.py
-    - aisle/channel.py
-    - aisle/config.py
-    - aisle/energy.py
+    - aisle/config/__init__.py
+    - aisle/config/learning.py
+    - aisle/config/params.py
+    - aisle/config/planning.py
     - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
-    - aisle/noma.py
-    - aisle/power.py
-    - aisle/slot.py
-    - aisle/solvers.py
-    - aisle/trajectory.py
-    - aisle/verify.py
     - figures/quick/fig4_dataset_size.csv
     - figures/quick/fig4_dataset_size.json
     - figures/quick/fig5_6_elements.csv

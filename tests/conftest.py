@@ -61,7 +61,7 @@ def expert_dir(tmp_path_factory) -> Path:
 @pytest.fixture(scope="session")
 def tiny(expert_dir):
     """(raw params, Scenario, LearningConfig) of the tiny setting."""
-    from aisle.learning.config import LearningConfig
+    from aisle.config.learning import LearningConfig
 
     raw = load_params(PARAMS, {**TINY, "learning.expert_dir": str(expert_dir)})
     scenario = Scenario.from_dict(raw)

@@ -5,9 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from aisle.association import all_associations
-from aisle.channel import (composite_gain, composite_gain_explicit, gain_parts, rows_per_user,
-                           steering_vector)
+from aisle.model.associations import all_associations
+from aisle.model.channel import composite_gain, composite_gain_explicit, gain_parts, rows_per_user, steering_vector
 
 
 def random_case(scenario, rng):

@@ -162,7 +162,7 @@ LEARNING_RULES = {
 @pytest.mark.parametrize("case", sorted(LEARNING_RULES))
 def test_each_learning_rule_names_its_key(case, write_params):
     from aisle.config import load_params
-    from aisle.learning.config import LearningConfig
+    from aisle.config.learning import LearningConfig
 
     changes, key, words = LEARNING_RULES[case]
     raw = load_params(write_params(changes))
@@ -173,7 +173,7 @@ def test_each_learning_rule_names_its_key(case, write_params):
 
 
 def test_learning_defaults_read_as_documented(raw_params, scenario):
-    from aisle.learning.config import LearningConfig
+    from aisle.config.learning import LearningConfig
 
     lc = LearningConfig.from_dict(raw_params, scenario)
     assert lc.batch == 32 and lc.iq.chi_c == 0.5 and lc.iq.loss == "value_expert" and lc.hidden == (64, 64)

@@ -5,8 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from aisle.energy import (effective_throughput, flight_power, induced_power, min_power_speed,
-                          slot_energy_efficiency, total_power, transmit_power)
+from aisle.model.energy import effective_throughput, flight_power, induced_power, min_power_speed, slot_energy_efficiency, total_power, transmit_power
 
 
 def speed(v):

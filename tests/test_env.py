@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from aisle.association import all_associations, traverse
-from aisle.energy import flight_power, min_power_speed
+from aisle.model.associations import all_associations
+from aisle.slot.traversal import traverse
+from aisle.model.energy import flight_power, min_power_speed
 from aisle.learning.env import UavEnv, move_set, normalise_position
-from aisle.slot import run_fixed_slot, run_slot
+from aisle.slot.run import run_fixed_slot, run_slot
 
 
 @pytest.fixture(scope="module")
@@ -164,7 +165,7 @@ def test_hover_slot_uses_zero_speed_power(scenario):
 
 
 def test_fsd_order_is_fixed_at_the_start(small):
-    from aisle.channel import composite_gain
+    from aisle.model.channel import composite_gain
 
     env = UavEnv(small, fix_order=True)
     env.reset()
@@ -176,7 +177,7 @@ def test_fsd_order_is_fixed_at_the_start(small):
 
 
 def test_traversal_on_worker_processes_equals_the_serial_one(small):
-    from aisle.pool import SlotPool
+    from aisle.slot.pool import SlotPool
 
     serial = UavEnv(small)
     serial.set_state(np.array([300.0, 120.0, 90.0]), np.array([4.0, -3.0]))

@@ -186,5 +186,5 @@ def test_every_stage_depends_on_every_module_it_imports(tiny_run):
 
 def test_dependency_files_are_transitive():
     files = dependency_files(["aisle.experiments.figures"])
-    assert "aisle/results.py" in files and "aisle/verify.py" in files          # figures -> results -> verify
+    assert "aisle/results.py" in files and "aisle/model/verify.py" in files    # figures -> results -> episode -> verify
     assert "aisle/schemes.py" not in files                                      # figures never import a solver run

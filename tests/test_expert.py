@@ -5,11 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from aisle.association import all_associations, traverse
+from aisle.model.associations import all_associations
+from aisle.slot.traversal import traverse
 from aisle.learning.env import UavEnv, move_set, normalise_position
 from aisle.learning.expert import (ExpertData, episode_start, expert_path, fingerprint, generate,
                                    joint_transitions, load_or_generate)
-from aisle.slot import run_fixed_slot
+from aisle.slot.run import run_fixed_slot
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,7 @@ import pytest
 import torch
 
 from aisle.learning.agents import DQN, IQLearn, epsilon_at, iq_loss, soft_value, td_loss
-from aisle.learning.config import DQNConfig, IQConfig
+from aisle.config.learning import DQNConfig, IQConfig
 from aisle.learning.loop import greedy_episode, train, train_offline
 from aisle.learning.networks import QNetwork
 from aisle.learning.replay import ReplayBuffer

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from aisle.noma import c9_violation, order_by_gain, order_to_w, rates, rates_w, sum_rate, w_to_order
+from aisle.model.noma import c9_violation, order_by_gain, order_to_w, rates, rates_w, sum_rate, w_to_order
 
 NOISE = 1e-11
 

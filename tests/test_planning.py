@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 
 from aisle.config import load_params
-from aisle.energy import flight_power
-from aisle.learning.config import LearningConfig
-from aisle.planning import (LN2, PlanningConfig, _initial_allocation, _plan_problem, _position_step, circle_start,
-                            evaluate)
+from aisle.model.energy import flight_power
+from aisle.config.learning import LearningConfig
+from aisle.planning.planner import LN2, _initial_allocation, _plan_problem, _position_step, circle_start, evaluate
+from aisle.config.planning import PlanningConfig
 from aisle.schemes import run_scheme
-from aisle.solvers import SolveStats
+from aisle.solvers.compiled import SolveStats
 
 from .conftest import PARAMS
 
@@ -60,8 +60,8 @@ def _recompute_total(sc, ep):
     """The total EE from the element-level channel (steering vectors, eqs. 1-10), the rates
     written with the w matrix (eq. 13 with C7-C8), and the flight power: independent of the
     closed form the planner uses."""
-    from aisle.channel import composite_gain_explicit
-    from aisle.noma import order_to_w, rates_w
+    from aisle.model.channel import composite_gain_explicit
+    from aisle.model.noma import order_to_w, rates_w
 
     total = 0.0
     for t in range(ep.slots):
@@ -119,7 +119,7 @@ def test_chained_blocks_equal_the_whole_problem_built_by_cvxpy(scenario, model):
     sc = scenario.replace(slots=12, energy_model=model)
     stats = SolveStats()
     start = _initial_allocation(sc, circle_start(sc, 1, 32.0), stats)
-    from aisle.planning import _chain
+    from aisle.planning.planner import _chain
 
     chained = _position_step(sc, start, stats, max_iter=1, tol=0.0, chained=True)
     whole = _position_step(sc, start, stats, max_iter=1, tol=0.0, chained=False)

@@ -8,9 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from aisle.noma import c9_violation, rates
-from aisle.power import ZETAS, project_to_order, solve_p3
-from aisle.verify import verify
+from aisle.model.noma import c9_violation, rates
+from aisle.slot.power import ZETAS, project_to_order, solve_p3
+from aisle.model.verify import verify
 
 
 def scenario_n(scenario, n, rng):

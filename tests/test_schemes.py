@@ -11,17 +11,19 @@ import pytest
 import torch
 
 import aisle.schemes as schemes
-from aisle.association import all_associations, traverse
-from aisle.channel import composite_gain
+from aisle.model.associations import all_associations
+from aisle.slot.traversal import traverse
+from aisle.model.channel import composite_gain
 from aisle.cli import main
-from aisle.energy import effective_throughput, flight_power
+from aisle.model.energy import effective_throughput, flight_power
 from aisle.learning.agents import IQLearn
-from aisle.learning.config import IQConfig
+from aisle.config.learning import IQConfig
 from aisle.learning.expert import ExpertData, generate
 from aisle.learning.loop import LOG_COLUMNS, train_offline
-from aisle.noma import rates
-from aisle.results import read_slots_csv, slot_columns, time_to_converge
-from aisle.verify import verify
+from aisle.model.noma import rates
+from aisle.results import read_slots_csv, slot_columns
+from aisle.learning.loop import time_to_converge
+from aisle.model.verify import verify
 
 from .conftest import PARAMS, TINY
 
@@ -102,7 +104,7 @@ def test_slots_recompute_from_the_model_and_pass_the_verifier(runs, name, tiny):
 def test_upper_bound_is_the_traversal_from_l0(runs, tiny, warm, expert_dir, tmp_path):
     """Independent oracle: run_slot for every association, the best kept; warm, each association
     starts from its own solution of the slot before; not warm, the paper's traverse()."""
-    from aisle.slot import run_slot
+    from aisle.slot.run import run_slot
 
     _, sc, _ = tiny
     if warm:

@@ -5,12 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from aisle.association import all_associations, traverse
-from aisle.channel import composite_gain
-from aisle.energy import flight_power, transmit_power
-from aisle.noma import rates
-from aisle.slot import run_slot
-from aisle.verify import verify
+from aisle.model.associations import all_associations
+from aisle.slot.traversal import traverse
+from aisle.model.channel import composite_gain
+from aisle.model.energy import flight_power, transmit_power
+from aisle.model.noma import rates
+from aisle.slot.run import run_slot
+from aisle.model.verify import verify
 
 
 def one_slot_report(scenario, uav, rec):
@@ -39,8 +40,8 @@ def test_record_is_consistent_and_feasible(scenario):
 
 def test_alternation_beats_its_starting_point(scenario):
     """The slot's EE is at least that of P2 alone at the paper's initial order and powers."""
-    from aisle.noma import order_by_gain
-    from aisle.trajectory import solve_p2
+    from aisle.model.noma import order_by_gain
+    from aisle.slot.position import solve_p2
 
     uav = np.array([300.0, 100.0, 120.0])
     assoc = np.array([1, 1, 0])

@@ -6,14 +6,14 @@ import cvxpy as cp
 import numpy as np
 import pytest
 
-import aisle.solvers as solvers
-from aisle.association import traverse
-from aisle.channel import composite_gain
-from aisle.noma import order_by_gain
-from aisle.power import solve_p3
-from aisle.slot import run_slot
-from aisle.trajectory import solve_p2
-from aisle.verify import verify
+import aisle.solvers.compiled as solvers
+from aisle.slot.traversal import traverse
+from aisle.model.channel import composite_gain
+from aisle.model.noma import order_by_gain
+from aisle.slot.power import solve_p3
+from aisle.slot.run import run_slot
+from aisle.slot.position import solve_p2
+from aisle.model.verify import verify
 
 
 def test_fast_path_equals_cvxpy(scenario, monkeypatch):
@@ -46,9 +46,9 @@ def test_recorded_data_map_equals_cvxpy_canonicalisation(scenario):
     """The matrices CompiledConic records reproduce cvxpy's problem data at new parameter values."""
     import scipy.sparse as sp
 
-    from aisle.planning import _slot_block
-    from aisle.power import _fixed_order_problem, _penalty_problem
-    from aisle.trajectory import _trajectory_problem
+    from aisle.planning.planner import _slot_block
+    from aisle.slot.power import _fixed_order_problem, _penalty_problem
+    from aisle.slot.position import _trajectory_problem
 
     rng = np.random.default_rng(1)
     solve_p2(scenario, np.array([100.0, 200.0, 90.0]), None, np.array([0, 1, 0]),

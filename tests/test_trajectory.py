@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from aisle.studies import random_p2_state
-from aisle.trajectory import _trajectory_problem, dense_search, slot_ee, solve_p2
+from aisle.analysis.studies import random_p2_state
+from aisle.slot.position import _trajectory_problem, dense_search, slot_ee, solve_p2
 
 
 def random_state(scenario, rng, model):

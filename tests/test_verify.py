@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from aisle.noma import order_to_w
-from aisle.verify import ConstraintError, verify
+from aisle.model.noma import order_to_w
+from aisle.model.verify import ConstraintError, verify
 
 T = 5
 

@@ -14,8 +14,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .. import plots
-from ..results import Episode, read_slots_csv
+from ..analysis import plots
+from ..model.episode import Episode
+from ..results import read_slots_csv
 
 __all__ = ["runs_path", "load_index", "fig4_data", "sweep_data", "sweep_outputs", "trajectories_data",
            "episode_table", "qos_data", "figure_metrics", "write_outputs", "wide", "X_LABEL"]

@@ -32,8 +32,8 @@ from typing import Any
 import numpy as np
 
 from ..config import ParamError, Scenario, check_section, load_params
-from ..learning.config import LearningConfig
-from ..planning import PlanningConfig
+from ..config.learning import LearningConfig
+from ..planning.planner import PlanningConfig
 
 __all__ = ["FIGURES", "PROFILES", "Point", "Resolved", "figure_points", "all_points", "resolve", "keys",
            "experiments_config"]

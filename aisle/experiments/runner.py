@@ -31,8 +31,8 @@ from pathlib import Path
 import torch
 
 from ..learning.expert import load_or_generate
-from ..learning.loop import LOG_COLUMNS, format_row
-from ..results import time_to_converge, write_json, write_slots_csv, write_text
+from ..learning.loop import LOG_COLUMNS, format_row, time_to_converge
+from ..results import write_json, write_slots_csv, write_text
 from ..schemes import SCHEMES, Trained, evaluate_scheme, train_scheme
 from ..sources import code_version
 from .executor import parallel_map, scheduler_address

@@ -9,7 +9,7 @@
 """
 
 from .agents import DQN, IQLearn, iq_loss, soft_value, td_loss
-from .config import DQNConfig, IQConfig, LearningConfig
+from ..config.learning import DQNConfig, IQConfig, LearningConfig
 from .env import UavEnv, move_set, normalise_position
 from .expert import ExpertData, load_or_generate
 from .loop import greedy_episode, train, train_offline

@@ -29,12 +29,12 @@ import math
 import gymnasium as gym
 import numpy as np
 
-from ..association import all_associations, best_index
-from ..channel import composite_gain
+from ..model.associations import all_associations, best_index
+from ..model.channel import composite_gain
 from ..config import Scenario
-from ..energy import flight_power, min_power_speed
-from ..noma import order_by_gain
-from ..slot import SlotRecord, run_fixed_slot, run_slot
+from ..model.energy import flight_power, min_power_speed
+from ..model.noma import order_by_gain
+from ..slot.run import SlotRecord, run_fixed_slot, run_slot
 
 __all__ = ["UavEnv", "normalise_position", "move_set", "HEADINGS"]
 

@@ -15,13 +15,13 @@ import time
 
 import numpy as np
 
-from .channel import composite_gain, gain_coefficients
-from .config import Scenario
-from .energy import flight_power, transmit_power
-from .noma import order_by_gain
+from ..model.channel import composite_gain, gain_coefficients
+from ..config import Scenario
+from ..model.energy import flight_power, transmit_power
+from ..model.noma import order_by_gain
 from .power import ZETAS, solve_p3
-from .solvers import SolveStats
-from .trajectory import solve_p2
+from ..solvers.compiled import SolveStats
+from .position import solve_p2
 
 __all__ = ["SlotRecord", "run_slot", "run_fixed_slot"]
 

@@ -10,7 +10,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..config import ParamError, Scenario, check_section
+from .params import ParamError, Scenario, check_section
 
 __all__ = ["LearningConfig", "IQConfig", "DQNConfig", "LEARNING_SCHEMA"]
 

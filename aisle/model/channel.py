@@ -16,7 +16,7 @@ from typing import NamedTuple, Sequence
 
 import numpy as np
 
-from .config import Scenario
+from ..config import Scenario
 
 __all__ = [
     "irs_load", "rows_per_user", "GainCoefficients", "gain_coefficients", "gain_terms", "link_distances",

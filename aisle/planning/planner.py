@@ -36,15 +36,15 @@ from functools import lru_cache
 import cvxpy as cp
 import numpy as np
 
-from .association import all_associations
-from .channel import composite_gain, gain_coefficients, link_distances
-from .config import Scenario
-from .energy import flight_power, min_power_speed
-from .noma import order_by_gain, rates
-from .power import ZETAS, solve_p3
-from .results import Episode
-from .solvers import CachedProblem, CompiledConic, SolveStats, clarabel_status, solve
-from .trajectory import LENGTH_SCALE_M, _gain_tangent
+from ..model.associations import all_associations
+from ..model.channel import composite_gain, gain_coefficients, link_distances
+from ..config import PlanningConfig, Scenario
+from ..model.energy import flight_power, min_power_speed
+from ..model.noma import order_by_gain, rates
+from ..slot.power import ZETAS, solve_p3
+from ..model.episode import Episode
+from ..solvers.compiled import CachedProblem, CompiledConic, SolveStats, clarabel_status, solve
+from ..slot.position import LENGTH_SCALE_M, _gain_tangent
 
 __all__ = ["Plan", "PlanningConfig", "plan_trajectory", "circle_start", "evaluate", "improve", "to_episode"]
 
@@ -54,31 +54,6 @@ _ACTIVE_Q = 1e-6
 #: C4 is imposed with this relative margin (2e-5 m, above Clarabel's feasibility tolerance in the
 #: problem's 100 m units); a step that still breaks it is rejected.
 _C4_MARGIN = 1e-6
-
-
-PLANNING_SCHEMA = {"radius_m": "pos", "explore_iter": "int_pos", "rounds": "int_pos", "max_iter": "int_pos",
-                   "tol": "pos"}
-
-
-@dataclasses.dataclass(frozen=True)
-class PlanningConfig:
-    """``planning:`` in params.yaml (see :func:`plan_trajectory` for each value)."""
-
-    radius_m: float = 32.0
-    explore_iter: int = 12
-    rounds: int = 8
-    max_iter: int = 40
-    tol: float = 1e-4
-
-    @classmethod
-    def from_dict(cls, raw) -> "PlanningConfig":
-        """Validate ``raw["planning"]`` (a bad value raises ParamError naming its key)."""
-        from .config import check_section
-
-        body = raw.get("planning")
-        check_section("planning", body, PLANNING_SCHEMA)
-        return cls(radius_m=float(body["radius_m"]), explore_iter=body["explore_iter"], rounds=body["rounds"],
-                   max_iter=body["max_iter"], tol=float(body["tol"]))
 
 
 @dataclasses.dataclass

@@ -28,11 +28,11 @@ from functools import lru_cache
 import cvxpy as cp
 import numpy as np
 
-from .channel import GainCoefficients, composite_gain, gain_coefficients, link_distances
-from .config import Scenario
-from .energy import flight_power, min_power_speed, transmit_power
-from .noma import later_power, rates
-from .solvers import CompiledConic, SolveStats, solve
+from ..model.channel import GainCoefficients, composite_gain, gain_coefficients, link_distances
+from ..config import Scenario
+from ..model.energy import flight_power, min_power_speed, transmit_power
+from ..model.noma import later_power, rates
+from ..solvers.compiled import CompiledConic, SolveStats, solve
 
 __all__ = ["P2Result", "solve_p2", "slot_ee", "dense_search", "LENGTH_SCALE_M"]
 

@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-import dataclasses
 import itertools
 
 import numpy as np
 
+from ..config import Scenario
 from .channel import irs_load
-from .config import Scenario
 
-__all__ = ["all_associations", "best_index", "traverse", "Traversal"]
+__all__ = ["all_associations", "best_index"]
 
 
 def all_associations(scenario: Scenario) -> np.ndarray:
@@ -51,45 +50,3 @@ def best_index(ee: np.ndarray, floor_met: np.ndarray) -> int:
     ee = np.asarray(ee, dtype=float)
     met = np.asarray(floor_met, dtype=bool)
     return int(np.argmax(np.where(met, ee, -np.inf))) if met.any() else int(np.argmax(ee))
-
-
-@dataclasses.dataclass
-class Traversal:
-    """Outcome of :func:`traverse`: every association's slot record and the best one.
-
-    Attributes
-    ----------
-    best : int
-        Index into ``assocs`` of the association kept (:func:`best_index`).
-    assocs : int ndarray, shape (K, N)
-    records : list of SlotRecord
-    """
-
-    best: int
-    assocs: np.ndarray
-    records: list
-
-    @property
-    def best_assoc(self) -> np.ndarray:
-        return self.assocs[self.best]
-
-    @property
-    def best_record(self):
-        return self.records[self.best]
-
-
-def traverse(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None,
-             **slot_kwargs) -> Traversal:
-    """The expert (traversal) step: run the slot for every association allowed by C1-C3 and keep
-    the best EE (SPEC §7) among those that meet the rate floor (:func:`best_index`). ``slot_kwargs`` go to :func:`aisle.slot.run_slot`.
-
-    Returns
-    -------
-    Traversal
-    """
-    from .slot import run_slot
-
-    assocs = all_associations(scenario)
-    records = [run_slot(scenario, uav_xyz, prev_velocity, a, **slot_kwargs) for a in assocs]
-    best = best_index([r.ee for r in records], [r.min_rate_met for r in records])
-    return Traversal(best=best, assocs=assocs, records=records)

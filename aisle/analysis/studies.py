@@ -9,11 +9,11 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .channel import composite_gain
-from .config import Scenario
-from .noma import order_by_gain
-from .power import solve_p3
-from .trajectory import dense_search, solve_p2
+from ..model.channel import composite_gain
+from ..config import Scenario
+from ..model.noma import order_by_gain
+from ..slot.power import solve_p3
+from ..slot.position import dense_search, solve_p2
 
 __all__ = ["random_p2_state", "p2_trace", "p2_gap_study", "p3_gap_study", "min_rate_sweep"]
 

@@ -6,10 +6,10 @@ import dataclasses
 
 import numpy as np
 
-from .association import all_associations
-from .channel import gain_parts
-from .config import Scenario
-from .noma import order_by_gain, sum_rate
+from ..model.associations import all_associations
+from ..model.channel import gain_parts
+from ..config import Scenario
+from ..model.noma import order_by_gain, sum_rate
 
 __all__ = ["AltitudeMap", "best_association_map", "grid_positions"]
 

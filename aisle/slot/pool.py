@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from joblib.externals.loky import ProcessPoolExecutor
 
-from .config import Scenario
+from ..config import Scenario
 
 __all__ = ["SlotPool"]
 
@@ -23,7 +23,7 @@ def _init(scenario: Scenario) -> None:
 
 
 def _run(jobs: list[tuple]) -> list:
-    from .slot import run_fixed_slot, run_slot
+    from .run import run_fixed_slot, run_slot
 
     sc = _WORKER["scenario"]
     out = []

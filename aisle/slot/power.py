@@ -28,9 +28,9 @@ from functools import lru_cache
 import cvxpy as cp
 import numpy as np
 
-from .config import Scenario
-from .noma import later_power, order_by_gain, order_to_w, rates
-from .solvers import CompiledConic, SolveStats, solve
+from ..config import Scenario
+from ..model.noma import later_power, order_by_gain, order_to_w, rates
+from ..solvers.compiled import CompiledConic, SolveStats, solve
 
 __all__ = ["P3Result", "solve_p3", "project_to_order", "ZETAS"]
 

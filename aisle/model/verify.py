@@ -11,7 +11,7 @@ import dataclasses
 
 import numpy as np
 
-from .config import Scenario
+from ..config import Scenario
 from .noma import order_to_w
 
 __all__ = ["Violation", "Report", "verify", "ConstraintError"]

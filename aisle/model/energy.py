@@ -12,7 +12,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .config import Scenario
+from ..config import Scenario
 
 __all__ = ["flight_power", "profile_parasite_power", "induced_power", "transmit_power",
            "total_power", "slot_energy_efficiency", "effective_throughput", "min_power_speed"]

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .config import Scenario
-from .energy import flight_power, min_power_speed
+from ..config import Scenario
+from ..model.energy import flight_power, min_power_speed
 from .maps import AltitudeMap
 
 __all__ = ["scenario_figure", "slot_solvers_figure", "trajectories_figure", "fig4_figure", "sweep_figure",
