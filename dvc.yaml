@@ -13,9 +13,12 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -43,9 +46,12 @@ stages:
     - aisle/analysis/plots.py
     - aisle/analysis/studies.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -81,11 +87,15 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
     - aisle/learning/env.py
@@ -132,14 +142,18 @@ stages:
     - aisle/__init__.py
     - aisle/cli.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
     - aisle/experiments/runner.py
+    - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
     - aisle/learning/env.py
@@ -186,14 +200,18 @@ stages:
     - aisle/__init__.py
     - aisle/cli.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
     - aisle/experiments/runner.py
+    - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
     - aisle/learning/env.py
@@ -245,12 +263,16 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
+    - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
     - aisle/learning/env.py
@@ -265,12 +287,8 @@ stages:
     - aisle/model/episode.py
     - aisle/model/noma.py
     - aisle/model/verify.py
-    - aisle/planning/__init__.py
-    - aisle/planning/planner.py
     - aisle/results.py
-    - aisle/schemes.py
     - aisle/slot/__init__.py
-    - aisle/slot/pool.py
     - aisle/slot/position.py
     - aisle/slot/power.py
     - aisle/slot/run.py
@@ -305,11 +323,22 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/agents.py
+    - aisle/learning/env.py
+    - aisle/learning/expert.py
+    - aisle/learning/loop.py
+    - aisle/learning/networks.py
+    - aisle/learning/replay.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -318,6 +347,13 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/slot/__init__.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig5_6_elements
@@ -348,11 +384,22 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/agents.py
+    - aisle/learning/env.py
+    - aisle/learning/expert.py
+    - aisle/learning/loop.py
+    - aisle/learning/networks.py
+    - aisle/learning/replay.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -361,6 +408,13 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/slot/__init__.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig7_power
@@ -389,11 +443,22 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/agents.py
+    - aisle/learning/env.py
+    - aisle/learning/expert.py
+    - aisle/learning/loop.py
+    - aisle/learning/networks.py
+    - aisle/learning/replay.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -402,6 +467,13 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/slot/__init__.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig8_slots
@@ -430,11 +502,22 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/agents.py
+    - aisle/learning/env.py
+    - aisle/learning/expert.py
+    - aisle/learning/loop.py
+    - aisle/learning/networks.py
+    - aisle/learning/replay.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -443,6 +526,13 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/slot/__init__.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig9_start
@@ -469,12 +559,16 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
+    - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
     - aisle/learning/env.py
@@ -489,12 +583,8 @@ stages:
     - aisle/model/episode.py
     - aisle/model/noma.py
     - aisle/model/verify.py
-    - aisle/planning/__init__.py
-    - aisle/planning/planner.py
     - aisle/results.py
-    - aisle/schemes.py
     - aisle/slot/__init__.py
-    - aisle/slot/pool.py
     - aisle/slot/position.py
     - aisle/slot/power.py
     - aisle/slot/run.py
@@ -526,11 +616,22 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/agents.py
+    - aisle/learning/env.py
+    - aisle/learning/expert.py
+    - aisle/learning/loop.py
+    - aisle/learning/networks.py
+    - aisle/learning/replay.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -539,6 +640,13 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/slot/__init__.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.qos
@@ -561,9 +669,12 @@ stages:
     - notebooks/claims.py
     - aisle/__init__.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
     - figures/fig4_dataset_size.csv

@@ -18,17 +18,12 @@ Exit codes: 0 success; 2 bad input (one line on stderr naming it, no traceback, 
 from __future__ import annotations
 
 import argparse
-import hashlib
-import json
 import sys
 from pathlib import Path
 
-from .config import ParamError, Scenario, load_params, parse_override
+from .config import SCHEMES, ParamError, load_configs, parse_override
 
-__all__ = ["main", "run_fingerprint"]
-
-#: learning keys that change how a run is computed but not its numbers.
-_NEUTRAL_LEARNING_KEYS = ("workers", "expert_dir", "expert_sizes", "checkpoint_every")
+__all__ = ["main", "run_keys"]
 
 
 class _Parser(argparse.ArgumentParser):
@@ -37,8 +32,6 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _build_parser() -> argparse.ArgumentParser:
-    from .schemes import SCHEMES
-
     parser = _Parser(prog="aisle", description="AISLE workbench tools")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     params = sub.add_parser("params", help="parameter files")
@@ -81,25 +74,21 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress bars")
 
 
-def run_fingerprint(raw: dict, scheme: str, seed: int) -> str:
-    """Identifies a run's numbers: every parameter that can change them, the scheme and the seed."""
-    tree = {k: v for k, v in raw.items() if k != "notebooks"}
-    if isinstance(tree.get("learning"), dict):
-        tree["learning"] = {k: v for k, v in tree["learning"].items() if k not in _NEUTRAL_LEARNING_KEYS}
-    text = json.dumps({"params": tree, "scheme": scheme, "seed": seed}, sort_keys=True, default=str)
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
+def run_keys(configs, scheme: str, seed: int) -> tuple[str | None, str]:
+    """(training key, evaluation key) of a run (:mod:`aisle.identity`): the training key is what a
+    checkpoint must carry to be resumed."""
+    from .identity import evaluation_key, runs_code, training_key
+
+    spec, sc, lc = SCHEMES[scheme], configs.scenario, configs.learning
+    code = runs_code()
+    tk = training_key(scheme, seed, lc.train_scenario(sc), lc, code) if spec.trained else None
+    return tk, evaluation_key(scheme, seed, sc, lc, code, tk, planning=configs.planning if spec.policy == "plan" else None,
+                              climb_mps=lc.dqn.climb_mps if spec.motion == "moves" else None)
 
 
 def _load(args):
-    """Params with overrides -> (raw tree, Scenario, LearningConfig, PlanningConfig); ParamError on
-    bad input."""
-    from .config.learning import LearningConfig
-    from .planning.planner import PlanningConfig
-
-    overrides = dict(parse_override(item) for item in args.overrides)
-    raw = load_params(args.params, overrides)
-    scenario = Scenario.from_dict(raw)
-    return raw, scenario, LearningConfig.from_dict(raw, scenario), PlanningConfig.from_dict(raw)
+    """Params with the ``--set`` overrides -> Configs; ParamError on bad input."""
+    return load_configs(args.params, dict(parse_override(item) for item in args.overrides))
 
 
 def _fail(message: str) -> int:
@@ -109,16 +98,17 @@ def _fail(message: str) -> int:
 
 def _cmd_run(args) -> int:
     from .learning.loop import CheckpointError, load_checkpoint
-    from .schemes import SCHEMES, run_scheme
+    from .schemes import run_scheme
 
     if args.scheme not in SCHEMES:
         return _fail(f"--scheme: unknown scheme {args.scheme!r}; choose one of {', '.join(SCHEMES)}")
     if args.seed < 0:
         return _fail(f"--seed: must be >= 0 (got {args.seed})")
     try:
-        raw, scenario, lcfg, pcfg = _load(args)
+        configs = _load(args)
     except ParamError as err:
         return _fail(str(err))
+    scenario = configs.scenario
     if args.scheme == "planned" and scenario.min_rate_bps_hz > 0:
         # its association step ranks by sum rate alone (docs/model.md): a floor would be ignored
         return _fail(f"noma.min_rate_bps_hz: the planned scheme takes no rate floor (got {scenario.min_rate_bps_hz:g})")
@@ -126,12 +116,12 @@ def _cmd_run(args) -> int:
     if out.exists() and not out.is_dir():
         return _fail(f"--out: {out} exists and is not a directory")
     spec = SCHEMES[args.scheme]
-    fp = run_fingerprint(raw, args.scheme, args.seed)
+    train_key, eval_key = run_keys(configs, args.scheme, args.seed)
     if args.resume:
         if not spec.trained:
             return _fail(f"--resume: scheme {args.scheme!r} does not train, there is nothing to resume")
         try:
-            load_checkpoint(out / "checkpoint.pt", fp)
+            load_checkpoint(out / "checkpoint.pt", train_key)
         except CheckpointError as err:
             return _fail(f"--resume: {err}")
     # input is good: from here on, files are written
@@ -139,47 +129,39 @@ def _cmd_run(args) -> int:
     for name in ("slots.csv", "summary.json") + (() if args.resume else ("training.csv", "checkpoint.pt")):
         (out / name).unlink(missing_ok=True)
     try:
-        result = run_scheme(args.scheme, scenario, lcfg, args.seed, out_dir=out, resume=args.resume,
-                            fingerprint=fp, progress=not args.quiet, planning=pcfg)
+        result = run_scheme(args.scheme, scenario, configs.learning, args.seed, out_dir=out, resume=args.resume,
+                            run_key=train_key, progress=not args.quiet, planning=configs.planning)
     except KeyboardInterrupt:
         print("aisle: interrupted" + ("; continue with --resume" if spec.trained else ""), file=sys.stderr)
         return 130
-    _write_run(out, args, raw, scenario, result)
+    _write_run(out, args, configs, result, train_key, eval_key)
     if not args.quiet:
         print(f"{args.scheme}: total EE {result.episode.total_ee:.6g} bit/J/Hz over {scenario.slots} slots -> {out}")
     return 0
 
 
-def _write_run(out: Path, args, raw: dict, scenario: Scenario, result) -> None:
+def _write_run(out: Path, args, configs, result, train_key, eval_key) -> None:
     from . import __version__
     from .learning.loop import LOG_COLUMNS
-    from .results import write_json, write_slots_csv, write_text
+    from .results import run_summary, write_json, write_slots_csv, write_text
 
-    ep = result.episode
-    report = ep.verify(scenario)
     if not result.log:
         write_text(out / "training.csv", ",".join(LOG_COLUMNS) + "\n")
-    write_slots_csv(out / "slots.csv", scenario, ep)
-    write_json(out / "summary.json", {
-        "scheme": result.scheme, "seed": result.seed, "slots": ep.slots, "n_users": scenario.n_users,
-        "total_ee": ep.total_ee, "avg_effective_throughput": ep.effective_throughput(scenario),
-        "train_wall_s": result.train_wall_s, "converge_wall_s": result.converge_wall_s,
-        "converge_episode": result.converge_episode, "training_episodes": len(result.log),
-        "eval_wall_s": result.eval_wall_s, "solver_failures": ep.solver_failures,
-        "training_solver_failures": result.training_solver_failures,
-        "constraint_violations": len(report.violations), "constraint_report": str(report),
-        "expert": result.expert, "planning": result.planning, "params": raw, "overrides": list(args.overrides),
-        "run_fingerprint": run_fingerprint(raw, result.scheme, result.seed), "aisle_version": __version__,
-    })
+    write_slots_csv(out / "slots.csv", configs.scenario, result.episode)
+    write_json(out / "summary.json", run_summary(
+        configs.scenario, result.scheme, result.seed, result.episode, result.eval_wall_s, result.trained,
+        result.planning, train_key=train_key, eval_key=eval_key, params=configs.raw,
+        overrides=list(args.overrides), aisle_version=__version__))
 
 
 def _cmd_expert(args) -> int:
     from .learning.expert import load_or_generate
 
     try:
-        raw, scenario, lcfg, _ = _load(args)
+        configs = _load(args)
     except ParamError as err:
         return _fail(str(err))
+    scenario, lcfg = configs.scenario, configs.learning
     pairs = max(lcfg.expert_sizes) if args.pairs is None else args.pairs
     if pairs < 1:
         return _fail(f"--pairs: must be >= 1 (got {pairs})")
@@ -230,18 +212,15 @@ def _cmd_experiments(args) -> int:
 def main(argv: list[str] | None = None) -> int:
     args = _build_parser().parse_args(argv)
     if args.command == "params" and args.action == "check":
-        from .config.learning import LearningConfig
-        from .planning.planner import PlanningConfig
+        from .experiments.points import experiments_config
 
         try:
-            scenario = Scenario.from_yaml(args.path)
-            raw = load_params(args.path)
-            LearningConfig.from_dict(raw, scenario)
-            PlanningConfig.from_dict(raw)
+            configs = load_configs(args.path)
+            experiments_config(configs.raw)
         except ParamError as err:
             print(f"{args.path}: {err}", file=sys.stderr)
             return 2
-        print(f"{args.path}: ok: {scenario.summary()}")
+        print(f"{args.path}: ok: {configs.scenario.summary()}")
         return 0
     if args.command == "run":
         return _cmd_run(args)

@@ -31,9 +31,10 @@ from typing import Sequence
 import numpy as np
 
 from .config import Scenario
+from .learning.loop import time_to_converge
 from .model.episode import Episode
 
-__all__ = ["slot_columns", "write_slots_csv", "read_slots_csv", "write_json", "write_text"]
+__all__ = ["slot_columns", "write_slots_csv", "read_slots_csv", "run_summary", "write_json", "write_text"]
 
 
 def slot_columns(n_users: int) -> list[str]:
@@ -79,6 +80,24 @@ def read_slots_csv(path: str | Path) -> dict[str, np.ndarray]:
             "order": np.array([[int(i) for i in r["order"].split("-")] for r in rows]),
             "powers_w": cols("p"), "gains_w": cols("gain"), "rates_bps_hz": cols("rate"),
             "p_flight_w": col("p_flight_w"), "p_comm_w": col("p_comm_w"), "ee": col("ee")}
+
+
+def run_summary(scenario: Scenario, scheme: str, seed: int, episode: Episode, eval_wall_s: float,
+                trained=None, planning: dict | None = None, **extra) -> dict:
+    """The content of ``summary.json``: the headline numbers of an evaluation episode, its C1-C11
+    report, and its training's record (``trained``: a :class:`aisle.schemes.Trained`, or None);
+    ``extra`` (keys, parameters) is added as it is."""
+    report = episode.verify(scenario)
+    log = trained.log if trained is not None else []
+    conv_ep, conv_wall = time_to_converge(log)
+    return {"scheme": scheme, "seed": seed, "slots": episode.slots, "n_users": scenario.n_users,
+            "total_ee": episode.total_ee, "avg_effective_throughput": episode.effective_throughput(scenario),
+            "train_wall_s": trained.train_wall_s if trained is not None else 0.0, "converge_wall_s": conv_wall,
+            "converge_episode": conv_ep, "training_episodes": len(log), "eval_wall_s": eval_wall_s,
+            "solver_failures": episode.solver_failures,
+            "training_solver_failures": trained.training_solver_failures if trained is not None else 0,
+            "constraint_violations": len(report.violations), "constraint_report": str(report),
+            "expert": trained.expert if trained is not None else {}, "planning": planning or {}, **extra}
 
 
 def write_text(path: str | Path, text: str) -> None:

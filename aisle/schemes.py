@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from .config import LearningConfig, PlanningConfig, Scenario
+from .config import SCHEMES, LearningConfig, PlanningConfig, Scenario, SchemeSpec
 from .learning.agents import DQN, GreedyQ, IQLearn
 from .learning.env import UavEnv, move_set
 from .learning.expert import joint_transitions, load_or_generate
@@ -44,84 +44,6 @@ from .slot.pool import SlotPool
 
 __all__ = ["SCHEMES", "SchemeSpec", "RunResult", "Trained", "make_env", "run_scheme", "train_scheme",
            "evaluate_scheme"]
-
-
-@dataclasses.dataclass(frozen=True)
-class SchemeSpec:
-    """How a scheme picks associations, moves and powers.
-
-    Attributes
-    ----------
-    name : str
-    policy : {"iq", "dqn", "double_dqn", "traversal", "random", "plan"}
-    motion : {"p2", "moves", "hover"}
-    reward : {"ee", "sum_rate"}
-    fix_order : bool
-        FSD's fixed decoding order.
-    """
-
-    name: str
-    policy: str
-    motion: str
-    reward: str = "ee"
-    fix_order: bool = False
-
-    @property
-    def trained(self) -> bool:
-        return self.policy in ("iq", "dqn", "double_dqn")
-
-
-SCHEMES: dict[str, SchemeSpec] = {s.name: s for s in (
-    SchemeSpec("aisle", "iq", "p2"),
-    SchemeSpec("upper_bound", "traversal", "p2"),
-    SchemeSpec("fsd", "iq", "p2", fix_order=True),
-    SchemeSpec("tdq", "dqn", "moves"),
-    SchemeSpec("tps", "double_dqn", "moves", reward="sum_rate"),
-    SchemeSpec("random", "random", "p2"),
-    SchemeSpec("hover", "traversal", "hover"),
-    SchemeSpec("planned", "plan", "p2"),
-)}
-
-
-@dataclasses.dataclass
-class RunResult:
-    """What :func:`run_scheme` returns.
-
-    Attributes
-    ----------
-    scheme : str
-    seed : int
-    episode : Episode
-        The evaluation episode.
-    log : list of dict
-        Training log, one dict per episode (empty for untrained schemes).
-    train_wall_s : float
-        Training wall time (s; 0 for untrained schemes).
-    converge_episode : int or None
-    converge_wall_s : float or None
-        :func:`aisle.results.time_to_converge` of the log.
-    eval_wall_s : float
-        Wall time of the evaluation episode (s).
-    expert : dict
-        The expert file used (path, pairs, its metadata), empty if none.
-    training_solver_failures : int
-        Rejected subproblem steps over all training episodes.
-    planning : dict
-        For ``planned``: each start's total EE before and after its first round, the best start,
-        the subproblem solves, the planning wall time.
-    """
-
-    scheme: str
-    seed: int
-    episode: Episode
-    log: list
-    train_wall_s: float
-    converge_episode: int | None
-    converge_wall_s: float | None
-    eval_wall_s: float
-    expert: dict
-    training_solver_failures: int = 0
-    planning: dict = dataclasses.field(default_factory=dict)
 
 
 def make_env(spec: SchemeSpec, scenario: Scenario, lcfg: LearningConfig, cache=None) -> UavEnv:
@@ -160,7 +82,7 @@ class Trained:
         One line per training episode.
     train_wall_s : float
     expert : dict
-        The expert data used (path, pairs, fingerprint, generation time).
+        The expert data used (path, pairs, key, generation time).
     training_solver_failures : int
     """
 
@@ -180,7 +102,7 @@ class Trained:
 
 
 def train_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 0, *, expert=None,
-                 out_dir: str | Path | None = None, resume: bool = False, fingerprint: str | None = None,
+                 out_dir: str | Path | None = None, resume: bool = False, run_key: str | None = None,
                  progress: bool = False, on_episode=None, cache=None) -> Trained:
     """Train a learning scheme (``learning.episodes`` episodes from the training start).
 
@@ -192,7 +114,7 @@ def train_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int 
         The run's scenario; training uses ``lcfg.train_scenario(scenario)``.
     expert : ExpertData, optional
         The expert transitions to use (default: read or made in ``learning.expert_dir``).
-    out_dir, resume, fingerprint, progress, on_episode :
+    out_dir, resume, run_key, progress, on_episode :
         As for :func:`run_scheme`.
     cache : OrderedDict, optional
         A slot memo to share with the evaluation env.
@@ -212,7 +134,7 @@ def train_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int 
     else:
         expert, path = expert.prefix(lcfg.expert_pairs), expert.meta.get("path")
     expert_info = {"path": None if path is None else str(path), "pairs": len(expert),
-                   "fingerprint": expert.meta.get("fingerprint"), "generation_wall_s": expert.meta.get("wall_s")}
+                   "key": expert.meta.get("key"), "generation_wall_s": expert.meta.get("wall_s")}
     train_env = make_env(spec, train_sc, lcfg, cache=cache)
     obs_dim = train_env.observation_space.shape[0]
     n_actions = int(train_env.action_space.n)
@@ -228,7 +150,7 @@ def train_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int 
                     generator=torch_gen)
     out = None if out_dir is None else Path(out_dir)
     log = train(train_env, agent, lcfg.episodes, rng, checkpoint=None if out is None else out / "checkpoint.pt",
-                checkpoint_every=lcfg.checkpoint_every, resume=resume, fingerprint=fingerprint,
+                checkpoint_every=lcfg.checkpoint_every, resume=resume, run_key=run_key,
                 log_path=None if out is None else out / "training.csv", progress=progress, on_episode=on_episode)
     return Trained(scheme=name, seed=seed, q_state={k: v.clone() for k, v in agent.q.state_dict().items()},
                    obs_dim=obs_dim, n_actions=n_actions, hidden=tuple(lcfg.hidden), log=log,
@@ -287,8 +209,60 @@ def evaluate_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: i
     return episode, time.perf_counter() - t0, plan_info
 
 
+@dataclasses.dataclass
+class RunResult:
+    """What :func:`run_scheme` returns: the evaluation episode, and the training behind it.
+
+    Attributes
+    ----------
+    scheme : str
+    seed : int
+    episode : Episode
+        The evaluation episode.
+    trained : Trained or None
+        The trained agent and its training record (None for untrained schemes).
+    eval_wall_s : float
+        Wall time of the evaluation episode (s).
+    planning : dict
+        For ``planned``: each start's total EE before and after its first round, the best start,
+        the subproblem solves, the planning wall time.
+    """
+
+    scheme: str
+    seed: int
+    episode: Episode
+    trained: Trained | None
+    eval_wall_s: float
+    planning: dict = dataclasses.field(default_factory=dict)
+
+    @property
+    def log(self) -> list:
+        """Training log, one dict per episode (empty for untrained schemes)."""
+        return self.trained.log if self.trained else []
+
+    @property
+    def train_wall_s(self) -> float:
+        return self.trained.train_wall_s if self.trained else 0.0
+
+    @property
+    def converge_episode(self) -> int | None:
+        return time_to_converge(self.log)[0]
+
+    @property
+    def converge_wall_s(self) -> float | None:
+        return time_to_converge(self.log)[1]
+
+    @property
+    def expert(self) -> dict:
+        return self.trained.expert if self.trained else {}
+
+    @property
+    def training_solver_failures(self) -> int:
+        return self.trained.training_solver_failures if self.trained else 0
+
+
 def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 0, *,
-               out_dir: str | Path | None = None, resume: bool = False, fingerprint: str | None = None,
+               out_dir: str | Path | None = None, resume: bool = False, run_key: str | None = None,
                progress: bool = False, on_episode=None, planning: PlanningConfig | None = None) -> RunResult:
     """Run one scheme: train it if it learns (:func:`train_scheme`), then one evaluation episode
     from the start (:func:`evaluate_scheme`).
@@ -306,7 +280,7 @@ def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 
         Where training writes ``training.csv`` and ``checkpoint.pt``.
     resume : bool
         Continue training from ``out_dir/checkpoint.pt``.
-    fingerprint : str, optional
+    run_key : str, optional
         Identifies the run in its checkpoints.
     progress : bool
         tqdm bars for expert generation and training.
@@ -323,14 +297,9 @@ def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 
     cache = collections.OrderedDict()         # training's slot memo serves the evaluation too
     trained = None
     if spec.trained:
-        trained = train_scheme(name, scenario, lcfg, seed, out_dir=out_dir, resume=resume, fingerprint=fingerprint,
+        trained = train_scheme(name, scenario, lcfg, seed, out_dir=out_dir, resume=resume, run_key=run_key,
                                progress=progress, on_episode=on_episode, cache=cache)
     episode, eval_wall, plan_info = evaluate_scheme(name, scenario, lcfg, seed, trained=trained, planning=planning,
                                                     progress=progress, cache=cache)
-    log = trained.log if trained else []
-    conv_ep, conv_wall = time_to_converge(log)
-    return RunResult(scheme=name, seed=seed, episode=episode, log=log,
-                     train_wall_s=trained.train_wall_s if trained else 0.0, converge_episode=conv_ep,
-                     converge_wall_s=conv_wall, eval_wall_s=eval_wall, expert=trained.expert if trained else {},
-                     training_solver_failures=trained.training_solver_failures if trained else 0,
+    return RunResult(scheme=name, seed=seed, episode=episode, trained=trained, eval_wall_s=eval_wall,
                      planning=plan_info)

@@ -1,30 +1,29 @@
-"""Which of the package's source files a module depends on, transitively.
+"""Which of the package's source files a module depends on, transitively, read from the source.
 
-Read from the source (``ast``): every ``import aisle...`` / ``from ..x import y`` inside the package,
-at any depth (imports inside functions count: they run when the function does). The pipeline
-writes these files as each stage's DVC deps (:mod:`aisle.experiments.pipeline`), the expert files and the run store
-hashes them into its keys, so a change in any module a result depends on recomputes it, and a
+Every ``import aisle...`` / ``from ..x import y`` inside the package counts, at any depth (imports
+inside functions count: they run when the function does), and importing ``a.b.c`` counts the
+packages ``a`` and ``a.b`` too (their ``__init__`` runs). The pipeline writes these files as each
+stage's DVC deps (:mod:`aisle.experiments.pipeline`), :mod:`aisle.identity` hashes them into the
+keys of expert files and runs, and ``tests/test_layers.py`` checks the layering with them, so a
 hand-kept list cannot miss a file.
 """
 
 from __future__ import annotations
 
 import ast
-import hashlib
 from functools import lru_cache
 from pathlib import Path
 
-__all__ = ["ROOT", "module_file", "package_imports", "closure", "dependency_files", "code_version"]
+__all__ = ["ROOT", "module_file", "package_imports", "source_imports", "closure", "dependency_files", "all_modules"]
 
 #: The repository root (the directory holding the ``aisle`` package).
 ROOT = Path(__file__).resolve().parents[1]
 _PKG = "aisle"
 
 
-def module_file(module: str) -> Path:
-    """The source file of ``aisle.x.y`` (a module or a package's ``__init__.py``)."""
-    parts = module.split(".")
-    base = ROOT.joinpath(*parts)
+def module_file(module: str, root: Path = ROOT) -> Path:
+    """The source file of ``aisle.x.y`` (a module or a package's ``__init__.py``) under ``root``."""
+    base = Path(root).joinpath(*module.split("."))
     if base.with_suffix(".py").is_file():
         return base.with_suffix(".py")
     if (base / "__init__.py").is_file():
@@ -32,23 +31,27 @@ def module_file(module: str) -> Path:
     raise FileNotFoundError(f"no source for module {module!r}")
 
 
-def _is_package(module: str) -> bool:
-    return module_file(module).name == "__init__.py"
-
-
-def _exists(module: str) -> bool:
+def _exists(module: str, root: Path) -> bool:
     try:
-        module_file(module)
+        module_file(module, root)
         return True
     except FileNotFoundError:
         return False
 
 
-@lru_cache(maxsize=None)
-def package_imports(module: str) -> frozenset:
-    """The ``aisle`` modules ``module`` imports directly (and the packages on their paths)."""
-    tree = ast.parse(module_file(module).read_text())
-    here = module if _is_package(module) else module.rsplit(".", 1)[0]
+def all_modules(root: Path = ROOT) -> list[str]:
+    """Every module of the package, by dotted name (packages by their own name), sorted."""
+    root = Path(root)
+    out = []
+    for f in sorted((root / _PKG).rglob("*.py")):
+        parts = f.relative_to(root).with_suffix("").parts
+        out.append(".".join(parts[:-1] if parts[-1] == "__init__" else parts))
+    return out
+
+
+def source_imports(tree: ast.AST, here: str, root: Path = ROOT) -> set:
+    """The ``aisle`` modules a parsed source imports, with the packages on their paths. ``here`` is
+    the package a relative import starts from (None for a script outside the package)."""
     found = set()
     for node in ast.walk(tree):
         names = []
@@ -62,22 +65,25 @@ def package_imports(module: str) -> frozenset:
             else:
                 target = node.module or ""
             names = [target] + [f"{target}.{a.name}" for a in node.names]
-        for name in names:
-            if name == _PKG or name.startswith(_PKG + "."):
-                if _exists(name):
-                    found.add(name)
+        found.update(n for n in names if (n == _PKG or n.startswith(_PKG + ".")) and _exists(n, root))
     out = set()
     for name in found:                          # importing a.b.c runs a/__init__ and a/b/__init__ too
         parts = name.split(".")
-        for k in range(1, len(parts) + 1):
-            prefix = ".".join(parts[:k])
-            if _exists(prefix):
-                out.add(prefix)
+        out.update(p for p in (".".join(parts[:k]) for k in range(1, len(parts) + 1)) if _exists(p, root))
+    return out
+
+
+@lru_cache(maxsize=None)
+def package_imports(module: str, root: Path = ROOT) -> frozenset:
+    """The ``aisle`` modules ``module`` imports directly (and the packages on their paths)."""
+    path = module_file(module, root)
+    here = module if path.name == "__init__.py" else module.rsplit(".", 1)[0]
+    out = source_imports(ast.parse(path.read_text()), here, root)
     out.discard(module)
     return frozenset(out)
 
 
-def closure(modules) -> set:
+def closure(modules, root: Path = ROOT) -> set:
     """``modules`` and everything they import from the package, transitively."""
     todo, seen = list(modules), set()
     while todo:
@@ -85,18 +91,11 @@ def closure(modules) -> set:
         if m in seen:
             continue
         seen.add(m)
-        todo.extend(package_imports(m) - seen)
+        todo.extend(package_imports(m, Path(root)) - seen)
     return seen
 
 
-def dependency_files(modules) -> list[str]:
-    """The source files (paths relative to the repository root, sorted) of :func:`closure`."""
-    return sorted(str(module_file(m).relative_to(ROOT)) for m in closure(modules))
-
-
-def code_version(modules) -> str:
-    """A hash of the source of :func:`dependency_files` (16 hex digits)."""
-    h = hashlib.sha256()
-    for rel in dependency_files(modules):
-        h.update(rel.encode() + b"\0" + (ROOT / rel).read_bytes())
-    return h.hexdigest()[:16]
+def dependency_files(modules, root: Path = ROOT) -> list[str]:
+    """The source files (paths relative to ``root``, sorted) of :func:`closure`."""
+    root = Path(root)
+    return sorted(str(module_file(m, root).relative_to(root)) for m in closure(modules, root))

@@ -36,17 +36,13 @@ out_csv = None            # where to write its numbers (None: nowhere)
 import numpy as np
 import pandas as pd
 
-from aisle import Scenario
-from aisle.config import load_params
-from aisle.experiments import figures as F
-from aisle.config.learning import LearningConfig
-from aisle.config.planning import PlanningConfig
 from aisle.analysis.plots import trajectories_figure
+from aisle.config import load_configs
+from aisle.experiments import figures as F
 from aisle.schemes import run_scheme
 
-raw = load_params(params_path, overrides)
-scenario = Scenario.from_dict(raw)
-lcfg, pcfg = LearningConfig.from_dict(raw, scenario), PlanningConfig.from_dict(raw)
+configs = load_configs(params_path, overrides)
+scenario, lcfg, pcfg = configs.scenario, configs.learning, configs.planning
 print(scenario.summary())
 
 # %%

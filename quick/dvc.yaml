@@ -9,14 +9,18 @@ stages:
     - aisle/__init__.py
     - aisle/cli.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
     - aisle/experiments/runner.py
+    - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
     - aisle/learning/env.py
@@ -64,14 +68,18 @@ stages:
     - aisle/__init__.py
     - aisle/cli.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
     - aisle/experiments/runner.py
+    - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
     - aisle/learning/env.py
@@ -124,12 +132,16 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
+    - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
     - aisle/learning/env.py
@@ -144,12 +156,8 @@ stages:
     - aisle/model/episode.py
     - aisle/model/noma.py
     - aisle/model/verify.py
-    - aisle/planning/__init__.py
-    - aisle/planning/planner.py
     - aisle/results.py
-    - aisle/schemes.py
     - aisle/slot/__init__.py
-    - aisle/slot/pool.py
     - aisle/slot/position.py
     - aisle/slot/power.py
     - aisle/slot/run.py
@@ -185,11 +193,22 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/agents.py
+    - aisle/learning/env.py
+    - aisle/learning/expert.py
+    - aisle/learning/loop.py
+    - aisle/learning/networks.py
+    - aisle/learning/replay.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -198,6 +217,13 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/slot/__init__.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig5_6_elements
@@ -229,11 +255,22 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/agents.py
+    - aisle/learning/env.py
+    - aisle/learning/expert.py
+    - aisle/learning/loop.py
+    - aisle/learning/networks.py
+    - aisle/learning/replay.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -242,6 +279,13 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/slot/__init__.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig7_power
@@ -271,11 +315,22 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/agents.py
+    - aisle/learning/env.py
+    - aisle/learning/expert.py
+    - aisle/learning/loop.py
+    - aisle/learning/networks.py
+    - aisle/learning/replay.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -284,6 +339,13 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/slot/__init__.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig8_slots
@@ -313,11 +375,22 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/agents.py
+    - aisle/learning/env.py
+    - aisle/learning/expert.py
+    - aisle/learning/loop.py
+    - aisle/learning/networks.py
+    - aisle/learning/replay.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -326,6 +399,13 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/slot/__init__.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig9_start
@@ -353,12 +433,16 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
+    - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
     - aisle/learning/env.py
@@ -373,12 +457,8 @@ stages:
     - aisle/model/episode.py
     - aisle/model/noma.py
     - aisle/model/verify.py
-    - aisle/planning/__init__.py
-    - aisle/planning/planner.py
     - aisle/results.py
-    - aisle/schemes.py
     - aisle/slot/__init__.py
-    - aisle/slot/pool.py
     - aisle/slot/position.py
     - aisle/slot/power.py
     - aisle/slot/run.py
@@ -411,11 +491,22 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/agents.py
+    - aisle/learning/env.py
+    - aisle/learning/expert.py
+    - aisle/learning/loop.py
+    - aisle/learning/networks.py
+    - aisle/learning/replay.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -424,6 +515,13 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/slot/__init__.py
+    - aisle/slot/position.py
+    - aisle/slot/power.py
+    - aisle/slot/run.py
+    - aisle/solvers/__init__.py
+    - aisle/solvers/compiled.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.qos
@@ -447,9 +545,12 @@ stages:
     - notebooks/claims.py
     - aisle/__init__.py
     - aisle/config/__init__.py
+    - aisle/config/fields.py
     - aisle/config/learning.py
-    - aisle/config/params.py
+    - aisle/config/loading.py
     - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
     - figures/quick/fig4_dataset_size.csv

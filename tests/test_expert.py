@@ -8,7 +8,8 @@ import pytest
 from aisle.model.associations import all_associations
 from aisle.slot.traversal import traverse
 from aisle.learning.env import UavEnv, move_set, normalise_position
-from aisle.learning.expert import (ExpertData, episode_start, expert_path, fingerprint, generate,
+from aisle.identity import expert_key
+from aisle.learning.expert import (ExpertData, episode_start, expert_path, generate,
                                    joint_transitions, load_or_generate)
 from aisle.slot.run import run_fixed_slot
 
@@ -56,15 +57,15 @@ def test_same_numbers_whatever_the_workers_and_prefix(sc, tmp_path):
         np.testing.assert_array_equal(getattr(big, field), np.concatenate([getattr(e, field) for e in serial]))
     again, _ = load_or_generate(tmp_path, sc, 5, pairs=7)                 # read, not generated
     np.testing.assert_array_equal(again.pos, big.pos[:7])
-    assert again.meta["fingerprint"] == fingerprint(sc, 5) == path.stem.split("-")[1]
+    assert again.meta["key"] == expert_key(sc, 5) == path.stem.split("-")[1]
 
 
 def test_fingerprint_follows_what_the_data_depend_on(sc):
-    base = fingerprint(sc, 0)
-    assert fingerprint(sc.replace(p_max_w=1.0), 0) != base
-    assert fingerprint(sc.replace(slots=5), 0) != base
-    assert fingerprint(sc, 1) != base
-    assert fingerprint(sc.replace(r_min_bps_hz=2.0), 0) == base       # a metric, not the data
+    base = expert_key(sc, 0)
+    assert expert_key(sc.replace(p_max_w=1.0), 0) != base
+    assert expert_key(sc.replace(slots=5), 0) != base
+    assert expert_key(sc, 1) != base
+    assert expert_key(sc.replace(r_min_bps_hz=2.0), 0) == base       # a metric, not the data
     assert expert_path("d", sc, 0).name == f"expert-{base}.npz"
 
 

@@ -1,14 +1,62 @@
 """Layer ``config``: every section of params.yaml as typed, validated values.
 
-Holds the :class:`Scenario` (the system model's values in SI units), the learning, planning and
-experiments sections, the YAML reader with dotted-key overrides, and :class:`ParamError` (every
-bad value names its key). Imports nothing else of the package: every other layer may import it.
+- :mod:`~aisle.config.fields`: the declarative field kinds and :class:`Section`, the base of every
+  section; :class:`ParamError` (every bad value names its dotted key);
+- :mod:`~aisle.config.loading`: the YAML reader and dotted-key overrides;
+- :mod:`~aisle.config.scenario`: :class:`Scenario`, the system model's values in SI units;
+- :mod:`~aisle.config.learning`, :mod:`~aisle.config.planning`: the learning and planning sections;
+- :mod:`~aisle.config.schemes`: the schemes compared, as declarations.
+
+:func:`load_configs` reads a file (or a tree) once into all of them. Imports nothing else of the
+package: every other layer may import it.
 """
 
-from .learning import DQNConfig, IQConfig, LearningConfig
-from .params import (ParamError, Scenario, check_kind, check_section, db_to_linear, dbm_to_w, load_params,
-                     parse_override, w_to_dbm, yaml_value)
-from .planning import PlanningConfig
+from __future__ import annotations
 
-__all__ = ["ParamError", "Scenario", "LearningConfig", "IQConfig", "DQNConfig", "PlanningConfig", "load_params",
-           "parse_override", "yaml_value", "check_kind", "check_section", "dbm_to_w", "w_to_dbm", "db_to_linear"]
+import dataclasses
+from pathlib import Path
+from typing import Any, Mapping
+
+from .fields import ParamError, Section
+from .learning import DQNConfig, IQConfig, LearningConfig
+from .loading import SECTIONS, apply_overrides, load_params, parse_override, yaml_value
+from .planning import PlanningConfig
+from .scenario import Scenario, db_to_linear, dbm_to_w, w_to_dbm
+from .schemes import SCHEMES, SchemeSpec
+
+__all__ = ["ParamError", "Section", "Scenario", "SCHEMES", "SchemeSpec", "LearningConfig", "IQConfig", "DQNConfig", "PlanningConfig",
+           "Configs", "load_configs", "load_params", "apply_overrides", "parse_override", "yaml_value", "SECTIONS",
+           "dbm_to_w", "w_to_dbm", "db_to_linear"]
+
+
+@dataclasses.dataclass(frozen=True)
+class Configs:
+    """A params file read once: the raw tree (as written, dBm and dB, overrides applied) and the
+    typed configs built from it.
+
+    Attributes
+    ----------
+    raw : dict
+    scenario : Scenario
+    learning : LearningConfig
+    planning : PlanningConfig
+    """
+
+    raw: dict
+    scenario: Scenario
+    learning: LearningConfig
+    planning: PlanningConfig
+
+
+def load_configs(source: str | Path | Mapping, overrides: Mapping[str, Any] | None = None) -> Configs:
+    """Read params (a YAML file, or a tree already read) with dotted-key overrides into
+    :class:`Configs`; the one way every entry point (CLI, pipeline, notebooks) builds its configs.
+
+    Raises
+    ------
+    ParamError
+        On the first bad value, naming its key.
+    """
+    raw = apply_overrides(source, overrides) if isinstance(source, Mapping) else load_params(source, overrides)
+    scenario = Scenario.from_dict(raw)
+    return Configs(raw, scenario, LearningConfig.from_dict(raw, scenario), PlanningConfig.from_dict(raw))

@@ -1,61 +1,20 @@
 """The ``learning:`` section of params.yaml: every hyperparameter of the expert data, the agents and
-their training, validated like the scenario (a bad value raises :class:`aisle.ParamError` naming
-its dotted key).
-"""
+their training, as typed fields (a bad value raises :class:`ParamError` naming its dotted key)."""
 
 from __future__ import annotations
 
 import dataclasses
 from typing import Any, Mapping
 
-import numpy as np
+from .fields import (NONNEG, POSITIVE, PROBABILITY, UNIT, Choice, Flag, Integer, Integers, Optional, ParamError, Point,
+                     Section, Text, param)
+from .scenario import Scenario
 
-from .params import ParamError, Scenario, check_section
-
-__all__ = ["LearningConfig", "IQConfig", "DQNConfig", "LEARNING_SCHEMA"]
-
-#: key -> kind (see :func:`aisle.config.check_kind`); nested mappings are sub-sections.
-LEARNING_SCHEMA: dict[str, Any] = {
-    "expert_sizes": "int_pos_list",
-    "expert_pairs": "int_pos",
-    "expert_seed": "int_nonneg",
-    "expert_dir": "str",
-    "workers": "int_pos",
-    "episodes": "int_pos",
-    "train_slots": "int_pos_or_null",
-    "train_start_xyz_m": "xyz_or_null",
-    "time_feature": "bool",
-    "warm_start": "bool",
-    "gamma": "prob",
-    "batch": "int_pos",
-    "hidden": "int_pos_list",
-    "reward_scale": "pos",
-    "checkpoint_every": "int_pos",
-    "iq": {
-        "loss": "enum(IQ-Learn loss):value|value_expert",
-        "temperature": "pos",
-        "chi_c": "pos",
-        "lr": "pos",
-        "target": "bool",
-        "target_update": "int_pos",
-        "learn_start": "int_nonneg_or_null",
-        "online_capacity": "int_pos_or_null",
-    },
-    "dqn": {
-        "lr": "pos",
-        "eps_start": "unit",
-        "eps_end": "unit",
-        "eps_fraction": "prob",
-        "target_update": "int_pos",
-        "learn_start": "int_nonneg",
-        "grad_clip": "pos",
-        "climb_mps": "nonneg",
-    },
-}
+__all__ = ["LearningConfig", "IQConfig", "DQNConfig"]
 
 
 @dataclasses.dataclass(frozen=True)
-class IQConfig:
+class IQConfig(Section):
     """IQ-Learn (AISLE, FSD): ``learning.iq``.
 
     Attributes
@@ -79,18 +38,18 @@ class IQConfig:
         Online replay capacity (None: the expert dataset size; the paper's constant ER).
     """
 
-    loss: str
-    temperature: float
-    chi_c: float
-    lr: float
-    target: bool
-    target_update: int
-    learn_start: int | None
-    online_capacity: int | None
+    loss: str = param(Choice("IQ-Learn loss", ("value", "value_expert")))
+    temperature: float = param(POSITIVE)
+    chi_c: float = param(POSITIVE)
+    lr: float = param(POSITIVE)
+    target: bool = param(Flag())
+    target_update: int = param(Integer(1))
+    learn_start: int | None = param(Optional(Integer(0)))
+    online_capacity: int | None = param(Optional(Integer(1)))
 
 
 @dataclasses.dataclass(frozen=True)
-class DQNConfig:
+class DQNConfig(Section):
     """DQN and double DQN (TDQ, TPS): ``learning.dqn``.
 
     Attributes
@@ -110,18 +69,22 @@ class DQNConfig:
         Vertical speed of the climb and descend moves (m/s).
     """
 
-    lr: float
-    eps_start: float
-    eps_end: float
-    eps_fraction: float
-    target_update: int
-    learn_start: int
-    grad_clip: float
-    climb_mps: float
+    lr: float = param(POSITIVE)
+    eps_start: float = param(UNIT)
+    eps_end: float = param(UNIT)
+    eps_fraction: float = param(PROBABILITY)
+    target_update: int = param(Integer(1))
+    learn_start: int = param(Integer(0))
+    grad_clip: float = param(POSITIVE)
+    climb_mps: float = param(NONNEG)
+
+    def check(self, key: str) -> None:
+        if self.eps_end > self.eps_start:
+            raise ParamError(f"{key}.eps_end", f"must be <= eps_start (got {self.eps_end} > {self.eps_start})")
 
 
 @dataclasses.dataclass(frozen=True)
-class LearningConfig:
+class LearningConfig(Section):
     """Every learning hyperparameter (``learning:`` in params.yaml).
 
     Attributes
@@ -140,7 +103,7 @@ class LearningConfig:
         Training episodes.
     train_slots : int or None
         Slots per training and expert episode (None: ``scenario.slots``).
-    train_start_xyz_m : ndarray, shape (3,), or None
+    train_start_xyz_m : tuple of 3 floats, or None
         Where training episodes start (None: ``scenario.start_xyz_m``); evaluation always starts
         at ``scenario.start_xyz_m``.
     time_feature : bool
@@ -165,64 +128,43 @@ class LearningConfig:
     dqn : DQNConfig
     """
 
-    expert_sizes: tuple
-    expert_pairs: int
-    expert_seed: int
-    expert_dir: str
-    workers: int
-    episodes: int
-    train_slots: int | None
-    train_start_xyz_m: np.ndarray | None
-    time_feature: bool
-    warm_start: bool
-    gamma: float
-    batch: int
-    hidden: tuple
-    reward_scale: float
-    checkpoint_every: int
-    iq: IQConfig
-    dqn: DQNConfig
+    expert_sizes: tuple = param(Integers(1))
+    expert_pairs: int = param(Integer(1))
+    expert_seed: int = param(Integer(0))
+    expert_dir: str = param(Text())
+    workers: int = param(Integer(1))
+    episodes: int = param(Integer(1))
+    train_slots: int | None = param(Optional(Integer(1)))
+    train_start_xyz_m: tuple | None = param(Optional(Point()))
+    time_feature: bool = param(Flag())
+    warm_start: bool = param(Flag())
+    gamma: float = param(PROBABILITY)
+    batch: int = param(Integer(1))
+    hidden: tuple = param(Integers(1))
+    reward_scale: float = param(POSITIVE)
+    checkpoint_every: int = param(Integer(1))
+    iq: IQConfig = param(IQConfig)
+    dqn: DQNConfig = param(DQNConfig)
+
+    def check(self, key: str) -> None:
+        if self.batch < 2:
+            raise ParamError(f"{key}.batch", f"must be >= 2 (half expert, half online; got {self.batch})")
 
     @classmethod
     def from_dict(cls, raw: Mapping[str, Any], scenario: Scenario | None = None) -> "LearningConfig":
-        """Validate ``raw["learning"]`` and build the config.
-
-        Parameters
-        ----------
-        raw : mapping
-            The whole parameter tree (as :func:`aisle.config.load_params` returns it).
-        scenario : Scenario, optional
-            When given, the cross-checks against it run too (a training start inside the area and
-            altitude range, a climb speed below V_max).
-        """
-        body = raw.get("learning")
-        check_section("learning", body, LEARNING_SCHEMA)
-        if body["batch"] < 2:
-            raise ParamError("learning.batch", f"must be >= 2 (half expert, half online; got {body['batch']})")
-        dq = body["dqn"]
-        if dq["eps_end"] > dq["eps_start"]:
-            raise ParamError("learning.dqn.eps_end", f"must be <= eps_start (got {dq['eps_end']} > {dq['eps_start']})")
-        start = body.get("train_start_xyz_m")
-        cfg = cls(
-            expert_sizes=tuple(body["expert_sizes"]), expert_pairs=body["expert_pairs"],
-            expert_seed=body["expert_seed"], expert_dir=body["expert_dir"], workers=body["workers"],
-            episodes=body["episodes"], train_slots=body.get("train_slots"),
-            train_start_xyz_m=None if start is None else np.asarray(start, dtype=float),
-            time_feature=body["time_feature"], warm_start=body["warm_start"], gamma=float(body["gamma"]),
-            batch=body["batch"],
-            hidden=tuple(body["hidden"]), reward_scale=float(body["reward_scale"]),
-            checkpoint_every=body["checkpoint_every"],
-            iq=IQConfig(**{k: (float(body["iq"][k]) if k in ("temperature", "chi_c", "lr") else body["iq"].get(k))
-                           for k in LEARNING_SCHEMA["iq"]}),
-            dqn=DQNConfig(**{k: (dq[k] if k in ("target_update", "learn_start") else float(dq[k]))
-                             for k in LEARNING_SCHEMA["dqn"]}),
-        )
+        """Validate ``raw["learning"]``; with ``scenario``, also the rules that involve it (a
+        training start inside the area and the altitude range, a climb slower than V_max)."""
+        cfg = cls.parse(raw.get("learning"), "learning")
         if scenario is not None:
-            cfg.train_scenario(scenario)
-            if cfg.dqn.climb_mps >= scenario.v_max_mps:
-                raise ParamError("learning.dqn.climb_mps",
-                                 f"must be < scenario.v_max_mps = {scenario.v_max_mps:g} (got {cfg.dqn.climb_mps:g})")
+            cfg.check_against(scenario)
         return cfg
+
+    def check_against(self, scenario: Scenario) -> None:
+        """The rules that involve the scenario (ParamError naming the learning key)."""
+        self.train_scenario(scenario)
+        if self.dqn.climb_mps >= scenario.v_max_mps:
+            raise ParamError("learning.dqn.climb_mps",
+                             f"must be < scenario.v_max_mps = {scenario.v_max_mps:g} (got {self.dqn.climb_mps:g})")
 
     def train_scenario(self, scenario: Scenario) -> Scenario:
         """The scenario of training and expert episodes: ``train_slots`` slots from

@@ -3,30 +3,38 @@
 from __future__ import annotations
 
 import dataclasses
+from typing import Any, Mapping
 
-from .params import check_section
+from .fields import POSITIVE, Integer, Section, param
 
-__all__ = ["PlanningConfig", "PLANNING_SCHEMA"]
-
-
-PLANNING_SCHEMA = {"radius_m": "pos", "explore_iter": "int_pos", "rounds": "int_pos", "max_iter": "int_pos",
-                   "tol": "pos"}
+__all__ = ["PlanningConfig"]
 
 
 @dataclasses.dataclass(frozen=True)
-class PlanningConfig:
-    """``planning:`` in params.yaml (see :func:`plan_trajectory` for each value)."""
+class PlanningConfig(Section):
+    """``planning:`` in params.yaml (see :func:`aisle.planning.plan_trajectory` for each value).
 
-    radius_m: float = 32.0
-    explore_iter: int = 12
-    rounds: int = 8
-    max_iter: int = 40
-    tol: float = 1e-4
+    Attributes
+    ----------
+    radius_m : float
+        Radius of the fly-to-a-user-and-circle starts (m).
+    explore_iter : int
+        Position steps each start gets in its first round.
+    rounds : int
+        Alternation rounds (associations, then positions) for the best start.
+    max_iter : int
+        Position steps per round.
+    tol : float
+        Stop when a round gains less (relative total EE).
+    """
+
+    radius_m: float = param(POSITIVE, default=32.0)
+    explore_iter: int = param(Integer(1), default=12)
+    rounds: int = param(Integer(1), default=8)
+    max_iter: int = param(Integer(1), default=40)
+    tol: float = param(POSITIVE, default=1e-4)
 
     @classmethod
-    def from_dict(cls, raw) -> "PlanningConfig":
+    def from_dict(cls, raw: Mapping[str, Any]) -> "PlanningConfig":
         """Validate ``raw["planning"]`` (a bad value raises ParamError naming its key)."""
-        body = raw.get("planning")
-        check_section("planning", body, PLANNING_SCHEMA)
-        return cls(radius_m=float(body["radius_m"]), explore_iter=body["explore_iter"], rounds=body["rounds"],
-                   max_iter=body["max_iter"], tol=float(body["tol"]))
+        return cls.parse(raw.get("planning"), "planning")

@@ -24,60 +24,88 @@ the default point's, evaluated elsewhere.
 from __future__ import annotations
 
 import dataclasses
-import hashlib
-import json
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
-from ..config import ParamError, Scenario, check_section, load_params
-from ..config.learning import LearningConfig
-from ..planning.planner import PlanningConfig
+from ..config import SCHEMES, Configs, ParamError, load_configs, load_params
+from ..config.fields import (AnyMapping, Integer, Integers, Names, Numbers, Optional, Points, Section, Text,
+                             param)
+from ..identity import evaluation_key, training_key
 
 __all__ = ["FIGURES", "PROFILES", "Point", "Resolved", "figure_points", "all_points", "resolve", "keys",
-           "experiments_config"]
+           "experiments_config", "ExperimentsConfig", "load"]
 
 PROFILES = ("paper", "quick")
-#: figure -> (the sweep's key in its profile block, or None)
-FIGURES = {"fig4_dataset_size": "expert_pairs", "fig5_6_elements": "elements", "fig7_power": "p_max_dbm",
-           "fig8_slots": "slots", "fig9_start": "starts", "trajectories": None, "qos": "min_rate_bps_hz"}
-_SWEEP_KIND = {"expert_pairs": "int_pos_list", "elements": "int_pos_list", "p_max_dbm": "real_list",
-               "slots": "int_pos_list", "starts": "xyz_list", "min_rate_bps_hz": "real_list"}
+#: figure -> the sweep's key in its profile block (None: the default point only), and the kind of its values
+FIGURES = {"fig4_dataset_size": ("expert_pairs", Integers(1)), "fig5_6_elements": ("elements", Integers(1)),
+           "fig7_power": ("p_max_dbm", Numbers()), "fig8_slots": ("slots", Integers(1)),
+           "fig9_start": ("starts", Points()), "trajectories": (None, None), "qos": ("min_rate_bps_hz", Numbers())}
 
 
-def _check_figures(raw: dict) -> None:
-    from ..schemes import SCHEMES
+@dataclasses.dataclass(frozen=True)
+class ExperimentsSection(Section):
+    """``experiments:``: local workers, an optional Dask scheduler, and each profile's overrides."""
 
-    ex = raw.get("experiments")
-    check_section("experiments", ex, {"workers": "int_pos", "scheduler": "str_or_null", "profiles": "mapping"})
-    for prof in PROFILES:
-        if not isinstance(ex["profiles"].get(prof), dict):
-            raise ParamError(f"experiments.profiles.{prof}", "missing profile (a mapping of overrides)")
+    workers: int = param(Integer(1))
+    scheduler: str | None = param(Optional(Text()))
+    profiles: dict = param(AnyMapping())
+
+    def check(self, key: str) -> None:
+        for prof in PROFILES:
+            if not isinstance(self.profiles.get(prof), dict):
+                raise ParamError(f"{key}.profiles.{prof}", "missing profile (a mapping of overrides)")
+
+
+@dataclasses.dataclass(frozen=True)
+class FigureSpec:
+    """One ``figures.<name>`` section: the schemes it draws, its line scheme (Fig. 4), and per profile
+    its sweep values and seeds."""
+
+    name: str
+    schemes: tuple
+    line: str | None
+    sweeps: dict                   # profile -> tuple of sweep values (None: the default point)
+    seeds: dict                    # profile -> tuple of seeds
+
+    @classmethod
+    def parse(cls, name: str, body: Any) -> "FigureSpec":
+        key = f"figures.{name}"
+        sweep, kind = FIGURES[name]
+        block_fields = [("seeds", tuple, param(Integers(0)))]
+        if sweep is not None:
+            block_fields.append((sweep, tuple, param(kind)))
+        block = dataclasses.make_dataclass(f"{name}_block", block_fields, bases=(Section,), frozen=True)
+        fields = [("schemes", tuple, param(Names())), ("paper", block, param(block)), ("quick", block, param(block))]
+        if name == "fig4_dataset_size":
+            fields.append(("line", str, param(Text())))
+        spec = dataclasses.make_dataclass(f"{name}_section", fields, bases=(Section,), frozen=True).parse(body, key)
+        line = getattr(spec, "line", None)
+        for s in spec.schemes + ((line,) if line else ()):
+            if s not in SCHEMES:
+                raise ParamError(f"{key}.schemes", f"unknown scheme {s!r}; known: {sorted(SCHEMES)}")
+        return cls(name, spec.schemes, line,
+                   {p: getattr(getattr(spec, p), sweep) if sweep else (None,) for p in PROFILES},
+                   {p: getattr(spec, p).seeds for p in PROFILES})
+
+
+@dataclasses.dataclass(frozen=True)
+class ExperimentsConfig:
+    """The validated ``experiments`` and ``figures`` sections."""
+
+    experiments: ExperimentsSection
+    figures: dict                  # name -> FigureSpec
+
+
+def experiments_config(raw: dict) -> ExperimentsConfig:
+    """The typed ``experiments`` and ``figures`` sections (ParamError names a bad key)."""
+    ex = ExperimentsSection.parse(raw.get("experiments"), "experiments")
     figs = raw.get("figures")
     if not isinstance(figs, dict):
         raise ParamError("figures", "missing section")
     for name in figs:
         if name not in FIGURES:
             raise ParamError(f"figures.{name}", f"unknown figure; known: {sorted(FIGURES)}")
-    for name, sweep in FIGURES.items():
-        body = figs.get(name)
-        block = {"seeds": "int_nonneg_list"}
-        if sweep is not None:
-            block[sweep] = _SWEEP_KIND[sweep]
-        schema = {"schemes": "str_list", "paper": block, "quick": block}
-        if name == "fig4_dataset_size":
-            schema["line"] = "str"
-        check_section(f"figures.{name}", body, schema)
-        for s in body["schemes"] + ([body["line"]] if "line" in body else []):
-            if s not in SCHEMES:
-                raise ParamError(f"figures.{name}.schemes", f"unknown scheme {s!r}; known: {sorted(SCHEMES)}")
-
-
-def experiments_config(raw: dict) -> dict:
-    """The validated ``experiments`` and ``figures`` sections (ParamError names a bad key)."""
-    _check_figures(raw)
-    return {"experiments": raw["experiments"], "figures": raw["figures"]}
+    return ExperimentsConfig(ex, {name: FigureSpec.parse(name, figs.get(name)) for name in FIGURES})
 
 
 @dataclasses.dataclass(frozen=True)
@@ -106,60 +134,34 @@ class Point:
                 "overrides": dict(self.overrides)}
 
 
-def _profile_base(raw: dict, profile: str) -> dict:
-    """The profile's overrides and the resolved default T and start they imply."""
-    ov = dict(raw["experiments"]["profiles"][profile] or {})
-    base = load_params_dict(raw, ov)
-    return {"overrides": ov, "slots": base["scenario"]["slots"], "start": base["scenario"]["start_xyz_m"]}
-
-
-def load_params_dict(raw: dict, overrides: dict) -> dict:
-    """A deep copy of ``raw`` with dotted-key overrides applied (each key must exist)."""
-    import copy
-
-    tree = copy.deepcopy(raw)
-    for dotted, value in overrides.items():
-        node = tree
-        *parents, leaf = str(dotted).split(".")
-        for part in parents:
-            if not isinstance(node.get(part), dict):
-                raise ParamError(dotted, "unknown key (override)")
-            node = node[part]
-        if leaf not in node:
-            raise ParamError(dotted, "unknown key (override)")
-        node[leaf] = value
-    return tree
+def _sweep_overrides(figure: str, x, base: Configs) -> dict:
+    """What sweep value ``x`` of ``figure`` changes (the table in the module docstring)."""
+    if figure == "fig4_dataset_size":
+        return {"learning.expert_pairs": x}
+    if figure == "fig5_6_elements":
+        return {"scenario.rows": x, "scenario.cols": x}
+    if figure == "fig7_power":
+        return {"scenario.p_max_dbm": x}
+    if figure == "fig8_slots":
+        return {"scenario.slots": x, "learning.train_slots": base.raw["scenario"]["slots"]}
+    if figure == "fig9_start":
+        return {"scenario.start_xyz_m": list(x), "learning.train_start_xyz_m": list(base.raw["scenario"]["start_xyz_m"])}
+    if figure == "qos":
+        return {"noma.min_rate_bps_hz": x}
+    return {}
 
 
 def figure_points(raw: dict, profile: str, figure: str) -> list[Point]:
     """The points of one figure (its schemes x sweep x seeds; Fig. 4 adds its line scheme)."""
-    fig = raw["figures"][figure]
-    block = fig[profile]
-    sweep = FIGURES[figure]
-    base = _profile_base(raw, profile)
-    values = block[sweep] if sweep else [None]
+    spec = experiments_config(raw).figures[figure]
+    base = load_configs(raw, raw["experiments"]["profiles"][profile] or {})
     out = []
-    for x in values:
-        if figure == "fig4_dataset_size":
-            ov = {"learning.expert_pairs": x}
-        elif figure == "fig5_6_elements":
-            ov = {"scenario.rows": x, "scenario.cols": x}
-        elif figure == "fig7_power":
-            ov = {"scenario.p_max_dbm": x}
-        elif figure == "fig8_slots":
-            ov = {"scenario.slots": x, "learning.train_slots": base["slots"]}
-        elif figure == "fig9_start":
-            ov = {"scenario.start_xyz_m": list(x), "learning.train_start_xyz_m": list(base["start"])}
-        elif figure == "qos":
-            ov = {"noma.min_rate_bps_hz": x}
-        else:
-            ov = {}
-        for scheme in fig["schemes"]:
-            for seed in block["seeds"]:
-                out.append(Point(figure, x, scheme, int(seed), tuple(sorted(ov.items(), key=lambda kv: kv[0]))))
-    if figure == "fig4_dataset_size":
-        for seed in block["seeds"]:
-            out.append(Point(figure, None, fig["line"], int(seed), ()))
+    for x in spec.sweeps[profile]:
+        x = list(x) if isinstance(x, tuple) else x
+        ov = tuple(sorted(_sweep_overrides(figure, x, base).items(), key=lambda kv: kv[0])) if x is not None else ()
+        out += [Point(figure, x, scheme, int(seed), ov) for scheme in spec.schemes for seed in spec.seeds[profile]]
+    if spec.line:
+        out += [Point(figure, None, spec.line, int(seed), ()) for seed in spec.seeds[profile]]
     return out
 
 
@@ -173,13 +175,26 @@ def all_points(raw: dict, profile: str) -> list[Point]:
 
 @dataclasses.dataclass
 class Resolved:
-    """A point made concrete: its parameter tree, Scenario, learning and planning configs."""
+    """A point made concrete: its configs (the tree, Scenario, learning and planning configs)."""
 
     point: Point
-    raw: dict
-    scenario: Scenario
-    lcfg: LearningConfig
-    pcfg: PlanningConfig
+    configs: Configs
+
+    @property
+    def raw(self) -> dict:
+        return self.configs.raw
+
+    @property
+    def scenario(self):
+        return self.configs.scenario
+
+    @property
+    def lcfg(self):
+        return self.configs.learning
+
+    @property
+    def pcfg(self):
+        return self.configs.planning
 
 
 def resolve(raw: dict, profile: str, point: Point, expert_dir: str | Path | None = None) -> Resolved:
@@ -187,47 +202,19 @@ def resolve(raw: dict, profile: str, point: Point, expert_dir: str | Path | None
     ov = {**(raw["experiments"]["profiles"][profile] or {}), **dict(point.overrides)}
     if expert_dir is not None:
         ov["learning.expert_dir"] = str(expert_dir)
-    tree = load_params_dict(raw, ov)
-    scenario = Scenario.from_dict(tree)
-    return Resolved(point, tree, scenario, LearningConfig.from_dict(tree, scenario), PlanningConfig.from_dict(tree))
-
-
-def _scenario_inputs(sc: Scenario) -> dict:
-    return {f.name: (v.tolist() if isinstance(v, np.ndarray) else v)
-            for f in dataclasses.fields(sc) for v in [getattr(sc, f.name)]}
-
-
-#: learning fields that change how a run is computed, not its numbers (or that the train scenario holds)
-_NEUTRAL = ("workers", "expert_dir", "expert_sizes", "checkpoint_every", "train_slots", "train_start_xyz_m")
-
-
-def _hash(obj) -> str:
-    return hashlib.sha256(json.dumps(obj, sort_keys=True, default=str).encode()).hexdigest()[:20]
+    return Resolved(point, load_configs(raw, ov))
 
 
 def keys(r: Resolved, code: str) -> tuple[str | None, str]:
-    """(training key, evaluation key) of a resolved point: hashes of everything its numbers depend
-    on, and of ``code`` (the source of the modules that compute them). Untrained schemes have no
-    training key."""
-    from ..learning.expert import fingerprint
-    from ..schemes import SCHEMES
-
+    """(training key, evaluation key) of a resolved point (:mod:`aisle.identity`); untrained
+    schemes have no training key."""
     spec = SCHEMES[r.point.scheme]
-    lc = dataclasses.asdict(r.lcfg)
-    learn = {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in lc.items() if k not in _NEUTRAL}
     train_key = None
     if spec.trained:
-        train_sc = r.lcfg.train_scenario(r.scenario)
-        train_key = _hash({"scheme": r.point.scheme, "seed": r.point.seed, "train_scenario": _scenario_inputs(train_sc),
-                           "learning": learn, "expert": fingerprint(train_sc, r.lcfg.expert_seed, r.lcfg.warm_start),
-                           "code": code})
-    eval_inputs = {"scheme": r.point.scheme, "seed": r.point.seed, "scenario": _scenario_inputs(r.scenario),
-                   "warm_start": r.lcfg.warm_start, "train": train_key, "code": code}
-    if spec.policy == "plan":
-        eval_inputs["planning"] = dataclasses.asdict(r.pcfg)
-    if spec.motion == "moves":
-        eval_inputs["climb"] = r.lcfg.dqn.climb_mps
-    return train_key, _hash(eval_inputs)
+        train_key = training_key(r.point.scheme, r.point.seed, r.lcfg.train_scenario(r.scenario), r.lcfg, code)
+    return train_key, evaluation_key(r.point.scheme, r.point.seed, r.scenario, r.lcfg, code, train_key,
+                                     planning=r.pcfg if spec.policy == "plan" else None,
+                                     climb_mps=r.lcfg.dqn.climb_mps if spec.motion == "moves" else None)
 
 
 def load(params_path: str | Path) -> dict:

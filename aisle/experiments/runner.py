@@ -3,7 +3,7 @@
 ``expert``: for each training scenario a trained point needs (one per variant: elements, power,
 rate floor, ...), the expert file holding the most pairs any point asks for of it, made once into
 ``results/<profile>/expert/`` (:func:`aisle.learning.expert.load_or_generate`); smaller dataset
-sizes read prefixes. The directory is a DVC ``persist`` output too: a file whose fingerprint
+sizes read prefixes. The directory is a DVC ``persist`` output too: a file whose key
 (scenario, seed, code) still matches is kept, files no point needs are removed.
 
 ``runs``: every point of every figure (:mod:`aisle.experiments.points`), each computed once:
@@ -32,23 +32,13 @@ import torch
 
 from ..learning.expert import load_or_generate
 from ..learning.loop import LOG_COLUMNS, format_row, time_to_converge
-from ..results import write_json, write_slots_csv, write_text
+from ..results import run_summary, write_json, write_slots_csv, write_text
+from ..identity import expert_key, runs_code
 from ..schemes import SCHEMES, Trained, evaluate_scheme, train_scheme
-from ..sources import code_version
 from .executor import parallel_map, scheduler_address
 from .points import all_points, keys, load, resolve
 
-__all__ = ["expert_stage", "runs_stage", "runs_code_version", "Store"]
-
-#: Modules whose code decides a run's numbers (their source, transitively, is hashed into the keys).
-RUN_MODULES = ("aisle.schemes",)
-#: The store's layout; bump it when what is stored for a run changes.
-STORE_FORMAT = 1
-
-
-def runs_code_version() -> str:
-    return f"{code_version(RUN_MODULES)}-{STORE_FORMAT}"
-
+__all__ = ["expert_stage", "runs_stage", "Store"]
 
 def _cost(r) -> float:
     """A rough cost of evaluating a point (slots, and the whole-trajectory planning), to start the
@@ -134,9 +124,7 @@ def expert_stage(params_path: str | Path, profile: str, out_dir: str | Path, wor
             continue
         r = resolve(raw, profile, point, expert_dir=out_dir)
         train_sc = r.lcfg.train_scenario(r.scenario)
-        from ..learning.expert import fingerprint
-
-        fp = fingerprint(train_sc, r.lcfg.expert_seed, r.lcfg.warm_start)
+        fp = expert_key(train_sc, r.lcfg.expert_seed, r.lcfg.warm_start)
         pairs = max(r.lcfg.expert_pairs, need.get(fp, (None, None, 0))[2])
         need[fp] = (train_sc, r.lcfg, pairs)
     out, keep = [], set()
@@ -174,7 +162,7 @@ def runs_stage(params_path: str | Path, profile: str, expert_dir: str | Path, ou
     """
     raw = load(params_path)
     store = Store(out_dir)
-    code = runs_code_version()
+    code = runs_code()
     ex = raw["experiments"]
     workers = workers or ex["workers"]
     scheduler = scheduler_address(scheduler or ex.get("scheduler"))
@@ -225,15 +213,5 @@ def _save_eval(store: Store, ek, tk, r, trained, episode, eval_wall, plan_info) 
     d = store.eval_dir(ek)
     d.mkdir(parents=True, exist_ok=True)
     write_slots_csv(d / "slots.csv", r.scenario, episode)
-    report = episode.verify(r.scenario)
-    conv_ep, conv_wall = time_to_converge(trained.log) if trained else (None, None)
-    write_json(d / "summary.json", {
-        "scheme": r.point.scheme, "seed": r.point.seed, "slots": episode.slots, "n_users": r.scenario.n_users,
-        "total_ee": episode.total_ee, "avg_effective_throughput": episode.effective_throughput(r.scenario),
-        "train_wall_s": trained.train_wall_s if trained else 0.0, "converge_wall_s": conv_wall,
-        "converge_episode": conv_ep, "training_episodes": len(trained.log) if trained else 0,
-        "eval_wall_s": eval_wall, "solver_failures": episode.solver_failures,
-        "training_solver_failures": trained.training_solver_failures if trained else 0,
-        "constraint_violations": len(report.violations), "constraint_report": str(report),
-        "expert": trained.expert if trained else {}, "planning": plan_info, "train_key": tk, "eval_key": ek,
-        "params": r.raw})
+    write_json(d / "summary.json", run_summary(r.scenario, r.point.scheme, r.point.seed, episode, eval_wall,
+                                               trained, plan_info, train_key=tk, eval_key=ek, params=r.raw))

@@ -7,7 +7,7 @@ Episode k's start comes from ``SeedSequence(expert_seed, spawn_key=(k,))``, so e
 whether the set holds 10 episodes or 30, and whichever worker made it: a set of 6000 pairs
 contains the set of 2000 as its first 2000 rows, and a request for fewer pairs reads a prefix.
 
-File format (``<expert_dir>/expert-<fingerprint>.npz``, numpy ``.npz``), one row per transition,
+File format (``<expert_dir>/expert-<key>.npz``, numpy ``.npz``), one row per transition,
 in episode order, then slot order:
 
 ======================  ==========  =====================================================
@@ -21,22 +21,21 @@ array                   shape       meaning
 ``sum_rate``            (M,)        the slot's sum rate, bit/s/Hz
 ``done``                (M,)        True on the last slot of an episode (the time limit T)
 ``episode``, ``t``      (M,)        episode index and slot index
-``meta``                ()          JSON: fingerprint, its inputs, seed, T, episodes, wall time
+``meta``                ()          JSON: key, its inputs, seed, T, episodes, wall time
 ======================  ==========  =====================================================
 
 The state is :func:`aisle.learning.env.normalise_position` of ``pos`` (``next_pos``); without
 the time feature ``done`` marks a truncation, not a termination.
 
-The fingerprint hashes every Scenario value the data depend on (all but the metrics threshold),
-the episode length T, the expert seed and the source of every module the traversal runs
-(:func:`code_version`) and whether slots were warm-started, so a file is reused only for the
-scenario and the code it was made with.
+The key (:func:`aisle.identity.expert_key`) hashes every Scenario value the data depend on (all
+but the metrics threshold), the episode length T, the expert seed, whether slots were warm-started
+and the code of every module the traversal runs, so a file is reused only for the scenario and the
+code it was made with.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import json
 import math
 import os
@@ -46,15 +45,13 @@ from pathlib import Path
 import numpy as np
 
 from ..config import Scenario
+from ..identity import expert_inputs, expert_key
 from .env import UavEnv, normalise_position
 
-__all__ = ["ExpertData", "fingerprint", "expert_path", "generate", "load_or_generate", "episode_start", "joint_transitions",
-           "FORMAT_VERSION"]
+__all__ = ["ExpertData", "expert_path", "generate", "load_or_generate", "episode_start", "expert_episode",
+           "joint_transitions"]
 
-FORMAT_VERSION = 1
 _ARRAYS = ("pos", "prev_velocity", "action", "next_pos", "reward_ee", "sum_rate", "done", "episode", "t")
-#: Scenario fields that do not change the expert data.
-_IGNORED_FIELDS = ("r_min_bps_hz",)
 
 
 @dataclasses.dataclass
@@ -117,33 +114,10 @@ class ExpertData:
         return cls(**{a: np.concatenate([getattr(p, a) for p in parts]) for a in _ARRAYS}, meta=meta)
 
 
-def code_version() -> str:
-    """Hash of the source of every module the expert data come from (this one, transitively)."""
-    from ..sources import code_version as _code_version
-
-    return _code_version(["aisle.learning.expert"])
-
-
-def fingerprint_inputs(scenario: Scenario, expert_seed: int, warm_start: bool = False) -> dict:
-    """Everything the expert data depend on, as plain JSON values."""
-    out = {}
-    for f in dataclasses.fields(scenario):
-        if f.name in _IGNORED_FIELDS:
-            continue
-        v = getattr(scenario, f.name)
-        out[f.name] = v.tolist() if isinstance(v, np.ndarray) else v
-    return {"scenario": out, "expert_seed": int(expert_seed), "warm_start": bool(warm_start),
-            "format": FORMAT_VERSION, "code": code_version()}
-
-
-def fingerprint(scenario: Scenario, expert_seed: int, warm_start: bool = False) -> str:
-    """Short hash of :func:`fingerprint_inputs` (16 hex digits)."""
-    text = json.dumps(fingerprint_inputs(scenario, expert_seed, warm_start), sort_keys=True)
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
-
-
 def expert_path(expert_dir: str | Path, scenario: Scenario, expert_seed: int, warm_start: bool = False) -> Path:
-    return Path(expert_dir) / f"expert-{fingerprint(scenario, expert_seed, warm_start)}.npz"
+    """Where the expert file of a training scenario lives: ``<expert_dir>/expert-<key>.npz``
+    (:func:`aisle.identity.expert_key`)."""
+    return Path(expert_dir) / f"expert-{expert_key(scenario, expert_seed, warm_start)}.npz"
 
 
 def episode_start(scenario: Scenario, expert_seed: int, k: int) -> np.ndarray:
@@ -200,7 +174,7 @@ def load_or_generate(expert_dir: str | Path, scenario: Scenario, expert_seed: in
                      allow_generate: bool = True) -> tuple[ExpertData, Path]:
     """The first ``pairs`` expert transitions for ``scenario`` (its ``slots`` is the episode length).
 
-    Reads ``<expert_dir>/expert-<fingerprint>.npz``; if it holds fewer episodes than needed, the
+    Reads ``<expert_dir>/expert-<key>.npz``; if it holds fewer episodes than needed, the
     missing ones are generated and the file is rewritten with all of them (with
     ``allow_generate=False``, FileNotFoundError instead).
 
@@ -210,11 +184,11 @@ def load_or_generate(expert_dir: str | Path, scenario: Scenario, expert_seed: in
         ``pairs`` rows.
     path : Path
     """
-    fp = fingerprint(scenario, expert_seed, warm_start)
+    fp = expert_key(scenario, expert_seed, warm_start)
     path = expert_path(expert_dir, scenario, expert_seed, warm_start)
     need = math.ceil(pairs / scenario.slots)
     have = ExpertData.load(path) if path.is_file() else None
-    if have is not None and have.meta.get("fingerprint") != fp:
+    if have is not None and have.meta.get("key") != fp:
         have = None                                   # a stale or foreign file: make it again
     have_eps = have.n_episodes if have is not None else 0
     if have_eps < need and not allow_generate:
@@ -224,7 +198,7 @@ def load_or_generate(expert_dir: str | Path, scenario: Scenario, expert_seed: in
         t0 = time.perf_counter()
         parts = generate(scenario, expert_seed, range(have_eps, need), workers, progress, warm_start)
         wall = time.perf_counter() - t0 + (have.meta.get("wall_s", 0.0) if have is not None else 0.0)
-        meta = {"fingerprint": fp, "inputs": fingerprint_inputs(scenario, expert_seed, warm_start),
+        meta = {"key": fp, "inputs": expert_inputs(scenario, expert_seed, warm_start),
                 "expert_seed": int(expert_seed), "warm_start": bool(warm_start), "slots": scenario.slots,
                 "episodes": need, "wall_s": wall, "workers": workers}
         have = ExpertData.concatenate(([have] if have is not None else []) + parts, meta)

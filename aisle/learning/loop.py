@@ -52,8 +52,8 @@ def _save(path: Path, state: dict) -> None:
     os.replace(tmp, path)
 
 
-def load_checkpoint(path: Path, fingerprint: str | None) -> dict:
-    """Read a checkpoint and check that it belongs to the run ``fingerprint`` describes."""
+def load_checkpoint(path: Path, run_key: str | None) -> dict:
+    """Read a checkpoint and check that it belongs to the run ``run_key`` identifies."""
     path = Path(path)
     if not path.is_file():
         raise CheckpointError(f"no checkpoint at {path}")
@@ -61,14 +61,14 @@ def load_checkpoint(path: Path, fingerprint: str | None) -> dict:
         state = torch.load(path, weights_only=False)
     except Exception as exc:  # a truncated or foreign file
         raise CheckpointError(f"cannot read checkpoint {path} ({type(exc).__name__})") from None
-    if fingerprint is not None and state.get("fingerprint") != fingerprint:
+    if run_key is not None and state.get("run_key") != run_key:
         raise CheckpointError(f"checkpoint {path} was made by a run with other parameters, scheme or seed")
     return state
 
 
 def train(env, agent, episodes: int, rng: np.random.Generator, *, start_xyz=None,
           checkpoint: str | Path | None = None, checkpoint_every: int = 5, resume: bool = False,
-          fingerprint: str | None = None, log_path: str | Path | None = None, progress: bool = False,
+          run_key: str | None = None, log_path: str | Path | None = None, progress: bool = False,
           on_episode: Callable[[int, dict], None] | None = None) -> list[dict]:
     """Train ``agent`` online in ``env`` for ``episodes`` episodes.
 
@@ -89,8 +89,8 @@ def train(env, agent, episodes: int, rng: np.random.Generator, *, start_xyz=None
     checkpoint : path, optional
         Where to write checkpoints, every ``checkpoint_every`` episodes and after the last.
     resume : bool
-        Continue from ``checkpoint`` (which must exist and carry ``fingerprint``).
-    fingerprint : str, optional
+        Continue from ``checkpoint`` (which must exist and carry ``run_key``).
+    run_key : str, optional
         Identifies the run (parameters, scheme, seed); stored in and checked against checkpoints.
     log_path : path, optional
         training.csv, one line per episode (rewritten from the checkpoint's log on resume).
@@ -109,7 +109,7 @@ def train(env, agent, episodes: int, rng: np.random.Generator, *, start_xyz=None
     log: list[dict] = []
     first, wall_before = 0, 0.0
     if resume:
-        state = load_checkpoint(checkpoint, fingerprint)
+        state = load_checkpoint(checkpoint, run_key)
         agent.load_state_dict(state["agent"])
         rng.bit_generator.state = state["rng"]
         log, first, wall_before = list(state["log"]), int(state["episode"]), float(state["wall_s"])
@@ -148,7 +148,7 @@ def train(env, agent, episodes: int, rng: np.random.Generator, *, start_xyz=None
                 if checkpoint is not None and (done_eps % checkpoint_every == 0 or done_eps == episodes):
                     _save(Path(checkpoint), {"agent": agent.state_dict(), "rng": rng.bit_generator.state,
                                              "log": log, "episode": done_eps, "wall_s": row["wall_s"],
-                                             "fingerprint": fingerprint})
+                                             "run_key": run_key})
                 bar.update(1)
                 bar.set_postfix(total_ee=f"{row['total_ee']:.4g}")
                 if on_episode is not None:

@@ -1,0 +1,48 @@
+"""The schemes compared (SPEC §8 in docs/model.md): how each picks associations, moves and powers.
+
+A declaration only (what :mod:`aisle.schemes` runs): the params sections that name schemes are
+checked against it without loading the solvers or torch.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+__all__ = ["SchemeSpec", "SCHEMES"]
+
+
+@dataclasses.dataclass(frozen=True)
+class SchemeSpec:
+    """How a scheme picks associations, moves and powers.
+
+    Attributes
+    ----------
+    name : str
+    policy : {"iq", "dqn", "double_dqn", "traversal", "random", "plan"}
+    motion : {"p2", "moves", "hover"}
+    reward : {"ee", "sum_rate"}
+    fix_order : bool
+        FSD's fixed decoding order.
+    """
+
+    name: str
+    policy: str
+    motion: str
+    reward: str = "ee"
+    fix_order: bool = False
+
+    @property
+    def trained(self) -> bool:
+        return self.policy in ("iq", "dqn", "double_dqn")
+
+
+SCHEMES: dict[str, SchemeSpec] = {s.name: s for s in (
+    SchemeSpec("aisle", "iq", "p2"),
+    SchemeSpec("upper_bound", "traversal", "p2"),
+    SchemeSpec("fsd", "iq", "p2", fix_order=True),
+    SchemeSpec("tdq", "dqn", "moves"),
+    SchemeSpec("tps", "double_dqn", "moves", reward="sum_rate"),
+    SchemeSpec("random", "random", "p2"),
+    SchemeSpec("hover", "traversal", "hover"),
+    SchemeSpec("planned", "plan", "p2"),
+)}
