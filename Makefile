@@ -1,11 +1,12 @@
 # Entry points, each doing its own set-up on a fresh machine:
 #   make repro   install the project into .venv, then `dvc repro`: every figure at the paper's sizes
 #   make quick   install, then the figure pipeline at the quick profile's sizes (figures/quick/)
-#   make test    install the project into .venv, then run the test suite
+#   make test    install the project into .venv, then lint and the fast tests (`-m "not slow"`)
+#   make test-all  the same with every test (CI runs this)
 VENV ?= .venv
 BIN := $(VENV)/bin
 
-.PHONY: install repro quick test
+.PHONY: install repro quick test test-all lint
 
 install: $(VENV)/.installed
 
@@ -20,5 +21,12 @@ repro: install
 quick: install
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro quick/dvc.yaml
 
-test: install
+lint: install
+	$(BIN)/ruff check aisle tests benchmarks notebooks
+	$(BIN)/ruff format --check aisle tests benchmarks
+
+test: lint
+	$(BIN)/python -m pytest -m "not slow"
+
+test-all: lint
 	$(BIN)/python -m pytest

@@ -100,6 +100,7 @@ stages:
     - aisle/learning/agents.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
+    - aisle/learning/log.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
@@ -120,6 +121,7 @@ stages:
     - aisle/slot/power.py
     - aisle/slot/run.py
     - aisle/solvers/__init__.py
+    - aisle/solvers/chain.py
     - aisle/solvers/compiled.py
     - aisle/sources.py
     params:
@@ -149,6 +151,7 @@ stages:
     - aisle/config/scenario.py
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
+    - aisle/experiments/compare.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
@@ -158,6 +161,7 @@ stages:
     - aisle/learning/agents.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
+    - aisle/learning/log.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
@@ -178,6 +182,7 @@ stages:
     - aisle/slot/power.py
     - aisle/slot/run.py
     - aisle/solvers/__init__.py
+    - aisle/solvers/chain.py
     - aisle/solvers/compiled.py
     - aisle/sources.py
     params:
@@ -207,6 +212,7 @@ stages:
     - aisle/config/scenario.py
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
+    - aisle/experiments/compare.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
@@ -216,6 +222,7 @@ stages:
     - aisle/learning/agents.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
+    - aisle/learning/log.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
@@ -236,6 +243,7 @@ stages:
     - aisle/slot/power.py
     - aisle/slot/run.py
     - aisle/solvers/__init__.py
+    - aisle/solvers/chain.py
     - aisle/solvers/compiled.py
     - aisle/sources.py
     params:
@@ -274,12 +282,7 @@ stages:
     - aisle/experiments/points.py
     - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -288,12 +291,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
     - aisle/sources.py
     - results/paper/runs
     params:
@@ -331,14 +328,8 @@ stages:
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -347,13 +338,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
-    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig5_6_elements
@@ -392,14 +376,8 @@ stages:
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -408,13 +386,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
-    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig7_power
@@ -451,14 +422,8 @@ stages:
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -467,13 +432,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
-    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig8_slots
@@ -510,14 +468,8 @@ stages:
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -526,13 +478,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
-    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig9_start
@@ -570,12 +515,7 @@ stages:
     - aisle/experiments/points.py
     - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -584,12 +524,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
     - aisle/sources.py
     - results/paper/runs
     params:
@@ -624,14 +558,8 @@ stages:
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -640,13 +568,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
-    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.qos

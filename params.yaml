@@ -1,4 +1,4 @@
-# AISLE workbench parameters. Values and their sources: docs/model.md and ../shared/SPEC.md §1.
+# AISLE workbench parameters. Values and their sources: docs/model.md (the defaults).
 # Units are named in the keys; dBm and dB appear only here, the code works in SI (W, m, s).
 # Validate with `aisle params check params.yaml`.
 

@@ -48,8 +48,10 @@ def _build_parser() -> argparse.ArgumentParser:
 
     ex = sub.add_parser("experiments", help="the figure pipeline's stages (dvc.yaml runs these)")
     exsub = ex.add_subparsers(dest="action", required=True, parser_class=_Parser)
-    for action, what in (("expert", "make every expert file the profile's runs need"),
-                         ("runs", "compute every run of the profile's figures (a store keyed by inputs)")):
+    for action, what in (
+        ("expert", "make every expert file the profile's runs need"),
+        ("runs", "compute every run of the profile's figures (a store keyed by inputs)"),
+    ):
         a = exsub.add_parser(action, help=what)
         a.add_argument("--params", default="params.yaml", help="params file (default: params.yaml)")
         a.add_argument("--profile", default="paper", help="paper or quick (default: paper)")
@@ -57,20 +59,31 @@ def _build_parser() -> argparse.ArgumentParser:
         a.add_argument("--quiet", action="store_true", help="no progress bars")
         if action == "runs":
             a.add_argument("--expert", required=True, help="the expert stage's directory")
+    cmp_ = exsub.add_parser("compare", help="compare two run stores point by point (exit 1 beyond --rtol)")
+    cmp_.add_argument("a", help="a run store (results/<profile>/runs)")
+    cmp_.add_argument("b", help="another run store")
+    cmp_.add_argument("--rtol", type=float, default=1e-9, help="largest relative difference allowed (default 1e-9)")
     pl = exsub.add_parser("pipeline", help="write dvc.yaml and quick/dvc.yaml from aisle/experiments/pipeline.py")
     pl.add_argument("--check", action="store_true", help="exit 1 if the files differ from what would be written")
 
     expert = sub.add_parser("expert", help="make the expert file of a scenario")
     _common(expert)
-    expert.add_argument("--pairs", type=int, default=None,
-                        help="pairs the file must hold (default: the largest learning.expert_sizes)")
+    expert.add_argument(
+        "--pairs", type=int, default=None, help="pairs the file must hold (default: the largest learning.expert_sizes)"
+    )
     return parser
 
 
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--params", default="params.yaml", help="params file (default: params.yaml)")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a parameter (dotted key, YAML value); repeatable")
+    p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a parameter (dotted key, YAML value); repeatable",
+    )
     p.add_argument("--quiet", action="store_true", help="no progress bars")
 
 
@@ -82,8 +95,16 @@ def run_keys(configs, scheme: str, seed: int) -> tuple[str | None, str]:
     spec, sc, lc = SCHEMES[scheme], configs.scenario, configs.learning
     code = runs_code()
     tk = training_key(scheme, seed, lc.train_scenario(sc), lc, code) if spec.trained else None
-    return tk, evaluation_key(scheme, seed, sc, lc, code, tk, planning=configs.planning if spec.policy == "plan" else None,
-                              climb_mps=lc.dqn.climb_mps if spec.motion == "moves" else None)
+    return tk, evaluation_key(
+        scheme,
+        seed,
+        sc,
+        lc,
+        code,
+        tk,
+        planning=configs.planning if spec.policy == "plan" else None,
+        climb_mps=lc.dqn.climb_mps if spec.motion == "moves" else None,
+    )
 
 
 def _load(args):
@@ -129,8 +150,17 @@ def _cmd_run(args) -> int:
     for name in ("slots.csv", "summary.json") + (() if args.resume else ("training.csv", "checkpoint.pt")):
         (out / name).unlink(missing_ok=True)
     try:
-        result = run_scheme(args.scheme, scenario, configs.learning, args.seed, out_dir=out, resume=args.resume,
-                            run_key=train_key, progress=not args.quiet, planning=configs.planning)
+        result = run_scheme(
+            args.scheme,
+            scenario,
+            configs.learning,
+            args.seed,
+            out_dir=out,
+            resume=args.resume,
+            run_key=train_key,
+            progress=not args.quiet,
+            planning=configs.planning,
+        )
     except KeyboardInterrupt:
         print("aisle: interrupted" + ("; continue with --resume" if spec.trained else ""), file=sys.stderr)
         return 130
@@ -142,16 +172,29 @@ def _cmd_run(args) -> int:
 
 def _write_run(out: Path, args, configs, result, train_key, eval_key) -> None:
     from . import __version__
-    from .learning.loop import LOG_COLUMNS
+    from .learning.log import LOG_COLUMNS
     from .results import run_summary, write_json, write_slots_csv, write_text
 
     if not result.log:
         write_text(out / "training.csv", ",".join(LOG_COLUMNS) + "\n")
     write_slots_csv(out / "slots.csv", configs.scenario, result.episode)
-    write_json(out / "summary.json", run_summary(
-        configs.scenario, result.scheme, result.seed, result.episode, result.eval_wall_s, result.trained,
-        result.planning, train_key=train_key, eval_key=eval_key, params=configs.raw,
-        overrides=list(args.overrides), aisle_version=__version__))
+    write_json(
+        out / "summary.json",
+        run_summary(
+            configs.scenario,
+            result.scheme,
+            result.seed,
+            result.episode,
+            result.eval_wall_s,
+            result.trained,
+            result.planning,
+            train_key=train_key,
+            eval_key=eval_key,
+            params=configs.raw,
+            overrides=list(args.overrides),
+            aisle_version=__version__,
+        ),
+    )
 
 
 def _cmd_expert(args) -> int:
@@ -166,20 +209,57 @@ def _cmd_expert(args) -> int:
     if pairs < 1:
         return _fail(f"--pairs: must be >= 1 (got {pairs})")
     train_sc = lcfg.train_scenario(scenario)
-    data, path = load_or_generate(lcfg.expert_dir, train_sc, lcfg.expert_seed, pairs, lcfg.workers,
-                                  progress=not args.quiet, warm_start=lcfg.warm_start)
+    data, path = load_or_generate(
+        lcfg.expert_dir,
+        train_sc,
+        lcfg.expert_seed,
+        pairs,
+        lcfg.workers,
+        progress=not args.quiet,
+        warm_start=lcfg.warm_start,
+    )
     print(f"{path}: {len(data)} pairs ({data.meta['episodes']} episodes of {train_sc.slots} slots)")
     return 0
 
 
+def _cmd_compare(args) -> int:
+    from .experiments.compare import compare_stores
+
+    for store in (args.a, args.b):
+        if not (Path(store) / "index.json").is_file():
+            return _fail(f"{store}: not a run store (no index.json)")
+    rows = compare_stores(args.a, args.b)
+    worst = 0.0
+    print("| figure | x | scheme | seed | total EE | slots | training |\n|---|---|---|---|---|---|---|")
+    for r in rows:
+        if "missing" in r:
+            print(
+                f"| {r['figure']} | {r['x']} | {r['scheme']} | {r['seed']} | "
+                f"only in {'b' if r['missing'] == 'a' else 'a'} | | |"
+            )
+            worst = float("inf")
+            continue
+        tr = "-" if r["training"] is None else f"{r['training']:.1e}"
+        where = f"| {r['figure']} | {r['x']} | {r['scheme']} | {r['seed']} |"
+        print(f"{where} {r['total_ee']:.1e} | {r['slots']:.1e} | {tr} |")
+        worst = max(worst, r["slots"], r["training"] or 0.0)
+    print(f"largest relative difference {worst:.2e} (tolerance {args.rtol:g}) over {len(rows)} points")
+    return 0 if worst <= args.rtol else 1
+
+
 def _cmd_experiments(args) -> int:
+    if args.action == "compare":
+        return _cmd_compare(args)
     if args.action == "pipeline":
         from .experiments.pipeline import render, write
         from .sources import ROOT
 
         if args.check:
-            stale = [rel for prof, rel in (("paper", "dvc.yaml"), ("quick", "quick/dvc.yaml"))
-                     if not (ROOT / rel).is_file() or (ROOT / rel).read_text() != render(prof)]
+            stale = [
+                rel
+                for prof, rel in (("paper", "dvc.yaml"), ("quick", "quick/dvc.yaml"))
+                if not (ROOT / rel).is_file() or (ROOT / rel).read_text() != render(prof)
+            ]
             if stale:
                 print(f"aisle: out of date: {', '.join(stale)} (run `aisle experiments pipeline`)", file=sys.stderr)
                 return 1

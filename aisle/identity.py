@@ -23,17 +23,30 @@ import ast
 import dataclasses
 import hashlib
 import json
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import numpy as np
 
 from .config import LearningConfig, PlanningConfig, Scenario
-from .sources import ROOT, dependency_files
+from .sources import ROOT, dependency_files, source_text
 
-__all__ = ["NEUTRAL_LEARNING", "EXPERT_FORMAT", "STORE_FORMAT", "RUN_MODULES", "digest", "source_digest",
-           "code_version", "runs_code", "scenario_inputs", "learning_inputs", "expert_inputs", "expert_key",
-           "training_key", "evaluation_key"]
+__all__ = [
+    "NEUTRAL_LEARNING",
+    "EXPERT_FORMAT",
+    "STORE_FORMAT",
+    "RUN_MODULES",
+    "digest",
+    "source_digest",
+    "code_version",
+    "runs_code",
+    "scenario_inputs",
+    "learning_inputs",
+    "expert_inputs",
+    "expert_key",
+    "training_key",
+    "evaluation_key",
+]
 
 #: Learning parameters that change how a run is computed, not its numbers (expert files are made
 #: by any number of workers with the same numbers; sizes and the directory name files, checkpoints
@@ -67,8 +80,12 @@ class _DropDocstrings(ast.NodeTransformer):
     def _strip(self, node):
         self.generic_visit(node)
         body = node.body
-        if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
-                and isinstance(body[0].value.value, str):
+        if (
+            body
+            and isinstance(body[0], ast.Expr)
+            and isinstance(body[0].value, ast.Constant)
+            and isinstance(body[0].value.value, str)
+        ):
             node.body = body[1:] or [ast.Pass()]
         return node
 
@@ -83,17 +100,19 @@ def source_digest(text: str) -> str:
 
 def code_version(modules, root: Path = ROOT) -> str:
     """A hash of the code of ``modules`` and of every package module they import, transitively
-    (16 hex digits); see the module docstring for what changes it. Cached per process (the sources
-    do not change under a running program)."""
-    return _code_version(tuple(sorted(modules)), Path(root))
-
-
-@lru_cache(maxsize=None)
-def _code_version(modules: tuple, root: Path) -> str:
+    (16 hex digits); see the module docstring for what changes it. Each file is parsed once per
+    version of it (size and mtime)."""
     h = hashlib.sha256()
     for rel in dependency_files(modules, root):
-        h.update(rel.encode() + b"\0" + source_digest((Path(root) / rel).read_text()).encode())
+        path = Path(root) / rel
+        st = path.stat()
+        h.update(rel.encode() + b"\0" + _file_digest(str(path), st.st_mtime_ns, st.st_size).encode())
     return h.hexdigest()[:16]
+
+
+@cache
+def _file_digest(path: str, mtime_ns: int, size: int) -> str:
+    return source_digest(source_text(Path(path)))
 
 
 def runs_code() -> str:
@@ -104,8 +123,12 @@ def runs_code() -> str:
 
 def scenario_inputs(scenario: Scenario, ignore=()) -> dict:
     """Every Scenario value as plain JSON (arrays as lists), but the fields in ``ignore``."""
-    return {f.name: _plain(v) if isinstance(v, np.ndarray) else v
-            for f in dataclasses.fields(scenario) if f.name not in ignore for v in [getattr(scenario, f.name)]}
+    return {
+        f.name: _plain(v) if isinstance(v, np.ndarray) else v
+        for f in dataclasses.fields(scenario)
+        if f.name not in ignore
+        for v in [getattr(scenario, f.name)]
+    }
 
 
 def learning_inputs(lcfg: LearningConfig) -> dict:
@@ -115,8 +138,13 @@ def learning_inputs(lcfg: LearningConfig) -> dict:
 
 def expert_inputs(train_scenario: Scenario, expert_seed: int, warm_start: bool = False) -> dict:
     """Everything an expert file depends on, as plain JSON (stored in the file's metadata)."""
-    return {"scenario": scenario_inputs(train_scenario, _EXPERT_IGNORED), "expert_seed": int(expert_seed),
-            "warm_start": bool(warm_start), "format": EXPERT_FORMAT, "code": code_version(["aisle.learning.expert"])}
+    return {
+        "scenario": scenario_inputs(train_scenario, _EXPERT_IGNORED),
+        "expert_seed": int(expert_seed),
+        "warm_start": bool(warm_start),
+        "format": EXPERT_FORMAT,
+        "code": code_version(["aisle.learning.expert"]),
+    }
 
 
 def expert_key(train_scenario: Scenario, expert_seed: int, warm_start: bool = False) -> str:
@@ -126,18 +154,38 @@ def expert_key(train_scenario: Scenario, expert_seed: int, warm_start: bool = Fa
 
 def training_key(scheme: str, seed: int, train_scenario: Scenario, lcfg: LearningConfig, code: str) -> str:
     """The key of a trained agent (and of the checkpoints of its training)."""
-    return digest({"scheme": scheme, "seed": int(seed), "train_scenario": scenario_inputs(train_scenario),
-                   "learning": learning_inputs(lcfg),
-                   "expert": expert_key(train_scenario, lcfg.expert_seed, lcfg.warm_start), "code": code})
+    return digest(
+        {
+            "scheme": scheme,
+            "seed": int(seed),
+            "train_scenario": scenario_inputs(train_scenario),
+            "learning": learning_inputs(lcfg),
+            "expert": expert_key(train_scenario, lcfg.expert_seed, lcfg.warm_start),
+            "code": code,
+        }
+    )
 
 
-def evaluation_key(scheme: str, seed: int, scenario: Scenario, lcfg: LearningConfig, code: str,
-                   train_key: str | None = None, planning: PlanningConfig | None = None,
-                   climb_mps: float | None = None) -> str:
+def evaluation_key(
+    scheme: str,
+    seed: int,
+    scenario: Scenario,
+    lcfg: LearningConfig,
+    code: str,
+    train_key: str | None = None,
+    planning: PlanningConfig | None = None,
+    climb_mps: float | None = None,
+) -> str:
     """The key of an evaluation episode. A trained scheme's depends on its ``train_key``; the
     trajectory-level scheme's on ``planning``; a move-set scheme's on its climb speed."""
-    inputs = {"scheme": scheme, "seed": int(seed), "scenario": scenario_inputs(scenario),
-              "warm_start": lcfg.warm_start, "train": train_key, "code": code}
+    inputs = {
+        "scheme": scheme,
+        "seed": int(seed),
+        "scenario": scenario_inputs(scenario),
+        "warm_start": lcfg.warm_start,
+        "train": train_key,
+        "code": code,
+    }
     if planning is not None:
         inputs["planning"] = dataclasses.asdict(planning)
     if climb_mps is not None:

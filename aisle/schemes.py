@@ -1,4 +1,4 @@
-"""The schemes of the paper's §IV (SPEC §8) behind one interface, :func:`run_scheme`.
+"""The schemes of the paper's §IV (docs/model.md, schemes) behind one interface, :func:`run_scheme`.
 
 ============  ===========================  ===========================  ==========================
 scheme        association                  trajectory                   SIC order, power
@@ -37,13 +37,13 @@ from .config import SCHEMES, LearningConfig, PlanningConfig, Scenario, SchemeSpe
 from .learning.agents import DQN, GreedyQ, IQLearn
 from .learning.env import UavEnv, move_set
 from .learning.expert import joint_transitions, load_or_generate
-from .learning.loop import greedy_episode, time_to_converge, train
+from .learning.log import time_to_converge
+from .learning.loop import greedy_episode, train
 from .model.episode import Episode
-from .planning.planner import plan_trajectory, to_episode
+from .planning.planner import plan_trajectory
 from .slot.pool import SlotPool
 
-__all__ = ["SCHEMES", "SchemeSpec", "RunResult", "Trained", "make_env", "run_scheme", "train_scheme",
-           "evaluate_scheme"]
+__all__ = ["SCHEMES", "SchemeSpec", "RunResult", "Trained", "make_env", "run_scheme", "train_scheme", "evaluate_scheme"]
 
 
 def make_env(spec: SchemeSpec, scenario: Scenario, lcfg: LearningConfig, cache=None) -> UavEnv:
@@ -53,16 +53,23 @@ def make_env(spec: SchemeSpec, scenario: Scenario, lcfg: LearningConfig, cache=N
         moves = move_set(scenario, lcfg.dqn.climb_mps)
     elif spec.motion == "hover":
         moves = np.zeros((1, 3))
-    return UavEnv(scenario, moves=moves, fix_order=spec.fix_order, reward=spec.reward,
-                  reward_scale=lcfg.reward_scale, time_feature=lcfg.time_feature, cache=cache,
-                  warm_start=lcfg.warm_start)
+    return UavEnv(
+        scenario,
+        moves=moves,
+        fix_order=spec.fix_order,
+        reward=spec.reward,
+        reward_scale=lcfg.reward_scale,
+        time_feature=lcfg.time_feature,
+        cache=cache,
+        warm_start=lcfg.warm_start,
+    )
 
 
 def _seeds(seed: int) -> tuple[np.random.Generator, torch.Generator]:
     """The run's numpy Generator (actions, replay sampling) and torch Generator (initial weights)."""
     ss_np, ss_torch = np.random.SeedSequence(seed).spawn(2)
     gen = torch.Generator()
-    gen.manual_seed(int(ss_torch.generate_state(1, dtype=np.uint64)[0] % (2 ** 63)))
+    gen.manual_seed(int(ss_torch.generate_state(1, dtype=np.uint64)[0] % (2**63)))
     return np.random.default_rng(ss_np), gen
 
 
@@ -101,9 +108,20 @@ class Trained:
         return GreedyQ.from_state(self.obs_dim, self.n_actions, self.hidden, self.q_state)
 
 
-def train_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 0, *, expert=None,
-                 out_dir: str | Path | None = None, resume: bool = False, run_key: str | None = None,
-                 progress: bool = False, on_episode=None, cache=None) -> Trained:
+def train_scheme(
+    name: str,
+    scenario: Scenario,
+    lcfg: LearningConfig,
+    seed: int = 0,
+    *,
+    expert=None,
+    out_dir: str | Path | None = None,
+    resume: bool = False,
+    run_key: str | None = None,
+    progress: bool = False,
+    on_episode=None,
+    cache=None,
+) -> Trained:
     """Train a learning scheme (``learning.episodes`` episodes from the training start).
 
     Parameters
@@ -129,38 +147,93 @@ def train_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int 
     rng, torch_gen = _seeds(seed)
     train_sc = lcfg.train_scenario(scenario)
     if expert is None:
-        expert, path = load_or_generate(lcfg.expert_dir, train_sc, lcfg.expert_seed, lcfg.expert_pairs,
-                                        lcfg.workers, progress, warm_start=lcfg.warm_start)
+        expert, path = load_or_generate(
+            lcfg.expert_dir,
+            train_sc,
+            lcfg.expert_seed,
+            lcfg.expert_pairs,
+            lcfg.workers,
+            progress,
+            warm_start=lcfg.warm_start,
+        )
     else:
         expert, path = expert.prefix(lcfg.expert_pairs), expert.meta.get("path")
-    expert_info = {"path": None if path is None else str(path), "pairs": len(expert),
-                   "key": expert.meta.get("key"), "generation_wall_s": expert.meta.get("wall_s")}
+    expert_info = {
+        "path": None if path is None else str(path),
+        "pairs": len(expert),
+        "key": expert.meta.get("key"),
+        "generation_wall_s": expert.meta.get("wall_s"),
+    }
     train_env = make_env(spec, train_sc, lcfg, cache=cache)
     obs_dim = train_env.observation_space.shape[0]
     n_actions = int(train_env.action_space.n)
     if spec.policy == "iq":
         iq = lcfg.iq
-        agent = IQLearn(obs_dim, n_actions, expert.transitions(train_sc, lcfg.time_feature), lcfg.gamma, lcfg.batch,
-                        lcfg.hidden, iq, online_capacity=iq.online_capacity or len(expert),
-                        learn_start=len(expert) if iq.learn_start is None else iq.learn_start, generator=torch_gen)
+        agent = IQLearn(
+            obs_dim,
+            n_actions,
+            expert.transitions(train_sc, lcfg.time_feature),
+            lcfg.gamma,
+            lcfg.batch,
+            lcfg.hidden,
+            iq,
+            online_capacity=iq.online_capacity or len(expert),
+            learn_start=len(expert) if iq.learn_start is None else iq.learn_start,
+            generator=torch_gen,
+        )
     else:
-        agent = DQN(obs_dim, n_actions, joint_transitions(expert, train_env), lcfg.gamma, lcfg.batch, lcfg.hidden,
-                    lcfg.dqn, capacity=len(expert) + lcfg.episodes * train_sc.slots,
-                    double=spec.policy == "double_dqn", total_steps=lcfg.episodes * train_sc.slots,
-                    generator=torch_gen)
+        agent = DQN(
+            obs_dim,
+            n_actions,
+            joint_transitions(expert, train_env),
+            lcfg.gamma,
+            lcfg.batch,
+            lcfg.hidden,
+            lcfg.dqn,
+            capacity=len(expert) + lcfg.episodes * train_sc.slots,
+            double=spec.policy == "double_dqn",
+            total_steps=lcfg.episodes * train_sc.slots,
+            generator=torch_gen,
+        )
     out = None if out_dir is None else Path(out_dir)
-    log = train(train_env, agent, lcfg.episodes, rng, checkpoint=None if out is None else out / "checkpoint.pt",
-                checkpoint_every=lcfg.checkpoint_every, resume=resume, run_key=run_key,
-                log_path=None if out is None else out / "training.csv", progress=progress, on_episode=on_episode)
-    return Trained(scheme=name, seed=seed, q_state={k: v.clone() for k, v in agent.q.state_dict().items()},
-                   obs_dim=obs_dim, n_actions=n_actions, hidden=tuple(lcfg.hidden), log=log,
-                   train_wall_s=float(log[-1]["wall_s"]) if log else 0.0, expert=expert_info,
-                   training_solver_failures=int(sum(row["solver_failures"] for row in log)))
+    log = train(
+        train_env,
+        agent,
+        lcfg.episodes,
+        rng,
+        checkpoint=None if out is None else out / "checkpoint.pt",
+        checkpoint_every=lcfg.checkpoint_every,
+        resume=resume,
+        run_key=run_key,
+        log_path=None if out is None else out / "training.csv",
+        progress=progress,
+        on_episode=on_episode,
+    )
+    return Trained(
+        scheme=name,
+        seed=seed,
+        q_state={k: v.clone() for k, v in agent.q.state_dict().items()},
+        obs_dim=obs_dim,
+        n_actions=n_actions,
+        hidden=tuple(lcfg.hidden),
+        log=log,
+        train_wall_s=float(log[-1]["wall_s"]) if log else 0.0,
+        expert=expert_info,
+        training_solver_failures=int(sum(row["solver_failures"] for row in log)),
+    )
 
 
-def evaluate_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 0, *,
-                    trained: Trained | None = None, planning: PlanningConfig | None = None,
-                    progress: bool = False, cache=None) -> tuple[Episode, float, dict]:
+def evaluate_scheme(
+    name: str,
+    scenario: Scenario,
+    lcfg: LearningConfig,
+    seed: int = 0,
+    *,
+    trained: Trained | None = None,
+    planning: PlanningConfig | None = None,
+    progress: bool = False,
+    cache=None,
+) -> tuple[Episode, float, dict]:
     """One evaluation episode of ``scenario.slots`` slots from ``scenario.start_xyz``.
 
     Trained schemes act greedily with ``trained``'s Q-network; the others by their rule (the
@@ -190,7 +263,7 @@ def evaluate_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: i
         try:
             eval_env.reset()
             for _ in range(scenario.slots):
-                if spec.policy in ("traversal", "plan"):     # the plan starts from the greedy run
+                if spec.policy in ("traversal", "plan"):  # the plan starts from the greedy run
                     action = eval_env.expert_action()
                 else:
                     action = int(rng.integers(eval_env.action_space.n))
@@ -200,12 +273,15 @@ def evaluate_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: i
                 pool.close()
     episode = Episode.from_records(scenario.start_xyz, eval_env.records)
     if spec.policy == "plan":
-        pc = planning or PlanningConfig()
-        plan, info = plan_trajectory(scenario, episode, pc.radius_m, pc.explore_iter, pc.rounds, pc.max_iter,
-                                     pc.tol, progress=progress)
-        episode = to_episode(scenario, plan, episode.solver_failures + info["stats"].rejected)
-        plan_info = {"starts": info["starts"], "best_start": info["best_start"],
-                     "subproblem_solves": info["stats"].solves, "wall_s": info["wall_s"]}
+        plan, info = plan_trajectory(scenario, episode, planning or PlanningConfig(), progress=progress)
+        plan.solver_failures += episode.solver_failures
+        episode = plan
+        plan_info = {
+            "starts": info["starts"],
+            "best_start": info["best_start"],
+            "subproblem_solves": info["stats"].solves,
+            "wall_s": info["wall_s"],
+        }
     return episode, time.perf_counter() - t0, plan_info
 
 
@@ -261,9 +337,19 @@ class RunResult:
         return self.trained.training_solver_failures if self.trained else 0
 
 
-def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 0, *,
-               out_dir: str | Path | None = None, resume: bool = False, run_key: str | None = None,
-               progress: bool = False, on_episode=None, planning: PlanningConfig | None = None) -> RunResult:
+def run_scheme(
+    name: str,
+    scenario: Scenario,
+    lcfg: LearningConfig,
+    seed: int = 0,
+    *,
+    out_dir: str | Path | None = None,
+    resume: bool = False,
+    run_key: str | None = None,
+    progress: bool = False,
+    on_episode=None,
+    planning: PlanningConfig | None = None,
+) -> RunResult:
     """Run one scheme: train it if it learns (:func:`train_scheme`), then one evaluation episode
     from the start (:func:`evaluate_scheme`).
 
@@ -294,12 +380,24 @@ def run_scheme(name: str, scenario: Scenario, lcfg: LearningConfig, seed: int = 
     RunResult
     """
     spec = SCHEMES[name]
-    cache = collections.OrderedDict()         # training's slot memo serves the evaluation too
+    cache = collections.OrderedDict()  # training's slot memo serves the evaluation too
     trained = None
     if spec.trained:
-        trained = train_scheme(name, scenario, lcfg, seed, out_dir=out_dir, resume=resume, run_key=run_key,
-                               progress=progress, on_episode=on_episode, cache=cache)
-    episode, eval_wall, plan_info = evaluate_scheme(name, scenario, lcfg, seed, trained=trained, planning=planning,
-                                                    progress=progress, cache=cache)
-    return RunResult(scheme=name, seed=seed, episode=episode, trained=trained, eval_wall_s=eval_wall,
-                     planning=plan_info)
+        trained = train_scheme(
+            name,
+            scenario,
+            lcfg,
+            seed,
+            out_dir=out_dir,
+            resume=resume,
+            run_key=run_key,
+            progress=progress,
+            on_episode=on_episode,
+            cache=cache,
+        )
+    episode, eval_wall, plan_info = evaluate_scheme(
+        name, scenario, lcfg, seed, trained=trained, planning=planning, progress=progress, cache=cache
+    )
+    return RunResult(
+        scheme=name, seed=seed, episode=episode, trained=trained, eval_wall_s=eval_wall, planning=plan_info
+    )

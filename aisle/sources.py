@@ -11,14 +11,89 @@ hand-kept list cannot miss a file.
 from __future__ import annotations
 
 import ast
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
-__all__ = ["ROOT", "module_file", "package_imports", "source_imports", "closure", "dependency_files", "all_modules"]
+__all__ = [
+    "ROOT",
+    "LAYERS",
+    "layer_of",
+    "layer_violations",
+    "module_file",
+    "package_imports",
+    "source_imports",
+    "source_text",
+    "closure",
+    "dependency_files",
+    "all_modules",
+]
 
 #: The repository root (the directory holding the ``aisle`` package).
 ROOT = Path(__file__).resolve().parents[1]
 _PKG = "aisle"
+
+#: The package's layers, bottom up: each layer's modules, and the layers it may import (its own
+#: always). docs/architecture.md says what each holds; ``tests/test_layers.py`` checks every import.
+LAYERS = {
+    "config": ((f"{_PKG}", f"{_PKG}.config"), ()),
+    "identity": ((f"{_PKG}.sources", f"{_PKG}.identity"), ("config",)),
+    "model": ((f"{_PKG}.model",), ("config",)),
+    "solvers": ((f"{_PKG}.solvers",), ("config",)),
+    "slot": ((f"{_PKG}.slot",), ("config", "model", "solvers")),
+    "learning": ((f"{_PKG}.learning",), ("config", "identity", "model", "solvers", "slot")),
+    "planning": ((f"{_PKG}.planning",), ("config", "model", "solvers", "slot")),
+    "schemes": (
+        (f"{_PKG}.schemes", f"{_PKG}.results"),
+        ("config", "identity", "model", "solvers", "slot", "learning", "planning"),
+    ),
+    "analysis": ((f"{_PKG}.analysis",), ("config", "model", "solvers", "slot")),
+    "experiments": (
+        (f"{_PKG}.experiments",),
+        ("config", "identity", "model", "solvers", "slot", "learning", "planning", "schemes", "analysis"),
+    ),
+    "cli": (
+        (f"{_PKG}.cli",),
+        (
+            "config",
+            "identity",
+            "model",
+            "solvers",
+            "slot",
+            "learning",
+            "planning",
+            "schemes",
+            "analysis",
+            "experiments",
+        ),
+    ),
+}
+
+
+def layer_of(module: str) -> str:
+    """The layer a module belongs to (the longest prefix in :data:`LAYERS`)."""
+    best, length = None, -1
+    for layer, (prefixes, _) in LAYERS.items():
+        for prefix in prefixes:
+            if (module == prefix or module.startswith(prefix + ".")) and len(prefix) > length:
+                best, length = layer, len(prefix)
+    if best is None:
+        raise KeyError(f"module {module!r} belongs to no layer of aisle.sources.LAYERS")
+    return best
+
+
+def layer_violations(root: Path = ROOT) -> list[tuple[str, str]]:
+    """Every (module, imported module) pair in which a module imports from a layer it may not
+    (a higher one, or a sibling); empty when the package keeps its layering."""
+    out = []
+    for module in all_modules(root):
+        here = layer_of(module)
+        allowed = set(LAYERS[here][1]) | {here}
+        for imported in sorted(package_imports(module, Path(root))):
+            if imported == _PKG:
+                continue  # importing any submodule runs aisle/__init__ (config only)
+            if layer_of(imported) not in allowed:
+                out.append((module, imported))
+    return out
 
 
 def module_file(module: str, root: Path = ROOT) -> Path:
@@ -67,18 +142,34 @@ def source_imports(tree: ast.AST, here: str, root: Path = ROOT) -> set:
             names = [target] + [f"{target}.{a.name}" for a in node.names]
         found.update(n for n in names if (n == _PKG or n.startswith(_PKG + ".")) and _exists(n, root))
     out = set()
-    for name in found:                          # importing a.b.c runs a/__init__ and a/b/__init__ too
+    for name in found:  # importing a.b.c runs a/__init__ and a/b/__init__ too
         parts = name.split(".")
         out.update(p for p in (".".join(parts[:k]) for k in range(1, len(parts) + 1)) if _exists(p, root))
     return out
 
 
-@lru_cache(maxsize=None)
+def source_text(path: Path) -> str:
+    """A source file's text, read once per version of the file (keyed by its size and mtime)."""
+    st = Path(path).stat()
+    return _read(str(path), st.st_mtime_ns, st.st_size)
+
+
+@cache
+def _read(path: str, mtime_ns: int, size: int) -> str:
+    return Path(path).read_text()
+
+
 def package_imports(module: str, root: Path = ROOT) -> frozenset:
     """The ``aisle`` modules ``module`` imports directly (and the packages on their paths)."""
+    st = module_file(module, root).stat()
+    return _imports(module, Path(root), st.st_mtime_ns, st.st_size)
+
+
+@cache
+def _imports(module: str, root: Path, mtime_ns: int, size: int) -> frozenset:
     path = module_file(module, root)
     here = module if path.name == "__init__.py" else module.rsplit(".", 1)[0]
-    out = source_imports(ast.parse(path.read_text()), here, root)
+    out = source_imports(ast.parse(source_text(path)), here, root)
     out.discard(module)
     return frozenset(out)
 

@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-BIN = Path(sys.executable).parent                  # the venv's dvc, jupytext, papermill, aisle
+BIN = Path(sys.executable).parent  # the venv's dvc, jupytext, papermill, aisle
 
 
 def stage_order(repo: Path, dvcfile: str) -> list[str]:
@@ -63,25 +63,41 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         repo = Path(tmp) / "repo"
         subprocess.run(["git", "clone", "-q", str(ROOT), str(repo)], check=True)
-        commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=repo, capture_output=True, text=True,
-                                check=True).stdout.strip()
+        commit = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=repo, capture_output=True, text=True, check=True
+        ).stdout.strip()
         env["PYTHONPATH"] = str(repo)
-        where = subprocess.run([sys.executable, "-c", "import aisle; print(aisle.__file__)"], cwd=repo / "notebooks",
-                               env=env, capture_output=True, text=True, check=True).stdout.strip()
+        where = subprocess.run(
+            [sys.executable, "-c", "import aisle; print(aisle.__file__)"],
+            cwd=repo / "notebooks",
+            env=env,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
         assert Path(where).resolve().is_relative_to(repo.resolve()), f"aisle imported from {where}, not the clone"
         t_all = time.perf_counter()
         for stage in stage_order(repo, dvcfile):
             target = stage if args.profile == "paper" else f"{dvcfile}:{stage}"
             t0 = time.perf_counter()
-            subprocess.run([str(BIN / "dvc"), "repro", "--single-item", "--force", target], cwd=repo, env=env,
-                           check=True, stdout=subprocess.DEVNULL)
+            subprocess.run(
+                [str(BIN / "dvc"), "repro", "--single-item", "--force", target],
+                cwd=repo,
+                env=env,
+                check=True,
+                stdout=subprocess.DEVNULL,
+            )
             rows.append({"stage": stage, "wall_s": round(time.perf_counter() - t0, 1)})
             print(f"{stage:20s} {rows[-1]['wall_s']:8.1f} s", flush=True)
         total = time.perf_counter() - t_all
-    result = {"profile": args.profile, "commit": commit, "total_wall_s": round(total, 1), "stages": rows,
-              "machine": {"platform": platform.platform(), "python": platform.python_version(),
-                          "cpus": os.cpu_count()},
-              "date": time.strftime("%Y-%m-%d")}
+    result = {
+        "profile": args.profile,
+        "commit": commit,
+        "total_wall_s": round(total, 1),
+        "stages": rows,
+        "machine": {"platform": platform.platform(), "python": platform.python_version(), "cpus": os.cpu_count()},
+        "date": time.strftime("%Y-%m-%d"),
+    }
     out.write_text(json.dumps(result, indent=2) + "\n")
     print(f"total {total:.1f} s -> {out}")
 

@@ -13,18 +13,13 @@ from __future__ import annotations
 import argparse
 import json
 import platform
-import sys
 import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-from aisle.config import Scenario, load_params  # noqa: E402
-from aisle.config.learning import LearningConfig  # noqa: E402
-from aisle.config.planning import PlanningConfig  # noqa: E402
-from aisle.schemes import run_scheme  # noqa: E402
+from aisle.config import load_configs
+from aisle.schemes import run_scheme
+from aisle.sources import ROOT
 
 
 def main() -> None:
@@ -35,19 +30,26 @@ def main() -> None:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for T in (int(x) for x in args.slots.split(",")):
-            raw = load_params(ROOT / "params.yaml", {"scenario.slots": T, "learning.expert_dir": tmp})
-            sc = Scenario.from_dict(raw)
-            lc, pc = LearningConfig.from_dict(raw, sc), PlanningConfig.from_dict(raw)
+            c = load_configs(ROOT / "params.yaml", {"scenario.slots": T, "learning.expert_dir": tmp})
+            sc, lc, pc = c.scenario, c.learning, c.planning
             t0 = time.perf_counter()
             greedy = run_scheme("upper_bound", sc, lc)
             t1 = time.perf_counter()
             planned = run_scheme("planned", sc, lc, planning=pc)
             t2 = time.perf_counter()
-            row = {"slots": T, "greedy_total_ee": greedy.episode.total_ee, "planned_total_ee": planned.episode.total_ee,
-                   "greedy_wall_s": t1 - t0, "planned_run_wall_s": t2 - t1, "planning_wall_s": planned.planning["wall_s"],
-                   "subproblem_solves": planned.planning["subproblem_solves"], "starts": planned.planning["starts"],
-                   "best_start": planned.planning["best_start"], "solver_failures": planned.episode.solver_failures,
-                   "violations": len(planned.episode.verify(sc).violations)}
+            row = {
+                "slots": T,
+                "greedy_total_ee": greedy.episode.total_ee,
+                "planned_total_ee": planned.episode.total_ee,
+                "greedy_wall_s": t1 - t0,
+                "planned_run_wall_s": t2 - t1,
+                "planning_wall_s": planned.planning["wall_s"],
+                "subproblem_solves": planned.planning["subproblem_solves"],
+                "starts": planned.planning["starts"],
+                "best_start": planned.planning["best_start"],
+                "solver_failures": planned.episode.solver_failures,
+                "violations": len(planned.episode.verify(sc).violations),
+            }
             rows.append(row)
             print(json.dumps(row), flush=True)
     meta = {"machine": platform.platform(), "python": platform.python_version(), "date": time.strftime("%Y-%m-%d")}

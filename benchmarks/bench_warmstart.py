@@ -16,19 +16,16 @@ from __future__ import annotations
 import argparse
 import json
 import platform
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-from aisle import Scenario  # noqa: E402
-from aisle.model.associations import all_associations  # noqa: E402
-from aisle.learning.expert import episode_start  # noqa: E402
-from aisle.slot.run import run_slot  # noqa: E402
+from aisle import Scenario
+from aisle.learning.expert import episode_start
+from aisle.model.associations import all_associations
+from aisle.slot.run import run_slot
+from aisle.sources import ROOT
 
 
 def main() -> None:
@@ -41,33 +38,49 @@ def main() -> None:
     assocs = all_associations(sc)
     starts = [sc.start_xyz] + [episode_start(sc, 0, k) for k in range(args.starts - 1)]
     rows = []
-    run_slot(sc, sc.start_xyz, None, assocs[0])                     # compile
+    run_slot(sc, sc.start_xyz, None, assocs[0])  # compile
     for s_idx, start in enumerate(starts):
         pos, pv, last = np.asarray(start, float), None, None
         for t in range(args.slots):
             t0 = time.perf_counter()
             paper = [run_slot(sc, pos, pv, a) for a in assocs]
             t1 = time.perf_counter()
-            warm = paper if last is None else [run_slot(sc, pos, pv, a, start=(r.order, r.powers_w))
-                                               for a, r in zip(assocs, last)]
+            warm = (
+                paper
+                if last is None
+                else [run_slot(sc, pos, pv, a, start=(r.order, r.powers_w)) for a, r in zip(assocs, last, strict=False)]
+            )
             t2 = time.perf_counter()
             best_p = max(r.ee for r in paper)
             best_w = max(r.ee for r in warm)
             if last is not None:
-                rows.append({"start": s_idx, "t": t, "paper_ms": (t1 - t0) * 1e3, "warm_ms": (t2 - t1) * 1e3,
-                             "paper_solves": sum(r.p2_solves + r.p3_solves for r in paper),
-                             "warm_solves": sum(r.p2_solves + r.p3_solves for r in warm),
-                             "gap": (best_p - best_w) / best_p,
-                             "same_choice": int(np.argmax([r.ee for r in paper]) == np.argmax([r.ee for r in warm]))})
+                rows.append(
+                    {
+                        "start": s_idx,
+                        "t": t,
+                        "paper_ms": (t1 - t0) * 1e3,
+                        "warm_ms": (t2 - t1) * 1e3,
+                        "paper_solves": sum(r.p2_solves + r.p3_solves for r in paper),
+                        "warm_solves": sum(r.p2_solves + r.p3_solves for r in warm),
+                        "gap": (best_p - best_w) / best_p,
+                        "same_choice": int(np.argmax([r.ee for r in paper]) == np.argmax([r.ee for r in warm])),
+                    }
+                )
             last = warm
             b = paper[int(np.argmax([r.ee for r in paper]))]
             pos, pv = b.position, b.velocity_xy
     a = {k: np.array([r[k] for r in rows]) for k in rows[0]}
-    summary = {"slots": len(rows), "paper_ms_median": float(np.median(a["paper_ms"])),
-               "warm_ms_median": float(np.median(a["warm_ms"])),
-               "paper_solves_mean": float(a["paper_solves"].mean()), "warm_solves_mean": float(a["warm_solves"].mean()),
-               "gap_median": float(np.median(a["gap"])), "gap_worst": float(a["gap"].max()),
-               "gap_best": float(a["gap"].min()), "same_choice_share": float(a["same_choice"].mean())}
+    summary = {
+        "slots": len(rows),
+        "paper_ms_median": float(np.median(a["paper_ms"])),
+        "warm_ms_median": float(np.median(a["warm_ms"])),
+        "paper_solves_mean": float(a["paper_solves"].mean()),
+        "warm_solves_mean": float(a["warm_solves"].mean()),
+        "gap_median": float(np.median(a["gap"])),
+        "gap_worst": float(a["gap"].max()),
+        "gap_best": float(a["gap"].min()),
+        "same_choice_share": float(a["same_choice"].mean()),
+    }
     meta = {"machine": platform.platform(), "python": platform.python_version(), "date": time.strftime("%Y-%m-%d")}
     Path(args.out).write_text(json.dumps({"meta": meta, "summary": summary, "rows": rows}, indent=1) + "\n")
     print(json.dumps(summary, indent=1))

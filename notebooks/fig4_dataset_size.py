@@ -32,9 +32,9 @@ runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
 # %%
+from aisle.analysis import plots
 from aisle.experiments import figures as F
 from aisle.experiments.points import load
-from aisle.analysis import plots
 
 raw = load(params_path)
 runs = F.runs_path(params_path, profile, runs_dir)

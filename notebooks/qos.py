@@ -33,8 +33,8 @@ runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
 # %%
-from aisle.experiments import figures as F
 from aisle.analysis import plots
+from aisle.experiments import figures as F
 
 runs = F.runs_path(params_path, profile, runs_dir)
 print(f"profile {profile}; runs from {runs}")

@@ -35,12 +35,12 @@ import numpy as np
 import pandas as pd
 
 from aisle import Scenario
+from aisle.analysis.maps import best_association_map
+from aisle.analysis.plots import scenario_figure
+from aisle.config import load_params
 from aisle.model.associations import all_associations
 from aisle.model.channel import gain_parts
 from aisle.model.energy import flight_power, min_power_speed
-from aisle.config import load_params
-from aisle.analysis.maps import best_association_map
-from aisle.analysis.plots import scenario_figure
 
 defaults = load_params(params_path)["notebooks"]["scenario"]
 grid_n = defaults["grid_n"] if grid_n is None else grid_n

@@ -44,14 +44,13 @@ import numpy as np
 import pandas as pd
 
 from aisle import Scenario
-from aisle.slot.traversal import traverse
+from aisle.analysis.plots import slot_solvers_figure
+from aisle.analysis.studies import min_rate_sweep, p2_gap_study, p2_trace, p3_gap_study
+from aisle.config import load_params
 from aisle.model.channel import composite_gain
 from aisle.model.noma import order_by_gain, rates
-from aisle.analysis.plots import slot_solvers_figure
 from aisle.slot.power import solve_p3
-from aisle.analysis.studies import min_rate_sweep, p2_gap_study, p2_trace, p3_gap_study
-
-from aisle.config import load_params
+from aisle.slot.traversal import traverse
 
 defaults = load_params(params_path)["notebooks"]["slot_solvers"]
 seed = defaults["seed"] if seed is None else seed

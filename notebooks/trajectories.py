@@ -27,9 +27,9 @@ runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
 # %%
+from aisle.analysis import plots
 from aisle.experiments import figures as F
 from aisle.experiments.points import load
-from aisle.analysis import plots
 
 raw = load(params_path)
 runs = F.runs_path(params_path, profile, runs_dir)
@@ -38,7 +38,7 @@ print(f"profile {profile}; runs from {runs}")
 # %%
 import pandas as pd
 
-from aisle.experiments.points import resolve, figure_points
+from aisle.experiments.points import figure_points, resolve
 
 default = resolve(raw, profile, figure_points(raw, profile, "trajectories")[0]).scenario
 episodes = F.trajectories_data(runs, default.start_xyz)

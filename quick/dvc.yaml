@@ -16,6 +16,7 @@ stages:
     - aisle/config/scenario.py
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
+    - aisle/experiments/compare.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
@@ -25,6 +26,7 @@ stages:
     - aisle/learning/agents.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
+    - aisle/learning/log.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
@@ -45,6 +47,7 @@ stages:
     - aisle/slot/power.py
     - aisle/slot/run.py
     - aisle/solvers/__init__.py
+    - aisle/solvers/chain.py
     - aisle/solvers/compiled.py
     - aisle/sources.py
     params:
@@ -75,6 +78,7 @@ stages:
     - aisle/config/scenario.py
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
+    - aisle/experiments/compare.py
     - aisle/experiments/executor.py
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
@@ -84,6 +88,7 @@ stages:
     - aisle/learning/agents.py
     - aisle/learning/env.py
     - aisle/learning/expert.py
+    - aisle/learning/log.py
     - aisle/learning/loop.py
     - aisle/learning/networks.py
     - aisle/learning/replay.py
@@ -104,6 +109,7 @@ stages:
     - aisle/slot/power.py
     - aisle/slot/run.py
     - aisle/solvers/__init__.py
+    - aisle/solvers/chain.py
     - aisle/solvers/compiled.py
     - aisle/sources.py
     params:
@@ -143,12 +149,7 @@ stages:
     - aisle/experiments/points.py
     - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -157,12 +158,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
     - aisle/sources.py
     - results/quick/runs
     params:
@@ -201,14 +196,8 @@ stages:
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -217,13 +206,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
-    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig5_6_elements
@@ -263,14 +245,8 @@ stages:
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -279,13 +255,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
-    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig7_power
@@ -323,14 +292,8 @@ stages:
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -339,13 +302,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
-    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig8_slots
@@ -383,14 +339,8 @@ stages:
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -399,13 +349,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
-    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig9_start
@@ -444,12 +387,7 @@ stages:
     - aisle/experiments/points.py
     - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -458,12 +396,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
     - aisle/sources.py
     - results/quick/runs
     params:
@@ -499,14 +431,8 @@ stages:
     - aisle/config/schemes.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
-    - aisle/identity.py
     - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
+    - aisle/learning/log.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -515,13 +441,6 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
-    - aisle/slot/__init__.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
-    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.qos

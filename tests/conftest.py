@@ -48,8 +48,14 @@ def write_params(tmp_path, raw_params):
 
 
 #: Overrides that make every scheme small: 6 slots, 12 expert pairs (two episodes), 3 episodes.
-TINY = {"scenario.slots": 6, "learning.expert_pairs": 12, "learning.episodes": 3, "learning.iq.learn_start": 6,
-        "learning.checkpoint_every": 1, "learning.workers": 1}
+TINY = {
+    "scenario.slots": 6,
+    "learning.expert_pairs": 12,
+    "learning.episodes": 3,
+    "learning.iq.learn_start": 6,
+    "learning.checkpoint_every": 1,
+    "learning.workers": 1,
+}
 
 
 @pytest.fixture(scope="session")

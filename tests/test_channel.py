@@ -15,8 +15,7 @@ def random_case(scenario, rng):
     n_irs = int(rng.integers(1, 4))
     users = np.column_stack([rng.uniform(0, 500, (n, 2)), rng.uniform(0, 2, n)])
     irs = np.column_stack([rng.uniform(0, 500, (n_irs, 2)), rng.uniform(5, 60, n_irs)])
-    s = scenario.replace(users_xyz=users, irs_xyz=irs, rows=int(rng.integers(n, 60)),
-                         cols=int(rng.integers(1, 60)))
+    s = scenario.replace(users_xyz=users, irs_xyz=irs, rows=int(rng.integers(n, 60)), cols=int(rng.integers(1, 60)))
     uav = np.array([*rng.uniform(0, 500, 2), rng.uniform(s.z_min_m, s.z_max_m)])
     assoc = rng.integers(0, n_irs, n)
     return s, uav, assoc
@@ -40,8 +39,8 @@ def test_closed_form_uses_columns_not_rows(scenario):
     uav = np.array([120.0, 300.0, 80.0])
     np.testing.assert_allclose(composite_gain(s, uav, assoc), composite_gain_explicit(s, uav, assoc), rtol=1e-9)
     direct, reflected, cross = gain_parts(s, uav, assoc)
-    k = s.rows / s.cols                       # the printed J_b J_si in place of J_I J_si
-    printed = direct + reflected * k ** 2 + cross * k
+    k = s.rows / s.cols  # the printed J_b J_si in place of J_I J_si
+    printed = direct + reflected * k**2 + cross * k
     assert np.all(np.abs(printed / composite_gain_explicit(s, uav, assoc) - 1) > 1e-3)
 
 
@@ -78,7 +77,7 @@ def test_gain_is_coherent_sum_of_amplitudes(scenario):
     rng = np.random.default_rng(3)
     uav = np.column_stack([rng.uniform(0, 500, (50, 2)), rng.uniform(50, 150, 50)])
     direct, reflected, cross = gain_parts(scenario, uav, np.array([1, 0, 1]))
-    np.testing.assert_allclose(cross ** 2, 4 * direct * reflected, rtol=1e-12)
+    np.testing.assert_allclose(cross**2, 4 * direct * reflected, rtol=1e-12)
 
 
 def test_reflected_term_scales_with_elements_squared(scenario):
@@ -94,7 +93,7 @@ def test_batched_equals_loop(scenario):
     rng = np.random.default_rng(4)
     pos = np.column_stack([rng.uniform(0, 500, (7, 2)), rng.uniform(50, 150, 7)])
     assoc = all_associations(scenario)
-    batch = composite_gain(scenario, pos[:, None, :], assoc)        # (7, K, N)
+    batch = composite_gain(scenario, pos[:, None, :], assoc)  # (7, K, N)
     assert batch.shape == (7, len(assoc), scenario.n_users)
     for m in range(7):
         for k, a in enumerate(assoc):
@@ -104,7 +103,7 @@ def test_batched_equals_loop(scenario):
 def test_steering_vector_kronecker_layout():
     v = steering_vector(3, 2, 0.3, -0.2, 0.0625, 0.125)
     k = 2 * np.pi * 0.0625 / 0.125
-    m, n = 2, 1   # column 2, row 1 -> flat 2 * 2 + 1
+    m, n = 2, 1  # column 2, row 1 -> flat 2 * 2 + 1
     assert v[m * 2 + n] == pytest.approx(np.exp(-1j * k * (m * 0.3 + n * -0.2)))
     np.testing.assert_allclose(np.abs(v), 1.0)
 
@@ -121,8 +120,9 @@ def test_nlos_monte_carlo_mean(scenario):
     d_ur = np.linalg.norm(uav - s.irs_xyz[assoc], axis=1)
     d_rg = np.linalg.norm(s.irs_xyz[assoc] - s.users_xyz, axis=1)
     m = s.cols * rows_per_user(s, assoc)
-    var = (s.beta / d_ug ** s.pathloss_exp_ug + s.amplitude ** 2 * s.beta ** 2 * m
-           / (d_ur ** 2 * d_rg ** s.pathloss_exp_rg)) / (s.rician_ug + 1)
+    var = (s.beta / d_ug**s.pathloss_exp_ug + s.amplitude**2 * s.beta**2 * m / (d_ur**2 * d_rg**s.pathloss_exp_rg)) / (
+        s.rician_ug + 1
+    )
     expected = los + var
     sem = draws.std(axis=0) / np.sqrt(len(draws))
     assert np.all(np.abs(draws.mean(axis=0) - expected) < 4 * sem)

@@ -10,8 +10,21 @@ import pytest
 from aisle.experiments.claims import claims_table
 
 FIGURES = Path(__file__).resolve().parents[1] / "figures"
-CLAIMS = ["ordering", "0.8 %", "12,619 s", "FSD converges faster", "+49.9 %", "more elements", "1.4 to 0.9",
-          "+55.6 %", "+7 bit/J/Hz", "0.08 to 1.55", "FSD close to AISLE", "TPS above TDQ", "upper bound bounds"]
+CLAIMS = [
+    "ordering",
+    "0.8 %",
+    "12,619 s",
+    "FSD converges faster",
+    "+49.9 %",
+    "more elements",
+    "1.4 to 0.9",
+    "+55.6 %",
+    "+7 bit/J/Hz",
+    "0.08 to 1.55",
+    "FSD close to AISLE",
+    "TPS above TDQ",
+    "upper bound bounds",
+]
 
 
 @pytest.fixture(scope="module")
@@ -40,8 +53,10 @@ def test_percentages_recompute_from_the_sweep_csvs(table):
 def test_ordering_is_the_mean_over_figs_5_to_8(table):
     df = pd.concat(pd.read_csv(FIGURES / f"{n}.csv") for n in ("fig5_6_elements", "fig7_power", "fig8_slots"))
     m = df.groupby("scheme").total_ee.mean()
-    want = " > ".join({"aisle": "AISLE", "fsd": "FSD", "tdq": "TDQ", "tps": "TPS"}[s]
-                      for s in m[["aisle", "fsd", "tdq", "tps"]].sort_values(ascending=False).index)
+    want = " > ".join(
+        {"aisle": "AISLE", "fsd": "FSD", "tdq": "TDQ", "tps": "TPS"}[s]
+        for s in m[["aisle", "fsd", "tdq", "tps"]].sort_values(ascending=False).index
+    )
     assert table.loc[table.claim.str.contains("ordering"), "ours"].item() == want
 
 
@@ -64,3 +79,18 @@ def test_a_figure_without_a_scheme_or_with_float_points_drops_only_its_claims(ta
     for key in ("+55.6 %", "+49.9 %", "+7 bit/J/Hz"):
         got = other.loc[other.claim.str.contains(key, regex=False), "ours"].item()
         assert got == table.loc[table.claim.str.contains(key, regex=False), "ours"].item()
+
+
+def test_fsd_against_aisle_from_each_start_recomputes_from_fig9(table):
+    """Oracle: fig9_start.csv read directly; each start's percentage is FSD's total EE against
+    AISLE's, (fsd - aisle) / aisle, as the row says, to the printed precision."""
+    df = pd.read_csv(FIGURES / "fig9_start.csv")
+    mean = df.groupby(["scheme", "x_label"]).total_ee.mean()
+    got = table.loc[table.claim.str.contains("FSD close to AISLE", regex=False), "ours"].item()
+    parts = dict(p.rsplit(": ", 1) for p in got.split(", ("))
+    parts = {(k if k.startswith("(") else "(" + k): float(v.rstrip(" %")) for k, v in parts.items()}
+    starts = sorted(df.x_label.unique())
+    assert sorted(parts) == starts
+    for start in starts:
+        want = 100 * (mean["fsd", start] - mean["aisle", start]) / mean["aisle", start]
+        assert parts[start] == pytest.approx(want, abs=0.51), start

@@ -33,10 +33,14 @@ BAD = {
     "resume without checkpoint": (["--scheme", "aisle", "--resume"], "--resume"),
     "resume an untrained scheme": (["--scheme", "hover", "--resume"], "--resume"),
     "climb faster than V_max": (["--scheme", "tdq", "--set", "learning.dqn.climb_mps=25"], "learning.dqn.climb_mps"),
-    "planned with a rate floor": (["--scheme", "planned", "--set", "noma.min_rate_bps_hz=0.01"],
-                                  "noma.min_rate_bps_hz"),
-    "training start outside": (["--scheme", "aisle", "--set", "learning.train_start_xyz_m=[0,0,10]"],
-                               "learning.train_start_xyz_m"),
+    "planned with a rate floor": (
+        ["--scheme", "planned", "--set", "noma.min_rate_bps_hz=0.01"],
+        "noma.min_rate_bps_hz",
+    ),
+    "training start outside": (
+        ["--scheme", "aisle", "--set", "learning.train_start_xyz_m=[0,0,10]"],
+        "learning.train_start_xyz_m",
+    ),
 }
 
 
@@ -56,35 +60,97 @@ def test_bad_input_leaves_an_earlier_result_alone(tmp_path, capsys, expert_dir):
     out = tmp_path / "out"
     out.mkdir()
     (out / "slots.csv").write_text("earlier\n")
-    assert main(["run", "--scheme", "random", "--params", str(PARAMS), "--out", str(out), "--quiet",
-                 "--set", "scenario.slots=0"]) == 2
+    assert (
+        main(
+            [
+                "run",
+                "--scheme",
+                "random",
+                "--params",
+                str(PARAMS),
+                "--out",
+                str(out),
+                "--quiet",
+                "--set",
+                "scenario.slots=0",
+            ]
+        )
+        == 2
+    )
     assert (out / "slots.csv").read_text() == "earlier\n" and sorted(p.name for p in out.iterdir()) == ["slots.csv"]
 
 
 def test_resume_refuses_a_checkpoint_of_other_parameters(tmp_path, capsys, expert_dir, monkeypatch):
     out = tmp_path / "out"
-    assert main(["run", "--scheme", "aisle", "--params", str(PARAMS), "--out", str(out), "--quiet",
-                 *_tiny_sets(expert_dir)]) == 0
+    assert (
+        main(
+            ["run", "--scheme", "aisle", "--params", str(PARAMS), "--out", str(out), "--quiet", *_tiny_sets(expert_dir)]
+        )
+        == 0
+    )
     assert (out / "checkpoint.pt").is_file()
     before = (out / "slots.csv").read_bytes()
-    code = main(["run", "--scheme", "aisle", "--params", str(PARAMS), "--out", str(out), "--quiet", "--resume",
-                 *_tiny_sets(expert_dir), "--set", "learning.gamma=0.9"])
+    code = main(
+        [
+            "run",
+            "--scheme",
+            "aisle",
+            "--params",
+            str(PARAMS),
+            "--out",
+            str(out),
+            "--quiet",
+            "--resume",
+            *_tiny_sets(expert_dir),
+            "--set",
+            "learning.gamma=0.9",
+        ]
+    )
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and len(err) == 1 and "--resume" in err[0] and "other parameters" in err[0]
     assert (out / "slots.csv").read_bytes() == before
 
 
+@pytest.mark.slow
 def test_console_script_gives_one_line_and_no_traceback(tmp_path):
     exe = Path(sys.executable).with_name("aisle")
-    proc = subprocess.run([str(exe), "run", "--scheme", "aisle", "--params", str(PARAMS), "--out", str(tmp_path / "o"),
-                           "--set", "learning.episodes=0"], capture_output=True, text=True)
+    proc = subprocess.run(
+        [
+            str(exe),
+            "run",
+            "--scheme",
+            "aisle",
+            "--params",
+            str(PARAMS),
+            "--out",
+            str(tmp_path / "o"),
+            "--set",
+            "learning.episodes=0",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and "learning.episodes" in proc.stderr and "Traceback" not in proc.stderr
 
 
 def test_expert_command_makes_the_file(tmp_path, capsys):
-    code = main(["expert", "--params", str(PARAMS), "--quiet", "--pairs", "4", "--set", "scenario.slots=2",
-                 "--set", f"learning.expert_dir={tmp_path}", "--set", "learning.workers=1"])
+    code = main(
+        [
+            "expert",
+            "--params",
+            str(PARAMS),
+            "--quiet",
+            "--pairs",
+            "4",
+            "--set",
+            "scenario.slots=2",
+            "--set",
+            f"learning.expert_dir={tmp_path}",
+            "--set",
+            "learning.workers=1",
+        ]
+    )
     out = capsys.readouterr().out
     assert code == 0 and "4 pairs (2 episodes of 2 slots)" in out
     assert len(list(tmp_path.glob("expert-*.npz"))) == 1
@@ -93,9 +159,26 @@ def test_expert_command_makes_the_file(tmp_path, capsys):
 
 def test_set_reads_yaml_lists_numbers_and_strings(tmp_path, capsys):
     out = tmp_path / "out"
-    code = main(["run", "--scheme", "random", "--params", str(PARAMS), "--out", str(out), "--quiet",
-                 "--set", "scenario.irs_xyz_m=[[250,250,30],[100,400,20]]", "--set", "scenario.slots=3",
-                 "--set", "energy.model=exact", "--set", "scenario.p_max_dbm=2.5e1"])
+    code = main(
+        [
+            "run",
+            "--scheme",
+            "random",
+            "--params",
+            str(PARAMS),
+            "--out",
+            str(out),
+            "--quiet",
+            "--set",
+            "scenario.irs_xyz_m=[[250,250,30],[100,400,20]]",
+            "--set",
+            "scenario.slots=3",
+            "--set",
+            "energy.model=exact",
+            "--set",
+            "scenario.p_max_dbm=2.5e1",
+        ]
+    )
     assert code == 0
     import json
 
@@ -107,13 +190,44 @@ def test_set_reads_yaml_lists_numbers_and_strings(tmp_path, capsys):
 
 def test_experiments_commands_refuse_bad_input(tmp_path, capsys, write_params):
     out = tmp_path / "out"
-    assert main(["experiments", "runs", "--params", str(PARAMS), "--profile", "huge", "--expert", str(tmp_path),
-                 "--out", str(out)]) == 2
+    assert (
+        main(
+            [
+                "experiments",
+                "runs",
+                "--params",
+                str(PARAMS),
+                "--profile",
+                "huge",
+                "--expert",
+                str(tmp_path),
+                "--out",
+                str(out),
+            ]
+        )
+        == 2
+    )
     assert "--profile" in capsys.readouterr().err and not out.exists()
     bad = write_params({"figures.fig7_power.schemes": ["aisle", "greedy"]})
     assert main(["experiments", "expert", "--params", str(bad), "--profile", "quick", "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "figures.fig7_power.schemes" in err[0] and not out.exists()
-    assert main(["experiments", "runs", "--params", str(PARAMS), "--profile", "quick", "--expert", str(tmp_path / "none"),
-                 "--out", str(out), "--quiet"]) == 2
+    assert (
+        main(
+            [
+                "experiments",
+                "runs",
+                "--params",
+                str(PARAMS),
+                "--profile",
+                "quick",
+                "--expert",
+                str(tmp_path / "none"),
+                "--out",
+                str(out),
+                "--quiet",
+            ]
+        )
+        == 2
+    )
     assert "expert stage" in capsys.readouterr().err

@@ -18,9 +18,9 @@ from .conftest import PARAMS
 def test_defaults_are_spec_values_in_si(scenario):
     assert scenario.n_users == 3 and scenario.n_irs == 2
     np.testing.assert_allclose(scenario.irs_xyz, [[250, 250, 30], [250, 0, 30]])
-    assert scenario.p_max_w == pytest.approx(0.1)          # 20 dBm
-    assert scenario.noise_w == pytest.approx(1e-11)        # -80 dBm
-    assert scenario.rician_ug == pytest.approx(10.0)       # 10 dB
+    assert scenario.p_max_w == pytest.approx(0.1)  # 20 dBm
+    assert scenario.noise_w == pytest.approx(1e-11)  # -80 dBm
+    assert scenario.rician_ug == pytest.approx(10.0)  # 10 dB
     assert scenario.spacing_m == pytest.approx(0.5 * 299_792_458.0 / 2.4e9)
     assert scenario.max_step_m == pytest.approx(20.0)
     assert np.all(scenario.users_xyz[:, 2] == 0)
@@ -52,12 +52,28 @@ RULES = {
     "non-numeric power": ({"scenario.p_max_dbm": "high"}, "scenario.p_max_dbm", "number"),
     "boolean is not a number": ({"scenario.noise_dbm": True}, "scenario.noise_dbm", "number"),
     "z_min >= z_max": ({"scenario.z_min_m": 150.0}, "scenario.z_min_m", "< z_max_m"),
-    "start outside the area": ({"scenario.start_xyz_m": [600.0, 0.0, 100.0]}, "scenario.start_xyz_m", "outside the area"),
+    "start outside the area": (
+        {"scenario.start_xyz_m": [600.0, 0.0, 100.0]},
+        "scenario.start_xyz_m",
+        "outside the area",
+    ),
     "start outside the altitude range": ({"scenario.start_xyz_m": [0.0, 0.0, 200.0]}, "scenario.start_xyz_m", "C6"),
-    "IRS outside the area": ({"scenario.irs_xyz_m": [[250.0, 250.0, 30.0], [250.0, -5.0, 30.0]]}, "scenario.irs_xyz_m", "outside the area"),
+    "IRS outside the area": (
+        {"scenario.irs_xyz_m": [[250.0, 250.0, 30.0], [250.0, -5.0, 30.0]]},
+        "scenario.irs_xyz_m",
+        "outside the area",
+    ),
     "IRS below ground": ({"scenario.irs_xyz_m": [[250.0, 250.0, -1.0]]}, "scenario.irs_xyz_m", "below ground"),
-    "user outside the area": ({"scenario.users_xyz_m": [[1.0, 1.0, 0.0], [2.0, 2.0, 0.0], [501.0, 2.0, 0.0]]}, "scenario.users_xyz_m", "outside the area"),
-    "user below ground": ({"scenario.users_xyz_m": [[1.0, 1.0, 0.0], [2.0, 2.0, -3.0], [5.0, 2.0, 0.0]]}, "scenario.users_xyz_m", "below ground"),
+    "user outside the area": (
+        {"scenario.users_xyz_m": [[1.0, 1.0, 0.0], [2.0, 2.0, 0.0], [501.0, 2.0, 0.0]]},
+        "scenario.users_xyz_m",
+        "outside the area",
+    ),
+    "user below ground": (
+        {"scenario.users_xyz_m": [[1.0, 1.0, 0.0], [2.0, 2.0, -3.0], [5.0, 2.0, 0.0]]},
+        "scenario.users_xyz_m",
+        "below ground",
+    ),
     "users list and n_users disagree": ({"scenario.users_xyz_m": [[1.0, 1.0, 0.0]]}, "scenario.users_xyz_m", "n_users"),
     "more users per IRS than rows": ({"scenario.rows": 2}, "scenario.rows", "C3"),
     "unknown key": ({"scenario.altitude_m": 100.0}, "scenario.altitude_m", "unknown key"),
@@ -99,11 +115,15 @@ def test_unreadable_and_invalid_yaml(tmp_path):
 def test_replace_validates_and_names_field(scenario):
     s = scenario.replace(p_max_w=1.0, rows=50, cols=20)
     assert (s.p_max_w, s.rows, s.cols) == (1.0, 50, 20)
-    assert scenario.p_max_w == pytest.approx(0.1)      # the original is untouched
-    for fields, key in (({"p_max_w": -1.0}, "p_max_w"), ({"z_min_m": 200.0}, "z_min_m"),
-                        ({"users_xyz": np.ones((2, 2))}, "users_xyz"),
-                        ({"start_xyz": [0.0, 0.0, 10.0]}, "start_xyz"),
-                        ({"energy_model": "glider"}, "energy_model"), ({"bogus": 1}, "bogus")):
+    assert scenario.p_max_w == pytest.approx(0.1)  # the original is untouched
+    for fields, key in (
+        ({"p_max_w": -1.0}, "p_max_w"),
+        ({"z_min_m": 200.0}, "z_min_m"),
+        ({"users_xyz": np.ones((2, 2))}, "users_xyz"),
+        ({"start_xyz": [0.0, 0.0, 10.0]}, "start_xyz"),
+        ({"energy_model": "glider"}, "energy_model"),
+        ({"bogus": 1}, "bogus"),
+    ):
         with pytest.raises(ParamError) as info:
             scenario.replace(**fields)
         assert info.value.key == key
@@ -133,8 +153,9 @@ def test_console_script_exit_codes(write_params):
     exe = Path(sys.executable).with_name("aisle")
     ok = subprocess.run([str(exe), "params", "check", str(PARAMS)], capture_output=True, text=True)
     assert ok.returncode == 0 and ok.stdout.count("\n") == 1
-    bad = subprocess.run([str(exe), "params", "check", str(write_params({"energy.model": "jet"}))],
-                         capture_output=True, text=True)
+    bad = subprocess.run(
+        [str(exe), "params", "check", str(write_params({"energy.model": "jet"}))], capture_output=True, text=True
+    )
     assert bad.returncode == 2
     assert bad.stderr.count("\n") == 1 and "energy.model" in bad.stderr and "Traceback" not in bad.stderr
     usage = subprocess.run([str(exe), "params", "frobnicate"], capture_output=True, text=True)
@@ -151,10 +172,18 @@ LEARNING_RULES = {
     "boolean switch": ({"learning.time_feature": "yes"}, "learning.time_feature", "true or false"),
     "hidden widths": ({"learning.hidden": [64, 0]}, "learning.hidden", "integers >= 1"),
     "batch of one": ({"learning.batch": 1}, "learning.batch", "half expert"),
-    "epsilon rises": ({"learning.dqn.eps_end": 0.9, "learning.dqn.eps_start": 0.5}, "learning.dqn.eps_end", "eps_start"),
+    "epsilon rises": (
+        {"learning.dqn.eps_end": 0.9, "learning.dqn.eps_start": 0.5},
+        "learning.dqn.eps_end",
+        "eps_start",
+    ),
     "epsilon above 1": ({"learning.dqn.eps_start": 1.5}, "learning.dqn.eps_start", "[0, 1]"),
     "expert dir empty": ({"learning.expert_dir": ""}, "learning.expert_dir", "non-empty"),
-    "training start below Z_min": ({"learning.train_start_xyz_m": [10.0, 10.0, 20.0]}, "learning.train_start_xyz_m", "C6"),
+    "training start below Z_min": (
+        {"learning.train_start_xyz_m": [10.0, 10.0, 20.0]},
+        "learning.train_start_xyz_m",
+        "C6",
+    ),
     "climb as fast as V_max": ({"learning.dqn.climb_mps": 20.0}, "learning.dqn.climb_mps", "v_max"),
 }
 
@@ -177,8 +206,13 @@ def test_learning_defaults_read_as_documented(raw_params, scenario):
 
     lc = LearningConfig.from_dict(raw_params, scenario)
     assert lc.batch == 32 and lc.iq.chi_c == 0.5 and lc.iq.loss == "value_expert" and lc.hidden == (64, 64)
-    assert lc.train_scenario(scenario) is scenario                      # nulls keep the scenario's own
-    changed = LearningConfig.from_dict({**raw_params, "learning": {**raw_params["learning"], "train_slots": 50,
-                                                                   "train_start_xyz_m": [500.0, 500.0, 100.0]}}, scenario)
+    assert lc.train_scenario(scenario) is scenario  # nulls keep the scenario's own
+    changed = LearningConfig.from_dict(
+        {
+            **raw_params,
+            "learning": {**raw_params["learning"], "train_slots": 50, "train_start_xyz_m": [500.0, 500.0, 100.0]},
+        },
+        scenario,
+    )
     ts = changed.train_scenario(scenario)
     assert ts.slots == 50 and ts.start_xyz.tolist() == [500.0, 500.0, 100.0] and scenario.slots == 200

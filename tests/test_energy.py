@@ -5,7 +5,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from aisle.model.energy import effective_throughput, flight_power, induced_power, min_power_speed, slot_energy_efficiency, total_power, transmit_power
+from aisle.model.energy import (
+    effective_throughput,
+    flight_power,
+    induced_power,
+    min_power_speed,
+    slot_energy_efficiency,
+    total_power,
+    transmit_power,
+)
 
 
 def speed(v):
@@ -38,7 +46,9 @@ def test_models_agree_at_cruise(scenario):
     exact = float(flight_power(scenario, speed(10.0), "exact"))
     assert abs(paper / exact - 1) < 0.005
     # and the approximation is poor at low speed (SPEC §4: +6% at 5 m/s)
-    assert float(flight_power(scenario, speed(5.0), "paper")) / float(flight_power(scenario, speed(5.0), "exact")) > 1.05
+    assert (
+        float(flight_power(scenario, speed(5.0), "paper")) / float(flight_power(scenario, speed(5.0), "exact")) > 1.05
+    )
 
 
 def test_paper_model_speed_floor(scenario):

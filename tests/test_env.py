@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from aisle.model.associations import all_associations
-from aisle.slot.traversal import traverse
-from aisle.model.energy import flight_power, min_power_speed
 from aisle.learning.env import UavEnv, move_set, normalise_position
+from aisle.model.associations import all_associations
+from aisle.model.energy import flight_power, min_power_speed
 from aisle.slot.run import run_fixed_slot, run_slot
+from aisle.slot.traversal import traverse
 
 
 @pytest.fixture(scope="module")
@@ -33,7 +33,7 @@ def test_state_is_the_normalised_position(scenario):
     np.testing.assert_allclose(got, [[0.25, 0.8, 0.25], [0, 0, 0], [0, 1, 1]])
     env = UavEnv(s, time_feature=True)
     obs, _ = env.reset()
-    np.testing.assert_allclose(obs, [0.0, 0.0, 0.5, 0.0])          # L0 = (0, 0, 100), t = 0
+    np.testing.assert_allclose(obs, [0.0, 0.0, 0.5, 0.0])  # L0 = (0, 0, 100), t = 0
     assert obs.dtype == np.float32
 
 
@@ -93,24 +93,25 @@ def test_memo_keys_on_every_input_of_a_slot(small):
     first = env.slot_record(3)
     assert env.slot_record(3) is first and env.cache_hits == 1
     uav, assocs = small.start_xyz, all_associations(small)
-    env.set_state(uav, np.array([-15.0, 12.0]))                 # same position, another last velocity
+    env.set_state(uav, np.array([-15.0, 12.0]))  # same position, another last velocity
     other = env.slot_record(3)
     assert other is not first
     np.testing.assert_array_equal(other.position, run_slot(small, uav, np.array([-15.0, 12.0]), assocs[3]).position)
-    warm = UavEnv(small, warm_start=True, cache=env._cache)      # same memo, warm start from `first`
+    warm = UavEnv(small, warm_start=True, cache=env.cache)  # same memo, warm start from `first`
     warm.reset()
-    warm._last = first
+    warm.set_state(uav, None, 0, last=first)
     rec = warm.slot_record(3)
     want = run_slot(small, uav, None, assocs[3], start=(first.order, first.powers_w))
     assert rec is not first and rec.p3_solves == want.p3_solves != first.p3_solves
     np.testing.assert_array_equal(rec.powers_w, want.powers_w)
-    fsd = UavEnv(small, fix_order=True, cache=env._cache)
+    fsd = UavEnv(small, fix_order=True, cache=env.cache)
     fsd.reset()
     fsd.order = np.array([2, 1, 0])
     rec = fsd.slot_record(3)
     np.testing.assert_array_equal(rec.order, [2, 1, 0])
-    np.testing.assert_array_equal(rec.position, run_slot(small, uav, None, assocs[3], p3_method="fixed_order",
-                                                         order=np.array([2, 1, 0])).position)
+    np.testing.assert_array_equal(
+        rec.position, run_slot(small, uav, None, assocs[3], p3_method="fixed_order", order=np.array([2, 1, 0])).position
+    )
 
 
 def test_move_set(scenario):
@@ -118,14 +119,14 @@ def test_move_set(scenario):
     moves = move_set(s, climb_mps=5.0)
     assert moves.shape == (48, 3)
     norms = np.linalg.norm(moves, axis=1)
-    assert np.all(norms <= s.max_step_m * (1 + 1e-12))                       # C4
+    assert np.all(norms <= s.max_step_m * (1 + 1e-12))  # C4
     horiz = np.hypot(moves[:, 0], moves[:, 1])
     level = moves[:, 2] == 0
     v_star = min_power_speed(s)
     # level moves at the power-minimising speed or at V_max; climbs shortened only at V_max
     np.testing.assert_allclose(np.sort(np.unique(np.round(horiz[level], 9))), [round(v_star, 9), 20.0])
     np.testing.assert_allclose(np.unique(np.abs(moves[~level, 2])), [5.0])
-    assert np.isclose(horiz[~level], np.sqrt(400 - 25)).sum() == 16        # 8 headings x {climb, descend}
+    assert np.isclose(horiz[~level], np.sqrt(400 - 25)).sum() == 16  # 8 headings x {climb, descend}
     headings = np.unique(np.round(np.degrees(np.arctan2(moves[:, 1], moves[:, 0])) % 360, 6))
     np.testing.assert_allclose(headings, np.arange(0, 360, 45))
 
@@ -143,7 +144,7 @@ def test_move_env_slot_is_p3_at_the_move(scenario):
     moves = move_set(scenario, 5.0)
     env = UavEnv(scenario, moves=moves, reward="sum_rate", reward_scale=2.0)
     env.reset()
-    action = 3 * len(moves) + 7                       # association 3, move 7
+    action = 3 * len(moves) + 7  # association 3, move 7
     _, r, _, _, info = env.step(action)
     target = scenario.start_xyz + moves[7]
     want = run_fixed_slot(scenario, scenario.start_xyz, target, all_associations(scenario)[3])
@@ -187,12 +188,12 @@ def test_traversal_on_worker_processes_equals_the_serial_one(small):
         got = par.all_records()
     want = serial.all_records()
     assert len(got) == len(want) == par.action_space.n
-    for g, w in zip(got, want):
+    for g, w in zip(got, want, strict=False):
         np.testing.assert_array_equal(g.assoc, w.assoc)
         np.testing.assert_array_equal(g.position, w.position)
         np.testing.assert_array_equal(g.powers_w, w.powers_w)
         assert g.ee == w.ee
-    assert par.expert_action() == serial.expert_action()            # now from the memo
+    assert par.expert_action() == serial.expert_action()  # now from the memo
 
 
 def test_warm_start_takes_the_last_slot_solution(small):
@@ -201,9 +202,9 @@ def test_warm_start_takes_the_last_slot_solution(small):
     assocs = all_associations(small)
     rec0 = env.step(5)[4]["record"]
     np.testing.assert_array_equal(rec0.position, run_slot(small, small.start_xyz, None, assocs[5]).position)
-    rec1 = env.step(1)[4]["record"]                    # action 1 was not evaluated at the last state
+    rec1 = env.step(1)[4]["record"]  # action 1 was not evaluated at the last state
     want = run_slot(small, rec0.position, rec0.velocity_xy, assocs[1], start=(rec0.order, rec0.powers_w))
     np.testing.assert_array_equal(rec1.position, want.position)
     np.testing.assert_array_equal(rec1.powers_w, want.powers_w)
     cold = run_slot(small, rec0.position, rec0.velocity_xy, assocs[1])
-    assert rec1.p3_solves < cold.p3_solves              # the point of it: fewer solves
+    assert rec1.p3_solves < cold.p3_solves  # the point of it: fewer solves

@@ -18,12 +18,25 @@ from aisle.sources import ROOT, dependency_files
 
 from .conftest import PARAMS
 
-TINY_PROFILE = {"scenario.slots": 4, "learning.expert_pairs": 8, "learning.episodes": 2, "learning.iq.learn_start": 4,
-                "learning.workers": 1, "planning.explore_iter": 2, "planning.rounds": 1, "planning.max_iter": 3}
-TINY_SWEEPS = {"fig4_dataset_size": {"expert_pairs": [4, 8]}, "fig5_6_elements": {"elements": [50, 100]},
-               "fig7_power": {"p_max_dbm": [20, 30]}, "fig8_slots": {"slots": [4, 6]},
-               "fig9_start": {"starts": [[0, 0, 100], [500, 500, 100]]}, "trajectories": {},
-               "qos": {"min_rate_bps_hz": [0.0, 0.1]}}
+TINY_PROFILE = {
+    "scenario.slots": 4,
+    "learning.expert_pairs": 8,
+    "learning.episodes": 2,
+    "learning.iq.learn_start": 4,
+    "learning.workers": 1,
+    "planning.explore_iter": 2,
+    "planning.rounds": 1,
+    "planning.max_iter": 3,
+}
+TINY_SWEEPS = {
+    "fig4_dataset_size": {"expert_pairs": [4, 8]},
+    "fig5_6_elements": {"elements": [50, 100]},
+    "fig7_power": {"p_max_dbm": [20, 30]},
+    "fig8_slots": {"slots": [4, 6]},
+    "fig9_start": {"starts": [[0, 0, 100], [500, 500, 100]]},
+    "trajectories": {},
+    "qos": {"min_rate_bps_hz": [0.0, 0.1]},
+}
 
 
 def tiny_params(path: Path, sweeps: dict | None = None, profile: dict | None = None) -> Path:
@@ -49,8 +62,11 @@ def test_the_default_point_is_one_run_shared_by_the_figures():
         figs = {f for f, _ in shared[0]}
         assert {"fig5_6_elements", "fig7_power", "fig8_slots", "fig9_start", "trajectories"} <= figs
     # Fig. 8 and Fig. 9 evaluate the default point's trained agents: one training key for all
-    train = {keys(resolve(raw, "paper", p), "code")[0] for p in figure_points(raw, "paper", "fig8_slots")
-             + figure_points(raw, "paper", "fig9_start") if p.scheme == "aisle"}
+    train = {
+        keys(resolve(raw, "paper", p), "code")[0]
+        for p in figure_points(raw, "paper", "fig8_slots") + figure_points(raw, "paper", "fig9_start")
+        if p.scheme == "aisle"
+    }
     default = [p for p in figure_points(raw, "paper", "fig7_power") if p.scheme == "aisle" and p.x == 20][0]
     assert train == {keys(resolve(raw, "paper", default), "code")[0]}
 
@@ -60,11 +76,11 @@ def test_keys_follow_what_the_numbers_depend_on():
     p = [q for q in figure_points(raw, "paper", "fig7_power") if q.scheme == "aisle" and q.x == 20][0]
     base = keys(resolve(raw, "paper", p), "code")
     raw2 = load(PARAMS)
-    raw2["learning"]["workers"] = 1                          # how, not what: same keys
+    raw2["learning"]["workers"] = 1  # how, not what: same keys
     raw2["learning"]["checkpoint_every"] = 3
     assert keys(resolve(raw2, "paper", p), "code") == base
     raw3 = load(PARAMS)
-    raw3["learning"]["gamma"] = 0.95                         # training changes: both keys
+    raw3["learning"]["gamma"] = 0.95  # training changes: both keys
     k3 = keys(resolve(raw3, "paper", p), "code")
     assert k3[0] != base[0] and k3[1] != base[1]
     assert keys(resolve(raw, "paper", p), "other code") != base
@@ -79,6 +95,7 @@ def tiny_run(tmp_path_factory):
     return params, root, done
 
 
+@pytest.mark.slow
 def test_every_point_is_computed_once_and_passes_the_verifier(tiny_run):
     params, root, done = tiny_run
     index = json.loads((root / "runs" / "index.json").read_text())["points"]
@@ -90,6 +107,7 @@ def test_every_point_is_computed_once_and_passes_the_verifier(tiny_run):
         assert s["constraint_violations"] == 0 and s["scheme"] == p["scheme"] and np.isfinite(s["total_ee"])
 
 
+@pytest.mark.slow
 def test_a_second_run_computes_nothing_and_a_new_point_only_itself(tiny_run, tmp_path):
     import shutil
 
@@ -109,6 +127,7 @@ def test_a_second_run_computes_nothing_and_a_new_point_only_itself(tiny_run, tmp
     assert shrunk["trainings"] == shrunk["evaluations"] == 0 and shrunk["pruned"] > 0
 
 
+@pytest.mark.slow
 def test_dask_cluster_gives_the_serial_numbers(tmp_path):
     """A small sweep (Fig. 7's two powers, every scheme) on a distributed.LocalCluster of two
     worker processes equals the serial run, file for file (wall times aside)."""
@@ -116,7 +135,7 @@ def test_dask_cluster_gives_the_serial_numbers(tmp_path):
 
     params = tiny_params(tmp_path / "params.yaml")
     raw = yaml.safe_load(params.read_text())
-    for fig in raw["figures"]:                      # every other figure: only the cheap hover scheme
+    for fig in raw["figures"]:  # every other figure: only the cheap hover scheme
         if fig != "fig7_power":
             raw["figures"][fig]["schemes"] = ["hover"]
     raw["figures"]["fig4_dataset_size"]["line"] = "hover"
@@ -124,7 +143,9 @@ def test_dask_cluster_gives_the_serial_numbers(tmp_path):
     runner.expert_stage(params, "quick", tmp_path / "expert", workers=1)
     serial = runner.runs_stage(params, "quick", tmp_path / "expert", tmp_path / "serial", workers=1)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
-        dask = runner.runs_stage(params, "quick", tmp_path / "expert", tmp_path / "dask", scheduler=cluster.scheduler_address)
+        dask = runner.runs_stage(
+            params, "quick", tmp_path / "expert", tmp_path / "dask", scheduler=cluster.scheduler_address
+        )
     assert serial["evaluations"] == dask["evaluations"] > 0 and serial["trainings"] == dask["trainings"] > 0
     for sub in ("eval", "train"):
         keys_s = sorted(p.name for p in (tmp_path / "serial" / sub).iterdir())
@@ -133,14 +154,20 @@ def test_dask_cluster_gives_the_serial_numbers(tmp_path):
         assert (key / "slots.csv").read_bytes() == (tmp_path / "dask" / "eval" / key.name / "slots.csv").read_bytes()
     for key in (tmp_path / "serial" / "train").iterdir():
         a = [line.split(",")[:3] + line.split(",")[4:] for line in (key / "training.csv").read_text().splitlines()]
-        b = [line.split(",")[:3] + line.split(",")[4:]
-             for line in (tmp_path / "dask" / "train" / key.name / "training.csv").read_text().splitlines()]
-        assert a == b                      # every column but wall_s
+        b = [
+            line.split(",")[:3] + line.split(",")[4:]
+            for line in (tmp_path / "dask" / "train" / key.name / "training.csv").read_text().splitlines()
+        ]
+        assert a == b  # every column but wall_s
 
 
 def test_pipeline_files_are_what_the_description_writes():
-    proc = subprocess.run([str(Path(sys.executable).with_name("aisle")), "experiments", "pipeline", "--check"],
-                          cwd=ROOT, capture_output=True, text=True)
+    proc = subprocess.run(
+        [str(Path(sys.executable).with_name("aisle")), "experiments", "pipeline", "--check"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
     assert proc.returncode == 0, proc.stderr
 
 
@@ -155,27 +182,31 @@ print(json.dumps(sorted(m.__file__ for name, m in list(sys.modules.items())
 
 def _runtime_files(body: str) -> set:
     """The aisle source files a fresh interpreter has loaded after running ``body``."""
-    out = subprocess.run([sys.executable, "-c", _RUNTIME.format(body=body)], cwd=ROOT, capture_output=True, text=True,
-                         check=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-c", _RUNTIME.format(body=body)], cwd=ROOT, capture_output=True, text=True, check=True
+    ).stdout
     return {str(Path(f).resolve().relative_to(ROOT)) for f in json.loads(out.strip().splitlines()[-1])}
 
 
+@pytest.mark.slow
 def test_every_stage_depends_on_every_module_it_imports(tiny_run):
     """Independent of the source reading that writes the deps: what a fresh interpreter really
     loads running the stage's code must all be in the stage's deps."""
     params, root, _ = tiny_run
     stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
-    body = (f"from aisle.cli import main\n"
-            f"main(['experiments', 'expert', '--params', {str(params)!r}, '--profile', 'quick', '--out', {str(root / 'expert')!r}, '--quiet'])\n"
-            f"main(['experiments', 'runs', '--params', {str(params)!r}, '--profile', 'quick', '--expert', {str(root / 'expert')!r}, '--out', {str(root / 'runs2')!r}, '--quiet'])")
+    common = ["--params", str(params), "--profile", "quick", "--quiet"]
+    expert = ["experiments", "expert", *common, "--out", str(root / "expert")]
+    runs = ["experiments", "runs", *common, "--expert", str(root / "expert"), "--out", str(root / "runs2")]
+    body = f"from aisle.cli import main\nmain({expert!r})\nmain({runs!r})"
     loaded = _runtime_files(body)
     for stage in ("expert", "runs"):
         missing = loaded - set(stages[stage]["deps"])
         assert not missing, (stage, missing)
     quick = yaml.safe_load((ROOT / "quick" / "dvc.yaml").read_text())["stages"]
     for stage in ("expert", "runs"):
-        assert set(quick[stage]["deps"]) - {d for d in quick[stage]["deps"] if d.startswith("results/")} \
-            == set(stages[stage]["deps"]) - {d for d in stages[stage]["deps"] if d.startswith("results/")}
+        assert set(quick[stage]["deps"]) - {d for d in quick[stage]["deps"] if d.startswith("results/")} == set(
+            stages[stage]["deps"]
+        ) - {d for d in stages[stage]["deps"] if d.startswith("results/")}
     for name, st in list(stages.items()) + list(quick.items()):
         if "jupytext" in st["cmd"]:
             src = (ROOT / "notebooks" / f"{name}.py").read_text()
@@ -186,5 +217,5 @@ def test_every_stage_depends_on_every_module_it_imports(tiny_run):
 
 def test_dependency_files_are_transitive():
     files = dependency_files(["aisle.experiments.figures"])
-    assert "aisle/results.py" in files and "aisle/model/verify.py" in files    # figures -> results -> episode -> verify
-    assert "aisle/schemes.py" not in files                                      # figures never import a solver run
+    assert "aisle/results.py" in files and "aisle/model/verify.py" in files  # figures -> results -> episode -> verify
+    assert "aisle/schemes.py" not in files  # figures never import a solver run

@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 import torch
 
-from aisle.learning.agents import DQN, IQLearn, epsilon_at, iq_loss, soft_value, td_loss
 from aisle.config.learning import DQNConfig, IQConfig
+from aisle.learning import cartpole
+from aisle.learning.agents import DQN, IQLearn, epsilon_at, iq_loss, soft_value, td_loss
 from aisle.learning.loop import greedy_episode, train, train_offline
 from aisle.learning.networks import QNetwork
 from aisle.learning.replay import ReplayBuffer
@@ -19,11 +20,13 @@ def _net(seed=0, obs_dim=3, n_actions=4):
 
 
 def _batch(rng, n=6, obs_dim=3, n_actions=4, done=None):
-    return {"obs": torch.tensor(rng.uniform(0, 1, (n, obs_dim)), dtype=torch.float32),
-            "action": torch.tensor(rng.integers(0, n_actions, n)),
-            "reward": torch.tensor(rng.uniform(0, 1, n), dtype=torch.float32),
-            "next_obs": torch.tensor(rng.uniform(0, 1, (n, obs_dim)), dtype=torch.float32),
-            "done": torch.tensor(rng.integers(0, 2, n) if done is None else done, dtype=torch.float32)}
+    return {
+        "obs": torch.tensor(rng.uniform(0, 1, (n, obs_dim)), dtype=torch.float32),
+        "action": torch.tensor(rng.integers(0, n_actions, n)),
+        "reward": torch.tensor(rng.uniform(0, 1, n), dtype=torch.float32),
+        "next_obs": torch.tensor(rng.uniform(0, 1, (n, obs_dim)), dtype=torch.float32),
+        "done": torch.tensor(rng.integers(0, 2, n) if done is None else done, dtype=torch.float32),
+    }
 
 
 def test_soft_value_is_log_sum_exp_and_tends_to_max():
@@ -72,7 +75,7 @@ def test_value_expert_reduces_to_regularised_behaviour_cloning():
         q = net(batch["obs"])
         logp = torch.log_softmax(q / alpha, dim=1).gather(1, batch["action"][:, None]).squeeze(1)
         td = q.gather(1, batch["action"][:, None]).squeeze(1) - gamma * soft_value(net(batch["next_obs"]), alpha)
-    want = (-alpha * logp).mean() + (td ** 2).mean() / (4 * c)
+    want = (-alpha * logp).mean() + (td**2).mean() / (4 * c)
     assert float(loss.detach()) == pytest.approx(float(want), rel=1e-5)
 
 
@@ -85,7 +88,7 @@ def test_iq_loss_target_network_stops_gradient():
     loss_t.backward()
     assert all(p.grad is None for p in tgt.parameters())
     loss_o, _ = iq_loss(net, None, batch, is_expert, 0.9, 0.2, 0.5)
-    assert float(loss_t.detach()) != pytest.approx(float(loss_o.detach()))        # V(s') really came from the target
+    assert float(loss_t.detach()) != pytest.approx(float(loss_o.detach()))  # V(s') really came from the target
 
 
 def test_td_targets_dqn_and_double_dqn():
@@ -97,19 +100,24 @@ def test_td_targets_dqn_and_double_dqn():
             self.rows = torch.tensor(rows, dtype=torch.float32)
             self.w = torch.nn.Parameter(torch.zeros(1))
 
-        def forward(self, obs):            # obs[:, 0] indexes a row
+        def forward(self, obs):  # obs[:, 0] indexes a row
             return self.rows[obs[:, 0].long()] + 0 * self.w
 
-    online = Table([[0.0, 0.0], [1.0, 5.0]])       # s' = row 1: online argmax is action 1
-    target = Table([[0.0, 0.0], [4.0, 2.0]])       # target argmax is action 0
-    batch = {"obs": torch.tensor([[0.0]]), "action": torch.tensor([0]), "reward": torch.tensor([1.0]),
-             "next_obs": torch.tensor([[1.0]]), "done": torch.tensor([0.0])}
+    online = Table([[0.0, 0.0], [1.0, 5.0]])  # s' = row 1: online argmax is action 1
+    target = Table([[0.0, 0.0], [4.0, 2.0]])  # target argmax is action 0
+    batch = {
+        "obs": torch.tensor([[0.0]]),
+        "action": torch.tensor([0]),
+        "reward": torch.tensor([1.0]),
+        "next_obs": torch.tensor([[1.0]]),
+        "done": torch.tensor([0.0]),
+    }
     gamma = 0.5
     # DQN: 1 + 0.5 * max(target) = 3; double: 1 + 0.5 * target[argmax online] = 2; Q(s, a) = 0
     assert float(td_loss(online, target, batch, gamma, double=False).detach()) == pytest.approx(3.0 - 0.5)
     assert float(td_loss(online, target, batch, gamma, double=True).detach()) == pytest.approx(2.0 - 0.5)
-    batch["done"] = torch.tensor([1.0])          # terminal: target is the reward alone
-    assert float(td_loss(online, target, batch, gamma, double=True).detach()) == pytest.approx(0.5 * 1.0 ** 2)
+    batch["done"] = torch.tensor([1.0])  # terminal: target is the reward alone
+    assert float(td_loss(online, target, batch, gamma, double=True).detach()) == pytest.approx(0.5 * 1.0**2)
 
 
 def test_epsilon_schedule():
@@ -121,11 +129,11 @@ def test_epsilon_schedule():
 
 def test_network_init_follows_its_generator_only():
     a, b, c = _net(3), _net(3), _net(4)
-    torch.manual_seed(123)                         # the global RNG must not matter
+    torch.manual_seed(123)  # the global RNG must not matter
     d = _net(3)
-    for pa, pb, pd in zip(a.parameters(), b.parameters(), d.parameters()):
+    for pa, pb, pd in zip(a.parameters(), b.parameters(), d.parameters(), strict=False):
         assert torch.equal(pa, pb) and torch.equal(pa, pd)
-    assert not all(torch.equal(pa, pc) for pa, pc in zip(a.parameters(), c.parameters()))
+    assert not all(torch.equal(pa, pc) for pa, pc in zip(a.parameters(), c.parameters(), strict=False))
     fan_in = a.net[0].in_features
     assert float(a.net[0].weight.detach().abs().max()) <= 1 / np.sqrt(fan_in)
 
@@ -135,8 +143,8 @@ def test_replay_ring_and_sampling():
     for k in range(6):
         buf.add([k, k], k, float(k), [k + 1, k + 1], 0.0)
     assert len(buf) == 4
-    assert sorted(buf.action.tolist()) == [2, 3, 4, 5]          # the oldest two were overwritten
-    s = buf.sample(np.random.default_rng(0), 10)                 # at most len, without replacement
+    assert sorted(buf.action.tolist()) == [2, 3, 4, 5]  # the oldest two were overwritten
+    s = buf.sample(np.random.default_rng(0), 10)  # at most len, without replacement
     assert sorted(s["action"].tolist()) == [2, 3, 4, 5]
     np.testing.assert_array_equal(s["next_obs"][:, 0].numpy(), s["action"].numpy() + 1)
     other = ReplayBuffer(4, 2)
@@ -171,55 +179,78 @@ class Chain(gym.Env):
 
 def _chain_expert():
     obs = np.arange(4, dtype=np.float32)[:, None] / 4
-    return {"obs": obs, "action": np.ones(4, np.int64), "reward": np.array([0, 0, 0, 1], np.float32),
-            "next_obs": obs + 0.25, "done": np.array([0, 0, 0, 1], np.float32)}
+    return {
+        "obs": obs,
+        "action": np.ones(4, np.int64),
+        "reward": np.array([0, 0, 0, 1], np.float32),
+        "next_obs": obs + 0.25,
+        "done": np.array([0, 0, 0, 1], np.float32),
+    }
 
 
 @pytest.mark.parametrize("double", [False, True])
 def test_dqn_solves_the_chain(double):
-    cfg = DQNConfig(lr=1e-2, eps_start=1.0, eps_end=0.05, eps_fraction=0.5, target_update=20, learn_start=0,
-                    grad_clip=10.0, climb_mps=0.0)
-    agent = DQN(1, 2, _chain_expert(), 0.9, 16, (16,), cfg, capacity=2000, double=double, total_steps=60 * 12,
-                generator=torch.Generator().manual_seed(0))
+    cfg = DQNConfig(
+        lr=1e-2,
+        eps_start=1.0,
+        eps_end=0.05,
+        eps_fraction=0.5,
+        target_update=20,
+        learn_start=0,
+        grad_clip=10.0,
+        climb_mps=0.0,
+    )
+    agent = DQN(
+        1,
+        2,
+        _chain_expert(),
+        0.9,
+        16,
+        (16,),
+        cfg,
+        capacity=2000,
+        double=double,
+        total_steps=60 * 12,
+        generator=torch.Generator().manual_seed(0),
+    )
     env = Chain()
     train(env, agent, 60, np.random.default_rng(0))
     assert greedy_episode(env, agent) == 1.0
     q = agent.q_values(np.array([[0.0], [0.25], [0.5], [0.75]], np.float32))
-    assert np.all(q[:, 1] > q[:, 0])                       # right is better everywhere
-    assert q[3, 1] == pytest.approx(1.0, abs=0.15)         # one step from the goal: Q = r = 1
-    assert q[0, 1] == pytest.approx(0.9 ** 3, abs=0.15)    # four steps: gamma^3
+    assert np.all(q[:, 1] > q[:, 0])  # right is better everywhere
+    assert q[3, 1] == pytest.approx(1.0, abs=0.15)  # one step from the goal: Q = r = 1
+    assert q[0, 1] == pytest.approx(0.9**3, abs=0.15)  # four steps: gamma^3
 
 
 def test_iq_learn_online_imitates_on_the_chain():
-    iq = IQConfig(loss="value", temperature=0.05, chi_c=0.5, lr=3e-3, target=False, target_update=4,
-                  learn_start=8, online_capacity=500)
-    agent = IQLearn(1, 2, _chain_expert(), 0.9, 16, (16,), iq, online_capacity=500, learn_start=8,
-                    generator=torch.Generator().manual_seed(0))
+    iq = IQConfig(
+        loss="value",
+        temperature=0.05,
+        chi_c=0.5,
+        lr=3e-3,
+        target=False,
+        target_update=4,
+        learn_start=8,
+        online_capacity=500,
+    )
+    agent = IQLearn(
+        1,
+        2,
+        _chain_expert(),
+        0.9,
+        16,
+        (16,),
+        iq,
+        online_capacity=500,
+        learn_start=8,
+        generator=torch.Generator().manual_seed(0),
+    )
     env = Chain()
     train(env, agent, 40, np.random.default_rng(0))
     assert greedy_episode(env, agent) == 1.0
 
 
-def _cartpole_expert(obs):
-    """A scripted controller: push toward the side the pole falls to (angle, angular rate, and a
-    little cart position and speed). It holds CartPole-v1 for the full 500 steps."""
-    x, xd, th, thd = obs
-    return int(th + 0.5 * thd + 0.05 * x + 0.1 * xd > 0)
-
-
-def _rollout(env, policy, seed):
-    obs, _ = env.reset(seed=seed)
-    out, total = [], 0.0
-    while True:
-        a = policy(obs)
-        nxt, r, term, trunc, _ = env.step(a)
-        out.append((obs, a, nxt, term))
-        total += r
-        obs = nxt
-        if term or trunc:
-            return total, out
-
-
+@pytest.mark.slow
 def test_iq_learn_offline_reaches_expert_return_on_cartpole():
     """IQ-Learn's published CartPole check (offline, one demonstration, temperature 1e-3,
     chi^2, value_expert, lr 1e-4, 64-64 ELU, 3k updates). One 500-step demonstration of the scripted
@@ -227,29 +258,53 @@ def test_iq_learn_offline_reaches_expert_return_on_cartpole():
     The repository's subsampling by 20 (25 transitions) is studied across seeds in
     benchmarks/bench_cartpole.py; see docs/benchmarks.md."""
     env = gym.make("CartPole-v1")
-    total, demo = _rollout(env, _cartpole_expert, 100)
-    assert total == 500.0
-    expert = {"obs": np.array([d[0] for d in demo], np.float32), "action": np.array([d[1] for d in demo]),
-              "next_obs": np.array([d[2] for d in demo], np.float32),
-              "done": np.array([float(d[3]) for d in demo], np.float32)}
-    iq = IQConfig(loss="value_expert", temperature=1e-3, chi_c=0.5, lr=1e-4, target=False, target_update=4,
-                  learn_start=0, online_capacity=1)
-    agent = IQLearn(4, 2, expert, 0.99, 32, (64, 64), iq, online_capacity=1, learn_start=0,
-                    generator=torch.Generator().manual_seed(0))
+    assert cartpole.rollout(env, cartpole.expert_action, 100)[0] == 500.0
+    expert = cartpole.demonstration(env, 100)
+    agent = IQLearn(
+        4,
+        2,
+        expert,
+        0.99,
+        32,
+        (64, 64),
+        cartpole.recipe(),
+        online_capacity=1,
+        learn_start=0,
+        generator=torch.Generator().manual_seed(0),
+    )
     train_offline(agent, 3000, np.random.default_rng(0))
-    returns = [_rollout(env, agent.greedy, 1000 + k)[0] for k in range(10)]
+    returns = [cartpole.rollout(env, agent.greedy, 1000 + k)[0] for k in range(10)]
     assert np.mean(returns) >= 475
 
 
 def test_the_loss_variant_is_the_one_configured():
     """`learning.iq.loss` reaches the update: from the same weights and the same batch, `value`
     and `value_expert` take different steps, each equal to iq_loss of its variant."""
+
     def agent(loss):
-        iq = IQConfig(loss=loss, temperature=0.1, chi_c=0.5, lr=1e-2, target=False, target_update=4,
-                      learn_start=1, online_capacity=50)
-        a = IQLearn(1, 2, _chain_expert(), 0.9, 8, (8,), iq, online_capacity=50, learn_start=1,
-                    generator=torch.Generator().manual_seed(0))
-        for k in range(6):                            # online states the expert never visits
+        iq = IQConfig(
+            loss=loss,
+            temperature=0.1,
+            chi_c=0.5,
+            lr=1e-2,
+            target=False,
+            target_update=4,
+            learn_start=1,
+            online_capacity=50,
+        )
+        a = IQLearn(
+            1,
+            2,
+            _chain_expert(),
+            0.9,
+            8,
+            (8,),
+            iq,
+            online_capacity=50,
+            learn_start=1,
+            generator=torch.Generator().manual_seed(0),
+        )
+        for k in range(6):  # online states the expert never visits
             a.observe(np.array([0.1 * k], np.float32), k % 2, 0.0, np.array([0.1 * k + 0.05], np.float32), 0.0)
         return a
 
@@ -274,10 +329,28 @@ def test_greedy_episode_takes_the_argmax():
             self.taken.append((self._obs().copy(), a))
             return super().step(a)
 
-    iq = IQConfig(loss="value", temperature=0.05, chi_c=0.5, lr=1e-3, target=False, target_update=4,
-                  learn_start=1, online_capacity=10)
-    agent = IQLearn(1, 2, _chain_expert(), 0.9, 8, (8,), iq, online_capacity=10, learn_start=1,
-                    generator=torch.Generator().manual_seed(1))
+    iq = IQConfig(
+        loss="value",
+        temperature=0.05,
+        chi_c=0.5,
+        lr=1e-3,
+        target=False,
+        target_update=4,
+        learn_start=1,
+        online_capacity=10,
+    )
+    agent = IQLearn(
+        1,
+        2,
+        _chain_expert(),
+        0.9,
+        8,
+        (8,),
+        iq,
+        online_capacity=10,
+        learn_start=1,
+        generator=torch.Generator().manual_seed(1),
+    )
     env = Recorder()
     env.taken = []
     greedy_episode(env, agent)
@@ -287,13 +360,33 @@ def test_greedy_episode_takes_the_argmax():
 
 
 def test_target_network_copies_every_k_updates():
-    cfg = DQNConfig(lr=1e-2, eps_start=1.0, eps_end=0.05, eps_fraction=0.5, target_update=3, learn_start=0,
-                    grad_clip=10.0, climb_mps=0.0)
-    agent = DQN(1, 2, _chain_expert(), 0.9, 4, (8,), cfg, capacity=100, double=False, total_steps=100,
-                generator=torch.Generator().manual_seed(0))
+    cfg = DQNConfig(
+        lr=1e-2,
+        eps_start=1.0,
+        eps_end=0.05,
+        eps_fraction=0.5,
+        target_update=3,
+        learn_start=0,
+        grad_clip=10.0,
+        climb_mps=0.0,
+    )
+    agent = DQN(
+        1,
+        2,
+        _chain_expert(),
+        0.9,
+        4,
+        (8,),
+        cfg,
+        capacity=100,
+        double=False,
+        total_steps=100,
+        generator=torch.Generator().manual_seed(0),
+    )
     rng = np.random.default_rng(0)
     same = []
     for _ in range(7):
         agent.update(rng)
-        same.append(all(torch.equal(p, q) for p, q in zip(agent.q.parameters(), agent.target.parameters())))
+        pairs = zip(agent.q.parameters(), agent.target.parameters(), strict=True)
+        same.append(all(torch.equal(p, q) for p, q in pairs))
     assert same == [False, False, True, False, False, True, False]

@@ -16,7 +16,7 @@ NOISE = 1e-11
 def test_two_user_known_rates():
     g = np.array([2e-12, 5e-12])
     p = np.array([0.07, 0.03])
-    r = rates(g, p, np.array([0, 1]), NOISE)     # user 0 suffers user 1; user 1 suffers nobody
+    r = rates(g, p, np.array([0, 1]), NOISE)  # user 0 suffers user 1; user 1 suffers nobody
     assert r[0] == pytest.approx(math.log2(1 + 0.07 * 2e-12 / (2e-12 * 0.03 + NOISE)), rel=1e-12)
     assert r[1] == pytest.approx(math.log2(1 + 0.03 * 5e-12 / NOISE), rel=1e-12)
     r_rev = rates(g, p, np.array([1, 0]), NOISE)
@@ -57,8 +57,8 @@ def test_rates_batched():
 def test_order_w_round_trip():
     for order in itertools.permutations(range(4)):
         w = order_to_w(np.array(order))
-        assert np.all(w + w.T == 1 - np.eye(4))                         # C8
-        assert w[order[-1]].sum() == 3                                  # the last user's signal stays at all others
+        assert np.all(w + w.T == 1 - np.eye(4))  # C8
+        assert w[order[-1]].sum() == 3  # the last user's signal stays at all others
         np.testing.assert_array_equal(w_to_order(w), order)
 
 
@@ -67,14 +67,14 @@ def test_w_to_order_rejects_non_orders():
         w_to_order(np.array([[0, 0.5], [0.5, 0]]))
     with pytest.raises(ValueError, match="C8"):
         w_to_order(np.array([[0, 1], [1, 0]]))
-    cyclic = np.array([[0, 1, 0], [0, 0, 1], [1, 0, 0]])                # 0 after 1 after 2 after 0
+    cyclic = np.array([[0, 1, 0], [0, 0, 1], [1, 0, 0]])  # 0 after 1 after 2 after 0
     with pytest.raises(ValueError, match="transitive"):
         w_to_order(cyclic)
 
 
 def test_c9_violation():
     order = np.array([2, 0, 1])
-    assert c9_violation(np.array([0.03, 0.02, 0.05]), order) == 0.0       # 0.05 >= 0.03 >= 0.02
+    assert c9_violation(np.array([0.03, 0.02, 0.05]), order) == 0.0  # 0.05 >= 0.03 >= 0.02
     assert c9_violation(np.array([0.06, 0.01, 0.03]), order) == pytest.approx(0.03)
 
 

@@ -34,8 +34,10 @@ def test_no_notebook_outputs_are_tracked():
 
 
 def test_every_notebook_is_a_dvc_stage():
-    stages = {**yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"],
-              **{f"quick:{k}": v for k, v in yaml.safe_load((ROOT / "quick" / "dvc.yaml").read_text())["stages"].items()}}
+    stages = {
+        **yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"],
+        **{f"quick:{k}": v for k, v in yaml.safe_load((ROOT / "quick" / "dvc.yaml").read_text())["stages"].items()},
+    }
     deps = {d for st in stages.values() for d in st["deps"]}
     for nb in NOTEBOOKS:
         assert f"notebooks/{nb.name}" in deps
@@ -48,10 +50,17 @@ def test_every_notebook_is_a_dvc_stage():
 def _run(name, tmp_path, **parameters):
     src = tmp_path / f"{name}.src.ipynb"
     jupytext.write(jupytext.read(ROOT / "notebooks" / f"{name}.py"), src)
-    pm.execute_notebook(str(src), str(tmp_path / f"{name}.ipynb"), parameters=parameters, kernel_name="python3",
-                        cwd=str(ROOT / "notebooks"), progress_bar=False)
+    pm.execute_notebook(
+        str(src),
+        str(tmp_path / f"{name}.ipynb"),
+        parameters=parameters,
+        kernel_name="python3",
+        cwd=str(ROOT / "notebooks"),
+        progress_bar=False,
+    )
 
 
+@pytest.mark.slow
 def test_a_notebook_run_by_hand_writes_nothing(tmp_path):
     """Defaults come from params.yaml and go nowhere: only the executed copy appears."""
     before = sorted(p.name for p in (ROOT / "figures").iterdir()) if (ROOT / "figures").is_dir() else []
@@ -63,6 +72,7 @@ def test_a_notebook_run_by_hand_writes_nothing(tmp_path):
     assert "N=3 users" in printed
 
 
+@pytest.mark.slow
 def test_scenario_notebook_writes_its_figure(tmp_path):
     out_png = tmp_path / "scenario.png"
     _run("scenario", tmp_path, params_path=str(PARAMS), grid_n=5, altitude_m=80.0, out_png=str(out_png))
@@ -70,21 +80,36 @@ def test_scenario_notebook_writes_its_figure(tmp_path):
     assert data.startswith(PNG_MAGIC) and len(data) > 10_000
 
 
+@pytest.mark.slow
 def test_slot_solvers_notebook_writes_figure_and_numbers(tmp_path):
     out_png, out_csv = tmp_path / "slot_solvers.png", tmp_path / "slot_solvers.csv"
-    _run("slot_solvers", tmp_path, params_path=str(PARAMS), n_p2_states=2, n_p3_states=3, out_png=str(out_png),
-         out_csv=str(out_csv))
+    _run(
+        "slot_solvers",
+        tmp_path,
+        params_path=str(PARAMS),
+        n_p2_states=2,
+        n_p3_states=3,
+        out_png=str(out_png),
+        out_csv=str(out_csv),
+    )
     assert out_png.read_bytes().startswith(PNG_MAGIC)
     table = pd.read_csv(out_csv)
     assert sorted(table.study.unique()) == ["p2_vs_dense", "p3_sca_vs_exact"]
     assert (table.study == "p3_sca_vs_exact").sum() == 3
-    assert table.gap.max() < 0.005          # both solvers at their oracles on these states
+    assert table.gap.max() < 0.005  # both solvers at their oracles on these states
 
 
+@pytest.mark.slow
 def test_planning_notebook_writes_figure_and_numbers(tmp_path):
     out_png, out_csv = tmp_path / "planning.png", tmp_path / "planning.csv"
-    _run("planning", tmp_path, params_path=str(PARAMS), overrides={"scenario.slots": 8}, out_png=str(out_png),
-         out_csv=str(out_csv))
+    _run(
+        "planning",
+        tmp_path,
+        params_path=str(PARAMS),
+        overrides={"scenario.slots": 8},
+        out_png=str(out_png),
+        out_csv=str(out_csv),
+    )
     assert out_png.read_bytes().startswith(PNG_MAGIC)
     table = pd.read_csv(out_csv)
     assert sorted(table.scheme.unique()) == ["greedy (upper bound)", "planned"]
@@ -129,6 +154,7 @@ def figure_outputs(tiny_store, tmp_path_factory):
     return params, out, work
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", list(FIGURES))
 def test_figure_notebook_writes_png_csv_metrics(name, figure_outputs):
     params, out, _ = figure_outputs
@@ -140,17 +166,24 @@ def test_figure_notebook_writes_png_csv_metrics(name, figure_outputs):
     col, schemes = FIGURES[name]
     assert set(table.scheme) == schemes
     raw = yaml.safe_load(params.read_text())
-    sweep = {"fig4_dataset_size": "expert_pairs", "fig5_6_elements": "elements", "fig7_power": "p_max_dbm",
-             "fig8_slots": "slots", "fig9_start": "starts", "qos": "min_rate_bps_hz"}.get(name)
+    sweep = {
+        "fig4_dataset_size": "expert_pairs",
+        "fig5_6_elements": "elements",
+        "fig7_power": "p_max_dbm",
+        "fig8_slots": "slots",
+        "fig9_start": "starts",
+        "qos": "min_rate_bps_hz",
+    }.get(name)
     if sweep:
         want = raw["figures"][name]["quick"][sweep]
         got = table[col].dropna().unique()
         if name == "fig9_start":
-            assert sorted(got) == sorted("(%g, %g)" % (s[0], s[1]) for s in want)
+            assert sorted(got) == sorted(f"({s[0]:g}, {s[1]:g})" for s in want)
         else:
             assert sorted(float(v) for v in got) == sorted(float(v) for v in want)
 
 
+@pytest.mark.slow
 def test_claims_notebook_sets_each_claim_beside_ours(figure_outputs):
     params, out, work = figure_outputs
     _run("claims", work, params_path=str(params), profile="quick", out_dir=str(out))
@@ -173,8 +206,12 @@ def test_a_jupyterlab_save_leaves_the_source_as_it_is(path, tmp_path):
 
     config = load_jupytext_config(str(ROOT))
     nb = jupytext.read(path)
-    nb.metadata["language_info"] = {"name": "python", "version": "3.11.7", "mimetype": "text/x-python",
-                                    "codemirror_mode": {"name": "ipython", "version": 3}}
+    nb.metadata["language_info"] = {
+        "name": "python",
+        "version": "3.11.7",
+        "mimetype": "text/x-python",
+        "codemirror_mode": {"name": "ipython", "version": 3},
+    }
     for k, cell in enumerate(c for c in nb.cells if c.cell_type == "code"):
         cell.execution_count = k + 1
         cell.outputs = [nbformat.v4.new_output("stream", text="run by hand\n")]
@@ -183,4 +220,4 @@ def test_a_jupyterlab_save_leaves_the_source_as_it_is(path, tmp_path):
     assert saved.read_text() == path.read_text()
     paired = tmp_path / path.with_suffix(".ipynb").name
     jupytext.write(nb, paired, fmt="ipynb", config=config)
-    assert "run by hand" in paired.read_text()                    # the outputs live in the .ipynb only
+    assert "run by hand" in paired.read_text()  # the outputs live in the .ipynb only

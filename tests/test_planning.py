@@ -5,54 +5,62 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from aisle.config import load_params
+from aisle.config import load_configs
 from aisle.model.energy import flight_power
-from aisle.config.learning import LearningConfig
-from aisle.planning.planner import LN2, _initial_allocation, _plan_problem, _position_step, circle_start, evaluate
-from aisle.config.planning import PlanningConfig
+from aisle.model.episode import Episode
+from aisle.model.noma import LN2
+from aisle.planning.planner import circle_start, initial_allocation, position_chain, position_step
 from aisle.schemes import run_scheme
+from aisle.slot.position import whole_trajectory_problem
 from aisle.solvers.compiled import SolveStats
 
 from .conftest import PARAMS
 
 
 def _configs(scenario, tmp_path, **learning):
-    raw = load_params(PARAMS, {"learning.expert_dir": str(tmp_path), "learning.workers": 1,
-                               **{f"learning.{k}": v for k, v in learning.items()}})
-    return LearningConfig.from_dict(raw, scenario), PlanningConfig.from_dict(raw)
+    c = load_configs(
+        PARAMS,
+        {
+            "learning.expert_dir": str(tmp_path),
+            "learning.workers": 1,
+            **{f"learning.{k}": v for k, v in learning.items()},
+        },
+    )
+    return c.learning, c.planning
 
 
 def test_circle_start_flies_there_and_circles(scenario):
     sc = scenario.replace(slots=120)
     pos = circle_start(sc, 1, 32.0)
     moves = np.diff(pos, axis=0)
-    assert np.all(np.linalg.norm(moves, axis=1) <= sc.max_step_m + 1e-9)                     # C4
-    assert np.all((pos[1:, 2] >= sc.z_min_m) & (pos[1:, 2] <= sc.z_max_m))                   # C6
+    assert np.all(np.linalg.norm(moves, axis=1) <= sc.max_step_m + 1e-9)  # C4
+    assert np.all((pos[1:, 2] >= sc.z_min_m) & (pos[1:, 2] <= sc.z_max_m))  # C6
     speed = np.hypot(moves[:, 0], moves[:, 1]) / sc.slot_s
     assert np.all((speed >= sc.v_min_mps - 1e-9) & (speed <= sc.v_max_mps + 1e-9))
     to_user = np.hypot(*(pos[-40:, :2] - sc.users_xyz[1, :2]).T)
-    np.testing.assert_allclose(to_user, 32.0, rtol=1e-9)                                     # circling
+    np.testing.assert_allclose(to_user, 32.0, rtol=1e-9)  # circling
     np.testing.assert_allclose(pos[-40:, 2], sc.z_min_m)
-    np.testing.assert_allclose(speed[-40:], 10.37, atol=0.05)                                # about v*
+    np.testing.assert_allclose(speed[-40:], 10.37, atol=0.05)  # about v*
 
 
+@pytest.mark.slow
 def test_the_whole_trajectory_restriction_is_a_lower_bound(scenario):
     """One position step: the true total (sum_t R_t / P_t, nats per P0 + Pi) at the new positions
     is at least the convex surrogate's value there (quadratic transform of the lower bounds), and
     the step raises the true total."""
     sc = scenario.replace(slots=30)
     stats = SolveStats()
-    start = _initial_allocation(sc, circle_start(sc, 1, 32.0), stats)
+    start = initial_allocation(sc, circle_start(sc, 1, 32.0), stats)
     p_ref = sc.p0_w + sc.pi_w
-    ev = evaluate(sc, start.positions, start.assoc, start.order, start.powers_w)
-    y = np.sqrt(ev["sum_rate"] * LN2) / ((ev["flight_power_w"] + ev["transmit_power_w"]) / p_ref)
-    new = _position_step(sc, start, stats, max_iter=1, tol=0.0, chained=False)
+    ev = Episode.evaluate(sc, start.positions, start.assoc, start.order, start.powers_w)
+    y = np.sqrt(ev.sum_rate * LN2) / ((ev.flight_power_w + ev.transmit_power_w) / p_ref)
+    new = position_step(sc, start, stats, max_iter=1, tol=0.0, chained=False)
     assert stats.rejected == 0 and new.total_ee > start.total_ee * 1.001
-    surrogate = _plan_problem(30, 3, "paper").problem.problem.value
+    surrogate = whole_trajectory_problem(30, 3, "paper").problem.value
     # the surrogate leaves out the constant parts of the power: P0 and P_M
-    lower = surrogate - np.sum(y ** 2 * (sc.p0_w + ev["transmit_power_w"]) / p_ref)
-    nev = evaluate(sc, new.positions, new.assoc, new.order, new.powers_w)
-    true = np.sum(nev["sum_rate"] * LN2 / ((nev["flight_power_w"] + nev["transmit_power_w"]) / p_ref))
+    lower = surrogate - np.sum(y**2 * (sc.p0_w + ev.transmit_power_w) / p_ref)
+    nev = Episode.evaluate(sc, new.positions, new.assoc, new.order, new.powers_w)
+    true = np.sum(nev.sum_rate * LN2 / ((nev.flight_power_w + nev.transmit_power_w) / p_ref))
     assert true >= lower - 1e-6 * abs(true)
 
 
@@ -72,6 +80,7 @@ def _recompute_total(sc, ep):
     return total
 
 
+@pytest.mark.slow
 def test_planned_beats_the_hand_plan_on_the_default_scenario(scenario, tmp_path):
     """Issue 8: a plan written by hand (fly at 20 m/s to 50 m above user 1, circle it) gives 3.19
     bit/J/Hz over 200 slots, twice the per-slot greedy optimum's 1.60."""
@@ -94,11 +103,14 @@ VARIANTS = {
     "start (0, 500)": {"start_xyz": [0.0, 500.0, 100.0]},
     "start (500, 0)": {"start_xyz": [500.0, 0.0, 100.0]},
     "start (500, 500)": {"start_xyz": [500.0, 500.0, 100.0]},
-    "4 users, 3 IRSs": {"users_xyz": [[100.0, 400.0, 0.0], [400.0, 400.0, 0.0], [300.0, 100.0, 0.0], [150.0, 150.0, 0.0]],
-                        "irs_xyz": [[250.0, 250.0, 30.0], [250.0, 0.0, 30.0], [0.0, 250.0, 30.0]]},
+    "4 users, 3 IRSs": {
+        "users_xyz": [[100.0, 400.0, 0.0], [400.0, 400.0, 0.0], [300.0, 100.0, 0.0], [150.0, 150.0, 0.0]],
+        "irs_xyz": [[250.0, 250.0, 30.0], [250.0, 0.0, 30.0], [0.0, 250.0, 30.0]],
+    },
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", list(VARIANTS))
 def test_planned_beats_the_greedy_run(case, scenario, tmp_path):
     """Planning the whole trajectory does better than per-slot greed on every variant tried (at T =
@@ -118,15 +130,15 @@ def test_chained_blocks_equal_the_whole_problem_built_by_cvxpy(scenario, model):
     whole trajectory at once must give the same step (to the subproblem's flatness)."""
     sc = scenario.replace(slots=12, energy_model=model)
     stats = SolveStats()
-    start = _initial_allocation(sc, circle_start(sc, 1, 32.0), stats)
-    from aisle.planning.planner import _chain
-
-    chained = _position_step(sc, start, stats, max_iter=1, tol=0.0, chained=True)
-    whole = _position_step(sc, start, stats, max_iter=1, tol=0.0, chained=False)
+    start = initial_allocation(sc, circle_start(sc, 1, 32.0), stats)
+    chained = position_step(sc, start, stats, max_iter=1, tol=0.0, chained=True)
+    whole = position_step(sc, start, stats, max_iter=1, tol=0.0, chained=False)
     assert stats.rejected == 0
     # the same convex problem: the same optimum (to the solvers' tolerance) ...
-    assert _chain(12, 3, model).objective == pytest.approx(_plan_problem(12, 3, model).problem.problem.value, rel=1e-5)
+    assert position_chain(12, 3, model).objective == pytest.approx(
+        whole_trajectory_problem(12, 3, model).problem.value, rel=1e-5
+    )
     # ... and, the optimum being flat in some directions, nearly the same step
-    np.testing.assert_allclose(chained.positions, whole.positions, atol=0.1)         # metres
+    np.testing.assert_allclose(chained.positions, whole.positions, atol=0.1)  # metres
     assert chained.total_ee == pytest.approx(whole.total_ee, rel=5e-4)
     assert chained.total_ee > start.total_ee

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from aisle.model.noma import c9_violation, rates
-from aisle.slot.power import ZETAS, project_to_order, solve_p3
 from aisle.model.verify import verify
+from aisle.slot.power import ZETAS, project_to_order, solve_p3
 
 
 def scenario_n(scenario, n, rng):
@@ -114,7 +114,7 @@ def test_fixed_order_against_grid(scenario):
             ok = c9_violation(grid, order) <= 1e-12
             best = rates(gam, grid[ok], order, 1.0).sum(axis=1).max()
             assert res.sum_rate >= best - 1e-9
-            assert res.sum_rate <= best + 0.01        # the grid is fine enough to be close
+            assert res.sum_rate <= best + 0.01  # the grid is fine enough to be close
             assert_feasible(s, res)
 
 
@@ -147,7 +147,7 @@ def test_min_rate_met_when_feasible(scenario):
 
 
 def test_infeasible_floor_is_reported_and_falls_back(scenario):
-    g = np.array([1e-12, 2e-12, 3e-12])         # SNR far too low for 5 bit/s/Hz each
+    g = np.array([1e-12, 2e-12, 3e-12])  # SNR far too low for 5 bit/s/Hz each
     for method in ("exact", "penalty_sca", "fixed_order"):
         res = solve_p3(scenario, g, method, min_rate=5.0)
         assert not res.min_rate_met

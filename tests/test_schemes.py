@@ -11,19 +11,19 @@ import pytest
 import torch
 
 import aisle.schemes as schemes
-from aisle.model.associations import all_associations
-from aisle.slot.traversal import traverse
-from aisle.model.channel import composite_gain
 from aisle.cli import main
-from aisle.model.energy import effective_throughput, flight_power
-from aisle.learning.agents import IQLearn
 from aisle.config.learning import IQConfig
+from aisle.learning.agents import IQLearn
 from aisle.learning.expert import ExpertData, generate
-from aisle.learning.loop import LOG_COLUMNS, train_offline
+from aisle.learning.log import LOG_COLUMNS, time_to_converge
+from aisle.learning.loop import train_offline
+from aisle.model.associations import all_associations
+from aisle.model.channel import composite_gain
+from aisle.model.energy import effective_throughput, flight_power
 from aisle.model.noma import rates
-from aisle.results import read_slots_csv, slot_columns
-from aisle.learning.loop import time_to_converge
 from aisle.model.verify import verify
+from aisle.results import read_slots_csv, slot_columns
+from aisle.slot.traversal import traverse
 
 from .conftest import PARAMS, TINY
 
@@ -32,8 +32,20 @@ TRAINED = [n for n, s in schemes.SCHEMES.items() if s.trained]
 
 
 def run_cli(out, scheme, expert_dir, *extra, seed=0):
-    args = ["run", "--scheme", scheme, "--params", str(PARAMS), "--out", str(out), "--seed", str(seed), "--quiet",
-            "--set", f"learning.expert_dir={expert_dir}"]
+    args = [
+        "run",
+        "--scheme",
+        scheme,
+        "--params",
+        str(PARAMS),
+        "--out",
+        str(out),
+        "--seed",
+        str(seed),
+        "--quiet",
+        "--set",
+        f"learning.expert_dir={expert_dir}",
+    ]
     for k, v in TINY.items():
         args += ["--set", f"{k}={v}"]
     for item in extra:
@@ -62,8 +74,17 @@ def test_files_follow_the_schema(runs, name, tiny):
     assert header == slot_columns(3)
     assert header[:7] == ["t", "x", "y", "z", "vx", "vy", "vz"] and header[-3:] == ["p_flight_w", "p_comm_w", "ee"]
     summary = json.loads((out / "summary.json").read_text())
-    for key in ("scheme", "seed", "total_ee", "avg_effective_throughput", "train_wall_s", "converge_wall_s",
-                "solver_failures", "constraint_violations", "params"):
+    for key in (
+        "scheme",
+        "seed",
+        "total_ee",
+        "avg_effective_throughput",
+        "train_wall_s",
+        "converge_wall_s",
+        "solver_failures",
+        "constraint_violations",
+        "params",
+    ):
         assert key in summary
     assert summary["scheme"] == name and summary["seed"] == 0
     assert summary["params"]["scenario"]["slots"] == TINY["scenario.slots"]
@@ -96,7 +117,8 @@ def test_slots_recompute_from_the_model_and_pass_the_verifier(runs, name, tiny):
     summary = json.loads((runs / name / "summary.json").read_text())
     assert summary["total_ee"] == pytest.approx(tab["ee"].sum(), rel=1e-12)
     assert summary["avg_effective_throughput"] == pytest.approx(
-        effective_throughput(tab["rates_bps_hz"], sc.r_min_bps_hz), rel=1e-12)
+        effective_throughput(tab["rates_bps_hz"], sc.r_min_bps_hz), rel=1e-12
+    )
     assert summary["constraint_violations"] == 0
 
 
@@ -117,8 +139,10 @@ def test_upper_bound_is_the_traversal_from_l0(runs, tiny, warm, expert_dir, tmp_
     pos, pv, last = sc.start_xyz, None, None
     for t in range(sc.slots):
         if warm:
-            recs = [run_slot(sc, pos, pv, a, start=None if last is None else (last[k].order, last[k].powers_w))
-                    for k, a in enumerate(assocs)]
+            recs = [
+                run_slot(sc, pos, pv, a, start=None if last is None else (last[k].order, last[k].powers_w))
+                for k, a in enumerate(assocs)
+            ]
         else:
             recs = traverse(sc, pos, pv).records
         best = recs[int(np.argmax([r.ee for r in recs]))]
@@ -147,8 +171,8 @@ def test_trained_schemes_read_the_expert_set_of_their_scenario(runs, tiny):
     for name in TRAINED:
         summary = json.loads((runs / name / "summary.json").read_text())
         stored = ExpertData.load(summary["expert"]["path"])
-        np.testing.assert_array_equal(stored.pos[:sc.slots], first.pos)
-        np.testing.assert_array_equal(stored.action[:sc.slots], first.action)
+        np.testing.assert_array_equal(stored.pos[: sc.slots], first.pos)
+        np.testing.assert_array_equal(stored.action[: sc.slots], first.action)
         assert summary["train_wall_s"] > 0
 
 
@@ -192,6 +216,7 @@ def test_interrupted_and_resumed_equals_uninterrupted(name, expert_dir, tmp_path
         def stop(episode, row):
             if episode == 2:
                 raise KeyboardInterrupt
+
         return real_train(*args, **{**kwargs, "on_episode": stop})
 
     monkeypatch.setattr(schemes, "train", interrupted)
@@ -199,8 +224,19 @@ def test_interrupted_and_resumed_equals_uninterrupted(name, expert_dir, tmp_path
     assert (out / "checkpoint.pt").is_file() and not (out / "slots.csv").exists()
     assert len(log_rows(out / "training.csv")) == 3
     monkeypatch.setattr(schemes, "train", real_train)
-    args = ["run", "--scheme", name, "--params", str(PARAMS), "--out", str(out), "--quiet", "--resume",
-            "--set", f"learning.expert_dir={expert_dir}"]
+    args = [
+        "run",
+        "--scheme",
+        name,
+        "--params",
+        str(PARAMS),
+        "--out",
+        str(out),
+        "--quiet",
+        "--resume",
+        "--set",
+        f"learning.expert_dir={expert_dir}",
+    ]
     for k, v in {**TINY, "learning.episodes": 4, "learning.checkpoint_every": 2}.items():
         args += ["--set", f"{k}={v}"]
     assert main(args) == 0
@@ -209,6 +245,7 @@ def test_interrupted_and_resumed_equals_uninterrupted(name, expert_dir, tmp_path
     assert len(log_rows(out / "training.csv")) == 4
 
 
+@pytest.mark.slow
 def test_iq_learn_agrees_with_the_expert_on_held_out_episodes(scenario):
     """Offline IQ-Learn on ten short expert episodes; two whole episodes (other starts) held out.
     Within an episode the expert mostly keeps one association, so held-out slots of the training
@@ -217,10 +254,20 @@ def test_iq_learn_agrees_with_the_expert_on_held_out_episodes(scenario):
     data = ExpertData.concatenate(generate(sc, 11, range(12), workers=2, warm_start=True), {})
     held = np.isin(data.episode, [10, 11])
     train_set, test_set = data.select(~held), data.select(held)
-    assert len(np.unique(train_set.action)) >= 3                # several associations to tell apart
+    assert len(np.unique(train_set.action)) >= 3  # several associations to tell apart
     iq = IQConfig("value_expert", 0.01, 0.5, 1e-3, False, 4, 0, 1)
-    agent = IQLearn(3, len(all_associations(sc)), train_set.transitions(sc), 0.99, 32, (64, 64), iq,
-                    online_capacity=1, learn_start=0, generator=torch.Generator().manual_seed(0))
+    agent = IQLearn(
+        3,
+        len(all_associations(sc)),
+        train_set.transitions(sc),
+        0.99,
+        32,
+        (64, 64),
+        iq,
+        online_capacity=1,
+        learn_start=0,
+        generator=torch.Generator().manual_seed(0),
+    )
     train_offline(agent, 1500, np.random.default_rng(0))
     t = test_set.transitions(sc)
     assert np.mean(agent.q_values(t["obs"]).argmax(axis=1) == t["action"]) >= 0.9
@@ -231,5 +278,5 @@ def test_time_to_converge():
     # mean of the last 5 is 2.0; from episode 3 on everything is within 1 %
     assert time_to_converge(log([1.0, 3.0, 1.5, 2.01, 1.99, 2.0, 2.0, 2.0])) == (3, 40.0)
     assert time_to_converge(log([2.0] * 4)) == (0, 10.0)
-    assert time_to_converge(log([2.0, 2.0, 2.0, 2.0, 3.0])) == (None, None)   # the last lies outside
+    assert time_to_converge(log([2.0, 2.0, 2.0, 2.0, 3.0])) == (None, None)  # the last lies outside
     assert time_to_converge([]) == (None, None)

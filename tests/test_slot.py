@@ -6,18 +6,23 @@ import numpy as np
 import pytest
 
 from aisle.model.associations import all_associations
-from aisle.slot.traversal import traverse
 from aisle.model.channel import composite_gain
 from aisle.model.energy import flight_power, transmit_power
 from aisle.model.noma import rates
-from aisle.slot.run import run_slot
 from aisle.model.verify import verify
+from aisle.slot.run import run_slot
+from aisle.slot.traversal import traverse
 
 
 def one_slot_report(scenario, uav, rec):
     """C1-C11 for a one-slot run that starts at ``uav`` (so C5 reads L[0] = uav)."""
-    return verify(scenario.replace(start_xyz=uav), np.vstack([uav, rec.position]), rec.assoc[None],
-                  rec.order[None], rec.powers_w[None])
+    return verify(
+        scenario.replace(start_xyz=uav),
+        np.vstack([uav, rec.position]),
+        rec.assoc[None],
+        rec.order[None],
+        rec.powers_w[None],
+    )
 
 
 def test_record_is_consistent_and_feasible(scenario):
@@ -65,13 +70,16 @@ def test_traverse_keeps_the_best(scenario):
     ees = [r.ee for r in tr.records]
     assert tr.best_record.ee == max(ees)
     np.testing.assert_array_equal(tr.best_assoc, tr.best_record.assoc)
-    assert len(set(np.round(ees, 12))) > 1          # associations do differ
+    assert len(set(np.round(ees, 12))) > 1  # associations do differ
 
 
-@pytest.mark.parametrize("floor, uav, premise", [
-    (0.01, [0.0, 0.0, 100.0], "the highest EE misses the floor, others meet it"),
-    (0.02, [0.0, 0.0, 100.0], "no association meets the floor"),
-])
+@pytest.mark.parametrize(
+    "floor, uav, premise",
+    [
+        (0.01, [0.0, 0.0, 100.0], "the highest EE misses the floor, others meet it"),
+        (0.02, [0.0, 0.0, 100.0], "no association meets the floor"),
+    ],
+)
 def test_traverse_keeps_the_best_that_meets_the_rate_floor(scenario, floor, uav, premise):
     """Oracle: every association's slot run on its own, the floor checked from the rates of eq. (13)
     recomputed from the record's gains, powers and order; the kept one is the highest EE of those

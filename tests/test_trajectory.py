@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from aisle.analysis.studies import random_p2_state
-from aisle.slot.position import _trajectory_problem, dense_search, slot_ee, solve_p2
+from aisle.slot.position import dense_search, position_problem, slot_ee, solve_p2
 
 
 def random_state(scenario, rng, model):
@@ -15,6 +15,7 @@ def random_state(scenario, rng, model):
     return s, uav, (velocity if rng.random() < 0.7 else None), assoc, powers, order
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model", ["paper", "exact"])
 def test_p2_matches_dense_search(scenario, model):
     rng = np.random.default_rng({"paper": 10, "exact": 11}[model])
@@ -44,7 +45,7 @@ def test_p2_ee_never_decreases(scenario):
             res = solve_p2(s, uav, vel, assoc, powers, order, tol=1e-7)
             h = np.array(res.history)
             assert np.all(np.diff(h) >= 0)
-            assert len(h) >= 2          # at least one accepted convex step
+            assert len(h) >= 2  # at least one accepted convex step
 
 
 def test_warm_point_is_never_lost(scenario):
@@ -58,4 +59,4 @@ def test_warm_point_is_never_lost(scenario):
 
 def test_subproblems_are_dpp(scenario):
     for model in ("paper", "exact"):
-        assert _trajectory_problem(scenario.n_users, model).compiled.problem.is_dpp()
+        assert position_problem(scenario.n_users, model).problem.is_dpp()

@@ -18,7 +18,7 @@ def run(scenario):
     positions = scenario.start_xyz + steps
     assoc = np.tile([0, 1, 0], (T, 1))
     orders = np.tile([2, 0, 1], (T, 1))
-    powers = np.tile([0.04, 0.02, 0.04], (T, 1))          # non-increasing along [2, 0, 1]
+    powers = np.tile([0.04, 0.02, 0.04], (T, 1))  # non-increasing along [2, 0, 1]
     return dict(positions_xyz=positions, assoc=assoc, decoding=orders, powers_w=powers)
 
 
@@ -46,15 +46,18 @@ def set_(index, value):
         a = a.astype(float) if isinstance(value, float) and a.dtype.kind == "i" else a
         a[index] = value
         return a
+
     return f
 
 
 def test_c1_c2_alpha(scenario, run):
     alpha = (run["assoc"][:, None, :] == np.arange(2)[None, :, None]).astype(float)
-    half = alpha.copy(); half[1, :, 0] = 0.5
+    half = alpha.copy()
+    half[1, :, 0] = 0.5
     rep = verify(scenario, run["positions_xyz"], half, run["decoding"], run["powers_w"])
     assert set(rep.failed()) == {"C1"} and rep.worst("C1") == pytest.approx(0.5, abs=1e-5)
-    none = alpha.copy(); none[2, :, 1] = 0.0
+    none = alpha.copy()
+    none[2, :, 1] = 0.0
     rep = verify(scenario, run["positions_xyz"], none, run["decoding"], run["powers_w"])
     assert rep.failed() == ["C2"] and rep.violations[0].slot == 2
     bad_index = broken(run, assoc=set_((0, 0), 5))
@@ -63,9 +66,10 @@ def test_c1_c2_alpha(scenario, run):
 
 def test_c3_load(scenario, run):
     s = scenario.replace(rows=3)
-    alpha = np.zeros((T, 2, 3)); alpha[:, 0, :] = 1.0
+    alpha = np.zeros((T, 2, 3))
+    alpha[:, 0, :] = 1.0
     assert verify(s, run["positions_xyz"], alpha, run["decoding"], run["powers_w"]).ok
-    alpha[3, 0, :] = 2.0       # six "users" on IRS 0 > 3 rows (also breaks C2)
+    alpha[3, 0, :] = 2.0  # six "users" on IRS 0 > 3 rows (also breaks C2)
     rep = verify(s, run["positions_xyz"], alpha, run["decoding"], run["powers_w"])
     assert "C3" in rep.failed() and rep.worst("C3") == pytest.approx(3.0, abs=1e-5)
 
@@ -82,19 +86,22 @@ def test_c5_start(scenario, run):
 
 def test_c6_altitude(scenario, run):
     pos = run["positions_xyz"].copy()
-    pos[:, 2] = [100.0, 90.0, 75.0, 60.0, 45.0, 45.0]     # steps stay within 20 m
+    pos[:, 2] = [100.0, 90.0, 75.0, 60.0, 45.0, 45.0]  # steps stay within 20 m
     rep = verify(scenario, **broken(run, positions_xyz=lambda a: pos))
     assert rep.failed() == ["C6"] and rep.worst("C6") == pytest.approx(5.0, rel=1e-3)
 
 
 def test_c7_c8_decoding(scenario, run):
     w = order_to_w(run["decoding"]).astype(float)
-    w_half = w.copy(); w_half[0, 0, 1] = w_half[0, 1, 0] = 0.5
+    w_half = w.copy()
+    w_half[0, 0, 1] = w_half[0, 1, 0] = 0.5
     assert "C7" in verify(scenario, run["positions_xyz"], run["assoc"], w_half, run["powers_w"]).failed()
-    w_both = w.copy(); w_both[1, 0, 1] = w_both[1, 1, 0] = 1.0
-    equal = np.full((T, 3), 0.1 / 3)      # equal powers meet C9 under any w
+    w_both = w.copy()
+    w_both[1, 0, 1] = w_both[1, 1, 0] = 1.0
+    equal = np.full((T, 3), 0.1 / 3)  # equal powers meet C9 under any w
     assert verify(scenario, run["positions_xyz"], run["assoc"], w_both, equal).failed() == ["C8"]
-    cyc = w.copy(); cyc[2] = [[0, 1, 0], [0, 0, 1], [1, 0, 0]]
+    cyc = w.copy()
+    cyc[2] = [[0, 1, 0], [0, 0, 1], [1, 0, 0]]
     rep = verify(scenario, run["positions_xyz"], run["assoc"], cyc, equal)
     assert rep.failed() == ["C8"]
     dup = broken(run, decoding=set_((4, 0), 0))

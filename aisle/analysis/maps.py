@@ -6,9 +6,9 @@ import dataclasses
 
 import numpy as np
 
+from ..config import Scenario
 from ..model.associations import all_associations
 from ..model.channel import gain_parts
-from ..config import Scenario
 from ..model.noma import order_by_gain, sum_rate
 
 __all__ = ["AltitudeMap", "best_association_map", "grid_positions"]
@@ -53,12 +53,12 @@ class AltitudeMap:
 
 def best_association_map(scenario: Scenario, grid_n: int, altitude_m: float) -> AltitudeMap:
     """Evaluate every association at every grid point in one batched call (eqs. 12, 13)."""
-    pos = grid_positions(scenario, grid_n, altitude_m)                 # (G, G, 3)
-    assoc = all_associations(scenario)                                  # (K, N)
-    direct, reflected, cross = gain_parts(scenario, pos[:, :, None, :], assoc)   # (G, G, K, N)
+    pos = grid_positions(scenario, grid_n, altitude_m)  # (G, G, 3)
+    assoc = all_associations(scenario)  # (K, N)
+    direct, reflected, cross = gain_parts(scenario, pos[:, :, None, :], assoc)  # (G, G, K, N)
     gains = direct + reflected + cross
     powers = np.full(scenario.n_users, scenario.p_max_w / scenario.n_users)
-    rates = sum_rate(gains, powers, order_by_gain(gains), scenario.noise_w)       # (G, G, K)
+    rates = sum_rate(gains, powers, order_by_gain(gains), scenario.noise_w)  # (G, G, K)
     best = np.argmax(rates, axis=-1)
     pick = best[..., None, None]
     share = 1.0 - np.take_along_axis(direct / gains, pick, axis=-2)[..., 0, :].mean(axis=-1)

@@ -8,26 +8,60 @@ from ..config import Scenario
 from ..model.energy import flight_power, min_power_speed
 from .maps import AltitudeMap
 
-__all__ = ["scenario_figure", "slot_solvers_figure", "trajectories_figure", "fig4_figure", "sweep_figure",
-           "qos_figure", "SCHEME_STYLE"]
+__all__ = [
+    "scenario_figure",
+    "slot_solvers_figure",
+    "trajectories_figure",
+    "fig4_figure",
+    "sweep_figure",
+    "qos_figure",
+    "SCHEME_STYLE",
+]
 
 
 def _draw_sites(ax, scenario: Scenario, labels: bool = False, irs_altitude: bool = False) -> None:
     """Users, IRSs and the UAV start on an area map; with ``labels`` each user and IRS named
     (``irs_altitude``: the IRS's height in its label)."""
-    ax.scatter(scenario.users_xyz[:, 0], scenario.users_xyz[:, 1], marker="o", c="tab:blue",
-               edgecolors="k", label="users", zorder=3)
-    ax.scatter(scenario.irs_xyz[:, 0], scenario.irs_xyz[:, 1], marker="X", s=90, c="tab:red",
-               edgecolors="k", label="IRSs", zorder=3)
-    ax.scatter([scenario.start_xyz[0]], [scenario.start_xyz[1]], marker="^", s=90, c="tab:green",
-               edgecolors="k", label="UAV start", zorder=3)
+    ax.scatter(
+        scenario.users_xyz[:, 0],
+        scenario.users_xyz[:, 1],
+        marker="o",
+        c="tab:blue",
+        edgecolors="k",
+        label="users",
+        zorder=3,
+    )
+    ax.scatter(
+        scenario.irs_xyz[:, 0],
+        scenario.irs_xyz[:, 1],
+        marker="X",
+        s=90,
+        c="tab:red",
+        edgecolors="k",
+        label="IRSs",
+        zorder=3,
+    )
+    ax.scatter(
+        [scenario.start_xyz[0]],
+        [scenario.start_xyz[1]],
+        marker="^",
+        s=90,
+        c="tab:green",
+        edgecolors="k",
+        label="UAV start",
+        zorder=3,
+    )
     if not labels:
         return
     for i, u in enumerate(scenario.users_xyz):
         ax.annotate(f"user {i}", u[:2], textcoords="offset points", xytext=(5, 5))
     for s, r in enumerate(scenario.irs_xyz):
-        ax.annotate(f"IRS {s} ({r[2]:g} m)" if irs_altitude else f"IRS {s}", r[:2], textcoords="offset points",
-                    xytext=(6, 6) if irs_altitude else (6, -12))
+        ax.annotate(
+            f"IRS {s} ({r[2]:g} m)" if irs_altitude else f"IRS {s}",
+            r[:2],
+            textcoords="offset points",
+            xytext=(6, 6) if irs_altitude else (6, -12),
+        )
 
 
 def scenario_figure(scenario: Scenario, amap: AltitudeMap, speeds_mps: np.ndarray | None = None):
@@ -45,15 +79,22 @@ def scenario_figure(scenario: Scenario, amap: AltitudeMap, speeds_mps: np.ndarra
     fig, axes = plt.subplots(2, 2, figsize=(11, 9), constrained_layout=True)
     ax = axes[0, 0]
     _draw_sites(ax, scenario, labels=True, irs_altitude=True)
-    ax.set(xlim=(-10, scenario.area_m[0] + 10), ylim=(-10, scenario.area_m[1] + 10),
-           xlabel="x (m)", ylabel="y (m)", title="Area", aspect="equal")
+    ax.set(
+        xlim=(-10, scenario.area_m[0] + 10),
+        ylim=(-10, scenario.area_m[1] + 10),
+        xlabel="x (m)",
+        ylabel="y (m)",
+        title="Area",
+        aspect="equal",
+    )
     ax.legend(loc="upper left", fontsize=8)
 
     extent = (0.0, scenario.area_m[0], 0.0, scenario.area_m[1])
     z = amap.positions[0, 0, 2]
     for ax, data, label, title in (
-            (axes[0, 1], amap.sum_rate, "sum rate (bit/s/Hz)", f"Best-association sum rate, equal powers, z = {z:g} m"),
-            (axes[1, 0], amap.irs_share, "IRS share of |Q|^2", f"IRS share of the gain (best association), z = {z:g} m")):
+        (axes[0, 1], amap.sum_rate, "sum rate (bit/s/Hz)", f"Best-association sum rate, equal powers, z = {z:g} m"),
+        (axes[1, 0], amap.irs_share, "IRS share of |Q|^2", f"IRS share of the gain (best association), z = {z:g} m"),
+    ):
         im = ax.imshow(data, origin="lower", extent=extent, cmap="viridis", aspect="equal")
         fig.colorbar(im, ax=ax, label=label, shrink=0.85)
         _draw_sites(ax, scenario)
@@ -69,8 +110,7 @@ def scenario_figure(scenario: Scenario, amap: AltitudeMap, speeds_mps: np.ndarra
         v_star = min_power_speed(scenario, model)
         ax.plot([v_star], flight_power(scenario, np.array([v_star, 0.0]), model), "o", color="k", ms=4)
     ax.axvline(scenario.v_max_mps, color="gray", lw=0.8, ls=":", label="V_max")
-    ax.set(xlabel="horizontal speed (m/s)", ylabel="flight power (W)", title="Flight power",
-           ylim=(100, None))
+    ax.set(xlabel="horizontal speed (m/s)", ylabel="flight power (W)", title="Flight power", ylim=(100, None))
     ax.legend(fontsize=8)
     return fig
 
@@ -91,26 +131,38 @@ def slot_solvers_figure(traces: dict, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
 
     fig, axes = plt.subplots(2, 2, figsize=(11, 8.5), constrained_layout=True)
     ax = axes[0, 0]
-    for (model, tr), color in zip(traces.items(), ("tab:blue", "tab:orange")):
+    for (model, tr), color in zip(traces.items(), ("tab:blue", "tab:orange"), strict=False):
         h = tr["history"]
         ax.plot(np.arange(len(h)), h * 1e3, "o-", color=color, ms=3, label=f"P2 ({model} energy model)")
         ax.axhline(tr["dense_ee"] * 1e3, color=color, ls="--", lw=1, label=f"dense search ({model})")
-    ax.set(xlabel="convex step (Dinkelbach + SCA)", ylabel="slot EE (mbit/J/Hz)",
-           title="P2 climbs to the dense-search optimum")
+    ax.set(
+        xlabel="convex step (Dinkelbach + SCA)",
+        ylabel="slot EE (mbit/J/Hz)",
+        title="P2 climbs to the dense-search optimum",
+    )
     ax.legend(fontsize=7)
 
     ax = axes[0, 1]
     h = np.array(p3_run.history) / np.log(2)
     z = np.array(p3_run.history_zeta)
     steps = np.arange(len(h))
-    for k, zz in enumerate(dict.fromkeys(z)):          # one segment per penalty level
+    for k, zz in enumerate(dict.fromkeys(z)):  # one segment per penalty level
         sel = z == zz
-        ax.plot(steps[sel], h[sel], "o-", ms=3, color=plt.cm.viridis(k / max(1, len(set(z)) - 1 or 1)),
-                label=f"penalised objective, ζ = {zz:g}")
+        ax.plot(
+            steps[sel],
+            h[sel],
+            "o-",
+            ms=3,
+            color=plt.cm.viridis(k / max(1, len(set(z)) - 1 or 1)),
+            label=f"penalised objective, ζ = {zz:g}",
+        )
     ax.axhline(p3_exact.sum_rate, color="k", ls="--", lw=1, label="exact optimum (every order)")
     ax.axhline(p3_run.sum_rate, color="tab:red", ls=":", lw=1.2, label="SCA result, sum rate")
-    ax.set(xlabel="convex step (each level restarts its objective)", ylabel="bit/s/Hz",
-           title="P3: penalty SCA from the paper's initial point")
+    ax.set(
+        xlabel="convex step (each level restarts its objective)",
+        ylabel="bit/s/Hz",
+        title="P3: penalty SCA from the paper's initial point",
+    )
     ax.legend(fontsize=7)
 
     ax = axes[1, 0]
@@ -120,19 +172,34 @@ def slot_solvers_figure(traces: dict, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
         ax.plot(ok.min_rate, ok.sum_rate, style, ms=4, label=f"{method}, floor met")
         bad = d[~d.floor_met]
         if method == "exact" and len(bad):
-            ax.plot(bad.min_rate, bad.sum_rate, "rx", ms=8, ls="none",
-                    label="no split meets the floor: reported, best split without it")
-    ax.set(xlabel="rate floor noma.min_rate (bit/s/Hz per user)", ylabel="sum rate (bit/s/Hz)",
-           title="What a per-user rate floor costs")
+            ax.plot(
+                bad.min_rate,
+                bad.sum_rate,
+                "rx",
+                ms=8,
+                ls="none",
+                label="no split meets the floor: reported, best split without it",
+            )
+    ax.set(
+        xlabel="rate floor noma.min_rate (bit/s/Hz per user)",
+        ylabel="sum rate (bit/s/Hz)",
+        title="What a per-user rate floor costs",
+    )
     ax.legend(fontsize=7)
 
     ax = axes[1, 1]
     floor = 1e-10
     bins = np.logspace(-10, -1, 28)
-    ax.hist(np.maximum(p3_gaps.gap, floor), bins=bins, alpha=0.7, label=f"P3 SCA vs exact ({len(p3_gaps)} gain vectors)")
+    ax.hist(
+        np.maximum(p3_gaps.gap, floor), bins=bins, alpha=0.7, label=f"P3 SCA vs exact ({len(p3_gaps)} gain vectors)"
+    )
     ax.hist(np.maximum(p2_gaps.gap, floor), bins=bins, alpha=0.7, label=f"P2 vs dense search ({len(p2_gaps)} states)")
-    ax.set(xscale="log", xlabel="relative gap (values below 1e-10 shown at 1e-10)", ylabel="count",
-           title="Gaps to the oracles")
+    ax.set(
+        xscale="log",
+        xlabel="relative gap (values below 1e-10 shown at 1e-10)",
+        ylabel="count",
+        title="Gaps to the oracles",
+    )
     ax.legend(fontsize=7)
     return fig
 
@@ -158,10 +225,16 @@ def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
     _draw_sites(ax, scenario, labels=True)
     for name, ep in episodes.items():
         p = ep.positions
-        line, = ax.plot(p[:, 0], p[:, 1], lw=1.2, label=f"{name} ({ep.total_ee:.3f} bit/J/Hz)")
+        (line,) = ax.plot(p[:, 0], p[:, 1], lw=1.2, label=f"{name} ({ep.total_ee:.3f} bit/J/Hz)")
         ax.plot(p[-1, 0], p[-1, 1], "s", color=line.get_color(), ms=5)
-    ax.set(xlim=(-10, scenario.area_m[0] + 10), ylim=(-10, scenario.area_m[1] + 10), xlabel="x (m)",
-           ylabel="y (m)", title="Paths (square: last position)", aspect="equal")
+    ax.set(
+        xlim=(-10, scenario.area_m[0] + 10),
+        ylim=(-10, scenario.area_m[1] + 10),
+        xlabel="x (m)",
+        ylabel="y (m)",
+        title="Paths (square: last position)",
+        aspect="equal",
+    )
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=8)
     shift = 0.25 / max(1, len(episodes))
     for k, (name, ep) in enumerate(episodes.items()):
@@ -170,10 +243,16 @@ def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
         served = np.argmax(ep.rates_bps_hz, axis=1)
         axes[1, 0].step(t, served + (k - (len(episodes) - 1) / 2) * shift, where="post", lw=1.2, label=name)
         axes[1, 1].plot(t, ep.ee, lw=1.2, label=name)
-    axes[0, 1].set(xlabel="slot", ylabel="altitude (m)", title="Altitude",
-                   ylim=(scenario.z_min_m - 5, scenario.z_max_m + 5))
-    axes[1, 0].set(xlabel="slot", ylabel="user", title="Served user (highest rate; schemes offset apart)",
-                   yticks=range(scenario.n_users), ylim=(-0.5, scenario.n_users - 0.5))
+    axes[0, 1].set(
+        xlabel="slot", ylabel="altitude (m)", title="Altitude", ylim=(scenario.z_min_m - 5, scenario.z_max_m + 5)
+    )
+    axes[1, 0].set(
+        xlabel="slot",
+        ylabel="user",
+        title="Served user (highest rate; schemes offset apart)",
+        yticks=range(scenario.n_users),
+        ylim=(-0.5, scenario.n_users - 0.5),
+    )
     axes[1, 1].set(xlabel="slot", ylabel="slot EE (bit/J/Hz)", title="Slot energy efficiency")
     for ax in (axes[0, 1], axes[1, 0], axes[1, 1]):
         ax.legend(fontsize=8)
@@ -184,12 +263,25 @@ def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
 
 #: One colour and marker per scheme, the same in every figure.
 SCHEME_STYLE = {
-    "aisle": ("tab:red", "o"), "upper_bound": ("k", "s"), "fsd": ("tab:blue", "^"), "tdq": ("tab:green", "v"),
-    "tps": ("tab:purple", "D"), "random": ("tab:gray", "x"), "hover": ("tab:brown", "+"),
+    "aisle": ("tab:red", "o"),
+    "upper_bound": ("k", "s"),
+    "fsd": ("tab:blue", "^"),
+    "tdq": ("tab:green", "v"),
+    "tps": ("tab:purple", "D"),
+    "random": ("tab:gray", "x"),
+    "hover": ("tab:brown", "+"),
     "planned": ("tab:orange", "*"),
 }
-SCHEME_LABEL = {"aisle": "AISLE", "upper_bound": "upper bound (per-slot greedy)", "fsd": "FSD", "tdq": "TDQ",
-                "tps": "TPS", "random": "random association", "hover": "hover", "planned": "planned (whole trajectory)"}
+SCHEME_LABEL = {
+    "aisle": "AISLE",
+    "upper_bound": "upper bound (per-slot greedy)",
+    "fsd": "FSD",
+    "tdq": "TDQ",
+    "tps": "TPS",
+    "random": "random association",
+    "hover": "hover",
+    "planned": "planned (whole trajectory)",
+}
 
 
 def _style(scheme):
@@ -226,13 +318,22 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
         g = g.groupby("expert_pairs").agg(conv=("converge_wall_s", "mean"), train=("train_wall_s", "mean"))
         st = _style(scheme)
         conv = g.conv.to_numpy(float)
-        ax.plot(g.index, np.where(np.isnan(conv), np.nan, conv), color=st["color"], marker=st["marker"], label=st["label"])
+        ax.plot(
+            g.index, np.where(np.isnan(conv), np.nan, conv), color=st["color"], marker=st["marker"], label=st["label"]
+        )
         miss = np.isnan(conv)
         if miss.any():
-            ax.plot(g.index[miss], g.train.to_numpy(float)[miss], ls="none", marker=st["marker"], mfc="none",
-                    color=st["color"])
-    ax.set(title=f"({chr(97 + len(sizes))}) time to converge", xlabel="expert dataset size (pairs)",
-           ylabel="wall time (s)")
+            ax.plot(
+                g.index[miss],
+                g.train.to_numpy(float)[miss],
+                ls="none",
+                marker=st["marker"],
+                mfc="none",
+                color=st["color"],
+            )
+    ax.set(
+        title=f"({chr(97 + len(sizes))}) time to converge", xlabel="expert dataset size (pairs)", ylabel="wall time (s)"
+    )
     ax.legend(fontsize=7)
     for ax in axes[n:]:
         ax.set_visible(False)
@@ -248,14 +349,19 @@ def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),)
     categorical = bool(df.x.map(lambda v: isinstance(v, (list, tuple))).any())
     labels = list(dict.fromkeys(df.x_label))
     schemes = list(dict.fromkeys(df.scheme))
-    for ax, (col, ylabel) in zip(axes.ravel(), panels):
+    for ax, (col, ylabel) in zip(axes.ravel(), panels, strict=False):
         if categorical:
             width = 0.8 / max(1, len(schemes))
             for k, scheme in enumerate(schemes):
                 g = df[df.scheme == scheme].groupby("x_label", sort=False)[col].mean().reindex(labels)
                 st = _style(scheme)
-                ax.bar(np.arange(len(labels)) + (k - (len(schemes) - 1) / 2) * width, g.values, width,
-                       color=st["color"], label=st["label"])
+                ax.bar(
+                    np.arange(len(labels)) + (k - (len(schemes) - 1) / 2) * width,
+                    g.values,
+                    width,
+                    color=st["color"],
+                    label=st["label"],
+                )
             ax.set_xticks(np.arange(len(labels)), labels)
         else:
             for scheme in schemes:
@@ -280,14 +386,18 @@ def qos_figure(df):
     for scheme, g in df.groupby("scheme", sort=False):
         g = g.groupby("min_rate_bps_hz")[cols].mean()
         st = _style(scheme)
-        for ax, c in zip(axes, cols):
+        for ax, c in zip(axes, cols, strict=False):
             ax.plot(g.index, g[c], **st)
     floors = np.sort(df.min_rate_bps_hz.unique())
     axes[1].plot(floors, floors, "k:", lw=1, label="the floor")
     axes[0].set(xlabel="rate floor per user (bit/s/Hz)", ylabel="total EE (bit/J/Hz)", title="Total EE")
     axes[1].set(xlabel="rate floor per user (bit/s/Hz)", ylabel="bit/s/Hz", title="Weakest user's mean rate")
-    axes[2].set(xlabel="rate floor per user (bit/s/Hz)", ylabel="share of slots", ylim=(-0.03, 1.03),
-                title="Slots in which every user gets the floor")
+    axes[2].set(
+        xlabel="rate floor per user (bit/s/Hz)",
+        ylabel="share of slots",
+        ylim=(-0.03, 1.03),
+        title="Slots in which every user gets the floor",
+    )
     for ax in axes:
         ax.xaxis.set_major_locator(plt.MaxNLocator(5))
         ax.grid(alpha=0.3)

@@ -9,11 +9,11 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..model.channel import composite_gain
 from ..config import Scenario
+from ..model.channel import composite_gain
 from ..model.noma import order_by_gain
-from ..slot.power import solve_p3
 from ..slot.position import dense_search, solve_p2
+from ..slot.power import solve_p3
 
 __all__ = ["random_p2_state", "p2_trace", "p2_gap_study", "p3_gap_study", "min_rate_sweep"]
 
@@ -22,14 +22,20 @@ def random_p2_state(scenario: Scenario, rng: np.random.Generator):
     """A random P2 input: position, last velocity, association, powers non-increasing along the
     ascending-gain order (equal, degenerate or random), and that order."""
     n = scenario.n_users
-    uav = np.array([rng.uniform(0, scenario.area_m[0]), rng.uniform(0, scenario.area_m[1]),
-                    rng.uniform(scenario.z_min_m, scenario.z_max_m)])
+    uav = np.array(
+        [
+            rng.uniform(0, scenario.area_m[0]),
+            rng.uniform(0, scenario.area_m[1]),
+            rng.uniform(scenario.z_min_m, scenario.z_max_m),
+        ]
+    )
     assoc = rng.integers(0, scenario.n_irs, n)
     order = order_by_gain(composite_gain(scenario, uav, assoc))
     kind = int(rng.integers(3))
     powers = np.full(n, scenario.p_max_w / n)
     if kind == 1:
-        powers = np.zeros(n); powers[order[0]] = scenario.p_max_w
+        powers = np.zeros(n)
+        powers[order[0]] = scenario.p_max_w
     elif kind == 2:
         powers = np.empty(n)
         powers[order] = np.sort(rng.dirichlet(np.ones(n)))[::-1] * scenario.p_max_w
@@ -52,13 +58,22 @@ def p2_gap_study(scenario: Scenario, n_states: int, seed: int) -> pd.DataFrame:
         uav, vel, assoc, powers, order = random_p2_state(s, rng)
         res = solve_p2(s, uav, vel, assoc, powers, order)
         _, ee = dense_search(s, uav, assoc, powers, order)
-        rows.append(dict(model=s.energy_model, ee=res.ee, dense_ee=ee, gap=(ee - res.ee) / ee,
-                         solves=res.stats.solves, rejected=res.stats.rejected))
+        rows.append(
+            dict(
+                model=s.energy_model,
+                ee=res.ee,
+                dense_ee=ee,
+                gap=(ee - res.ee) / ee,
+                solves=res.stats.solves,
+                rejected=res.stats.rejected,
+            )
+        )
     return pd.DataFrame(rows)
 
 
-def p3_gap_study(scenario: Scenario, n_states: int, seed: int, users=(2, 3, 4),
-                 log10_gain=(-12.5, -9.5), min_rate: float = 0.0) -> pd.DataFrame:
+def p3_gap_study(
+    scenario: Scenario, n_states: int, seed: int, users=(2, 3, 4), log10_gain=(-12.5, -9.5), min_rate: float = 0.0
+) -> pd.DataFrame:
     """The penalty SCA against the exact oracle at random gain vectors (uniform in log gain)."""
     rng = np.random.default_rng(seed)
     rows = []
@@ -68,10 +83,17 @@ def p3_gap_study(scenario: Scenario, n_states: int, seed: int, users=(2, 3, 4),
         g = 10 ** rng.uniform(*log10_gain, n)
         sca = solve_p3(s, g, "penalty_sca", min_rate=min_rate)
         exact = solve_p3(s, g, "exact", min_rate=min_rate)
-        rows.append(dict(n_users=n, sca=sca.sum_rate, exact=exact.sum_rate,
-                         gap=1 - sca.sum_rate / exact.sum_rate, sca_solves=sca.stats.solves,
-                         sca_degenerate=int(np.sum(sca.powers_w > 1e-6 * s.p_max_w) == 1),
-                         floor_met=exact.min_rate_met))
+        rows.append(
+            dict(
+                n_users=n,
+                sca=sca.sum_rate,
+                exact=exact.sum_rate,
+                gap=1 - sca.sum_rate / exact.sum_rate,
+                sca_solves=sca.stats.solves,
+                sca_degenerate=int(np.sum(sca.powers_w > 1e-6 * s.p_max_w) == 1),
+                floor_met=exact.min_rate_met,
+            )
+        )
     return pd.DataFrame(rows)
 
 
@@ -81,8 +103,13 @@ def min_rate_sweep(scenario: Scenario, gains_w: np.ndarray, floors) -> pd.DataFr
     for r in floors:
         for method in ("exact", "penalty_sca"):
             res = solve_p3(scenario, gains_w, method, min_rate=float(r))
-            row = dict(min_rate=float(r), method=method, sum_rate=res.sum_rate, floor_met=res.min_rate_met,
-                       order=str(res.order.tolist()))
+            row = dict(
+                min_rate=float(r),
+                method=method,
+                sum_rate=res.sum_rate,
+                floor_met=res.min_rate_met,
+                order=str(res.order.tolist()),
+            )
             row.update({f"rate_{i}": v for i, v in enumerate(res.rates_bps_hz)})
             row.update({f"p_{i}_frac": v / scenario.p_max_w for i, v in enumerate(res.powers_w)})
             rows.append(row)

@@ -14,8 +14,9 @@ package: every other layer may import it.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 from .fields import ParamError, Section
 from .learning import DQNConfig, IQConfig, LearningConfig
@@ -24,9 +25,27 @@ from .planning import PlanningConfig
 from .scenario import Scenario, db_to_linear, dbm_to_w, w_to_dbm
 from .schemes import SCHEMES, SchemeSpec
 
-__all__ = ["ParamError", "Section", "Scenario", "SCHEMES", "SchemeSpec", "LearningConfig", "IQConfig", "DQNConfig", "PlanningConfig",
-           "Configs", "load_configs", "load_params", "apply_overrides", "parse_override", "yaml_value", "SECTIONS",
-           "dbm_to_w", "w_to_dbm", "db_to_linear"]
+__all__ = [
+    "ParamError",
+    "Section",
+    "Scenario",
+    "SCHEMES",
+    "SchemeSpec",
+    "LearningConfig",
+    "IQConfig",
+    "DQNConfig",
+    "PlanningConfig",
+    "Configs",
+    "load_configs",
+    "load_params",
+    "apply_overrides",
+    "parse_override",
+    "yaml_value",
+    "SECTIONS",
+    "dbm_to_w",
+    "w_to_dbm",
+    "db_to_linear",
+]
 
 
 @dataclasses.dataclass(frozen=True)

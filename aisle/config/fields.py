@@ -12,10 +12,28 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
-__all__ = ["ParamError", "Kind", "Number", "Integer", "Flag", "Text", "Choice", "Pair", "Point", "Points",
-           "Integers", "Numbers", "Names", "AnyMapping", "Optional", "param", "Section"]
+__all__ = [
+    "ParamError",
+    "Kind",
+    "Number",
+    "Integer",
+    "Flag",
+    "Text",
+    "Choice",
+    "Pair",
+    "Point",
+    "Points",
+    "Integers",
+    "Numbers",
+    "Names",
+    "AnyMapping",
+    "Optional",
+    "param",
+    "Section",
+]
 
 
 class ParamError(ValueError):
@@ -138,8 +156,11 @@ class Points(Kind):
     """A non-empty list of points [x, y, z], as a tuple of tuples."""
 
     def __call__(self, key, x):
-        ok = isinstance(x, list) and len(x) > 0 and all(
-            isinstance(p, list) and len(p) == 3 and all(is_real(v) for v in p) for p in x)
+        ok = (
+            isinstance(x, list)
+            and len(x) > 0
+            and all(isinstance(p, list) and len(p) == 3 and all(is_real(v) for v in p) for p in x)
+        )
         if not ok:
             raise ParamError(key, f"must be a non-empty list of [x, y, z] points (got {x!r})")
         return tuple(tuple(p) for p in x)

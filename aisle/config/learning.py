@@ -4,10 +4,25 @@ their training, as typed fields (a bad value raises :class:`ParamError` naming i
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
-from .fields import (NONNEG, POSITIVE, PROBABILITY, UNIT, Choice, Flag, Integer, Integers, Optional, ParamError, Point,
-                     Section, Text, param)
+from .fields import (
+    NONNEG,
+    POSITIVE,
+    PROBABILITY,
+    UNIT,
+    Choice,
+    Flag,
+    Integer,
+    Integers,
+    Optional,
+    ParamError,
+    Point,
+    Section,
+    Text,
+    param,
+)
 from .scenario import Scenario
 
 __all__ = ["LearningConfig", "IQConfig", "DQNConfig"]
@@ -151,7 +166,7 @@ class LearningConfig(Section):
             raise ParamError(f"{key}.batch", f"must be >= 2 (half expert, half online; got {self.batch})")
 
     @classmethod
-    def from_dict(cls, raw: Mapping[str, Any], scenario: Scenario | None = None) -> "LearningConfig":
+    def from_dict(cls, raw: Mapping[str, Any], scenario: Scenario | None = None) -> LearningConfig:
         """Validate ``raw["learning"]``; with ``scenario``, also the rules that involve it (a
         training start inside the area and the altitude range, a climb slower than V_max)."""
         cfg = cls.parse(raw.get("learning"), "learning")
@@ -163,8 +178,10 @@ class LearningConfig(Section):
         """The rules that involve the scenario (ParamError naming the learning key)."""
         self.train_scenario(scenario)
         if self.dqn.climb_mps >= scenario.v_max_mps:
-            raise ParamError("learning.dqn.climb_mps",
-                             f"must be < scenario.v_max_mps = {scenario.v_max_mps:g} (got {self.dqn.climb_mps:g})")
+            raise ParamError(
+                "learning.dqn.climb_mps",
+                f"must be < scenario.v_max_mps = {scenario.v_max_mps:g} (got {self.dqn.climb_mps:g})",
+            )
 
     def train_scenario(self, scenario: Scenario) -> Scenario:
         """The scenario of training and expert episodes: ``train_slots`` slots from

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import copy
 import re
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import yaml
 
@@ -14,8 +15,18 @@ from .fields import ParamError
 __all__ = ["SECTIONS", "load_params", "apply_overrides", "parse_override", "yaml_value"]
 
 #: The top-level sections of params.yaml.
-SECTIONS = ("scenario", "channel", "energy", "noma", "metrics", "learning", "planning", "experiments", "figures",
-            "notebooks")
+SECTIONS = (
+    "scenario",
+    "channel",
+    "energy",
+    "noma",
+    "metrics",
+    "learning",
+    "planning",
+    "experiments",
+    "figures",
+    "notebooks",
+)
 
 
 class _Loader(yaml.SafeLoader):
@@ -24,12 +35,16 @@ class _Loader(yaml.SafeLoader):
 
 _Loader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
-    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+    re.compile(
+        r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
                    |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
                    |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
                    |[-+]?\.(?:inf|Inf|INF)
-                   |\.(?:nan|NaN|NAN))$""", re.X),
-    list("-+0123456789."))
+                   |\.(?:nan|NaN|NAN))$""",
+        re.X,
+    ),
+    list("-+0123456789."),
+)
 
 
 def yaml_value(text: str) -> Any:

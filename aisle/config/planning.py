@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from .fields import POSITIVE, Integer, Section, param
 
@@ -35,6 +36,6 @@ class PlanningConfig(Section):
     tol: float = param(POSITIVE, default=1e-4)
 
     @classmethod
-    def from_dict(cls, raw: Mapping[str, Any]) -> "PlanningConfig":
+    def from_dict(cls, raw: Mapping[str, Any]) -> PlanningConfig:
         """Validate ``raw["planning"]`` (a bad value raises ParamError naming its key)."""
         return cls.parse(raw.get("planning"), "planning")

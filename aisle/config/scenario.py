@@ -11,17 +11,42 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any, Callable, Mapping
+from typing import Any
 
 import numpy as np
 
-from .fields import (NONNEG, POSITIVE, REAL, Choice, Integer, Optional, Pair, ParamError, Point, Points, Section,
-                     is_int, param)
+from .fields import (
+    NONNEG,
+    POSITIVE,
+    REAL,
+    Choice,
+    Integer,
+    Optional,
+    Pair,
+    ParamError,
+    Point,
+    Points,
+    Section,
+    is_int,
+    param,
+)
 from .loading import load_params
 
-__all__ = ["Scenario", "ScenarioSection", "ChannelSection", "EnergySection", "NomaSection", "MetricsSection",
-           "ENERGY_MODELS", "SPEED_OF_LIGHT_MPS", "dbm_to_w", "w_to_dbm", "db_to_linear"]
+__all__ = [
+    "Scenario",
+    "ScenarioSection",
+    "ChannelSection",
+    "EnergySection",
+    "NomaSection",
+    "MetricsSection",
+    "ENERGY_MODELS",
+    "SPEED_OF_LIGHT_MPS",
+    "dbm_to_w",
+    "w_to_dbm",
+    "db_to_linear",
+]
 
 #: The energy models of :func:`aisle.model.energy.flight_power` (docs/model.md, energy).
 ENERGY_MODELS = ("paper", "exact")
@@ -68,8 +93,9 @@ class ScenarioSection(Section):
 
     def check(self, key: str) -> None:
         if self.users_xyz_m is not None and len(self.users_xyz_m) != self.n_users:
-            raise ParamError(f"{key}.users_xyz_m", f"holds {len(self.users_xyz_m)} users but {key}.n_users is "
-                                                   f"{self.n_users}")
+            raise ParamError(
+                f"{key}.users_xyz_m", f"holds {len(self.users_xyz_m)} users but {key}.n_users is {self.n_users}"
+            )
 
 
 @dataclasses.dataclass(frozen=True)
@@ -107,8 +133,13 @@ class MetricsSection(Section):
     r_min_bps_hz: float = param(NONNEG)
 
 
-_SECTIONS = {"scenario": ScenarioSection, "channel": ChannelSection, "energy": EnergySection,
-             "noma": NomaSection, "metrics": MetricsSection}
+_SECTIONS = {
+    "scenario": ScenarioSection,
+    "channel": ChannelSection,
+    "energy": EnergySection,
+    "noma": NomaSection,
+    "metrics": MetricsSection,
+}
 
 
 # ------------------------------------------------------------------------------------------
@@ -120,7 +151,7 @@ def _array(*shape):
             arr = np.array(value, dtype=float)
         except (TypeError, ValueError):
             raise ParamError(name, f"must be numeric (got {value!r})") from None
-        if arr.ndim != len(shape) or any(s is not None and s != a for s, a in zip(shape, arr.shape)):
+        if arr.ndim != len(shape) or any(s is not None and s != a for s, a in zip(shape, arr.shape, strict=False)):
             want = "(" + ", ".join("n" if s is None else str(s) for s in shape) + ")"
             raise ParamError(name, f"must have shape {want} (got {arr.shape})")
         if arr.size == 0:
@@ -271,7 +302,7 @@ class Scenario:
         self._check()
 
     @classmethod
-    def from_yaml(cls, path: str | Path, overrides: Mapping[str, Any] | None = None) -> "Scenario":
+    def from_yaml(cls, path: str | Path, overrides: Mapping[str, Any] | None = None) -> Scenario:
         """Load and validate a params file (``overrides``: dotted keys applied first).
 
         Raises
@@ -282,7 +313,7 @@ class Scenario:
         return cls.from_dict(load_params(path, overrides))
 
     @classmethod
-    def from_dict(cls, raw: Mapping[str, Any]) -> "Scenario":
+    def from_dict(cls, raw: Mapping[str, Any]) -> Scenario:
         """Build from a raw parameter tree (as in params.yaml); see :meth:`from_yaml`."""
         sections = {name: kind.parse(raw.get(name), name) for name, kind in _SECTIONS.items()}
 
@@ -290,8 +321,11 @@ class Scenario:
             section, leaf = key.split(".")
             return getattr(sections[section], leaf)
 
-        values = {f.name: f.metadata["convert"](yaml_value(f.metadata["key"]))
-                  for f in dataclasses.fields(cls) if f.metadata["convert"] is not None}
+        values = {
+            f.name: f.metadata["convert"](yaml_value(f.metadata["key"]))
+            for f in dataclasses.fields(cls)
+            if f.metadata["convert"] is not None
+        }
         sc = sections["scenario"]
         if sc.users_xyz_m is not None:
             values["users_xyz"] = np.asarray(sc.users_xyz_m, dtype=float)
@@ -302,11 +336,11 @@ class Scenario:
         values["spacing_m"] = sc.spacing_wavelengths * (SPEED_OF_LIGHT_MPS / sc.carrier_hz)
         try:
             return cls(**values)
-        except ParamError as err:          # a rule of the SI side: name the YAML key the field comes from
+        except ParamError as err:  # a rule of the SI side: name the YAML key the field comes from
             key = next((f.metadata["key"] for f in dataclasses.fields(cls) if f.name == err.key), err.key)
             raise ParamError(key, err.rule) from None
 
-    def replace(self, **fields: Any) -> "Scenario":
+    def replace(self, **fields: Any) -> Scenario:
         """A validated copy with some fields changed (SI units; field names as attributes)."""
         known = {f.name for f in dataclasses.fields(self)}
         for name in fields:
@@ -321,11 +355,17 @@ class Scenario:
         if self.amplitude > 1:
             raise ParamError("amplitude", f"must be in (0, 1] (got {self.amplitude:g})")
         if not self.inside(self.start_xyz):
-            raise ParamError("start_xyz", f"start {self.start_xyz.tolist()} lies outside the area "
-                                          f"[0, {self.area_m[0]:g}] x [0, {self.area_m[1]:g}] m")
+            raise ParamError(
+                "start_xyz",
+                f"start {self.start_xyz.tolist()} lies outside the area "
+                f"[0, {self.area_m[0]:g}] x [0, {self.area_m[1]:g}] m",
+            )
         if not self.z_min_m <= self.start_xyz[2] <= self.z_max_m:
-            raise ParamError("start_xyz", f"start altitude {self.start_xyz[2]:g} m outside "
-                                          f"[z_min_m, z_max_m] = [{self.z_min_m:g}, {self.z_max_m:g}] (C6)")
+            raise ParamError(
+                "start_xyz",
+                f"start altitude {self.start_xyz[2]:g} m outside "
+                f"[z_min_m, z_max_m] = [{self.z_min_m:g}, {self.z_max_m:g}] (C6)",
+            )
         for name, pts, what in (("users_xyz", self.users_xyz, "user"), ("irs_xyz", self.irs_xyz, "IRS")):
             out = np.flatnonzero(~self.inside(pts))
             if out.size:
@@ -334,8 +374,11 @@ class Scenario:
             if low.size:
                 raise ParamError(name, f"{what} {low[0]} at {pts[low[0]].tolist()} lies below ground (z < 0)")
         if self.rows < self.n_users:
-            raise ParamError("rows", f"an IRS may serve all {self.n_users} users but has only "
-                                     f"{self.rows} rows to segment (C3: users per IRS <= rows)")
+            raise ParamError(
+                "rows",
+                f"an IRS may serve all {self.n_users} users but has only "
+                f"{self.rows} rows to segment (C3: users per IRS <= rows)",
+            )
 
     # ---------------------------------------------------------------- derived values
     def inside(self, xyz: np.ndarray) -> np.ndarray:
@@ -365,7 +408,9 @@ class Scenario:
 
     def summary(self) -> str:
         """One line describing the scenario."""
-        return (f"N={self.n_users} users, S={self.n_irs} IRSs of {self.rows}x{self.cols} elements, "
-                f"p_max {w_to_dbm(self.p_max_w):.1f} dBm, noise {w_to_dbm(self.noise_w):.1f} dBm, "
-                f"T={self.slots} slots of {self.slot_s:g} s, start {self.start_xyz.tolist()} m, "
-                f"energy model '{self.energy_model}'")
+        return (
+            f"N={self.n_users} users, S={self.n_irs} IRSs of {self.rows}x{self.cols} elements, "
+            f"p_max {w_to_dbm(self.p_max_w):.1f} dBm, noise {w_to_dbm(self.noise_w):.1f} dBm, "
+            f"T={self.slots} slots of {self.slot_s:g} s, start {self.start_xyz.tolist()} m, "
+            f"energy model '{self.energy_model}'"
+        )

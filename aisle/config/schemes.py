@@ -1,4 +1,4 @@
-"""The schemes compared (SPEC §8 in docs/model.md): how each picks associations, moves and powers.
+"""The schemes compared (docs/model.md, schemes): how each picks associations, moves and powers.
 
 A declaration only (what :mod:`aisle.schemes` runs): the params sections that name schemes are
 checked against it without loading the solvers or torch.
@@ -36,13 +36,16 @@ class SchemeSpec:
         return self.policy in ("iq", "dqn", "double_dqn")
 
 
-SCHEMES: dict[str, SchemeSpec] = {s.name: s for s in (
-    SchemeSpec("aisle", "iq", "p2"),
-    SchemeSpec("upper_bound", "traversal", "p2"),
-    SchemeSpec("fsd", "iq", "p2", fix_order=True),
-    SchemeSpec("tdq", "dqn", "moves"),
-    SchemeSpec("tps", "double_dqn", "moves", reward="sum_rate"),
-    SchemeSpec("random", "random", "p2"),
-    SchemeSpec("hover", "traversal", "hover"),
-    SchemeSpec("planned", "plan", "p2"),
-)}
+SCHEMES: dict[str, SchemeSpec] = {
+    s.name: s
+    for s in (
+        SchemeSpec("aisle", "iq", "p2"),
+        SchemeSpec("upper_bound", "traversal", "p2"),
+        SchemeSpec("fsd", "iq", "p2", fix_order=True),
+        SchemeSpec("tdq", "dqn", "moves"),
+        SchemeSpec("tps", "double_dqn", "moves", reward="sum_rate"),
+        SchemeSpec("random", "random", "p2"),
+        SchemeSpec("hover", "traversal", "hover"),
+        SchemeSpec("planned", "plan", "p2"),
+    )
+}

@@ -16,8 +16,16 @@ import pandas as pd
 __all__ = ["claims_table", "claims_markdown", "write_claims"]
 
 _PAPER_ORDER = ["aisle", "fsd", "tdq", "tps"]
-_NAMES = {"aisle": "AISLE", "fsd": "FSD", "tdq": "TDQ", "tps": "TPS", "upper_bound": "upper bound",
-          "random": "random", "planned": "planned", "hover": "hover"}
+_NAMES = {
+    "aisle": "AISLE",
+    "fsd": "FSD",
+    "tdq": "TDQ",
+    "tps": "TPS",
+    "upper_bound": "upper bound",
+    "random": "random",
+    "planned": "planned",
+    "hover": "hover",
+}
 
 
 def _sweep(figures_dir: Path, name: str) -> pd.DataFrame:
@@ -71,67 +79,114 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
         elif "aisle" in means:
             above = [_NAMES[s] for s in means.index if s in ("fsd", "random", "planned") and means[s] > means["aisle"]]
             if above and "upper_bound" in means:
-                note += (f"AISLE imitates the per-slot greedy expert (upper bound {means['upper_bound']:.2f}), which "
-                         f"the reflected gain holds at an IRS (docs/model.md); {', '.join(above)} do better. ")
+                note += (
+                    f"AISLE imitates the per-slot greedy expert (upper bound {means['upper_bound']:.2f}), which "
+                    f"the reflected gain holds at an IRS (docs/model.md); {', '.join(above)} do better. "
+                )
             if unsettled:
                 note += f"{' and '.join(unsettled)}: training curves that do not settle in the episodes given (Fig. 4)."
-        add("scheme ordering (Figs. 5-8): AISLE > FSD ≈ TDQ > TPS", "5-8", "AISLE > FSD ≈ TDQ > TPS",
-            " > ".join(_NAMES[s] for s in order), note.strip())
+        add(
+            "scheme ordering (Figs. 5-8): AISLE > FSD ≈ TDQ > TPS",
+            "5-8",
+            "AISLE > FSD ≈ TDQ > TPS",
+            " > ".join(_NAMES[s] for s in order),
+            note.strip(),
+        )
     # AISLE vs the upper bound (Fig. 4)
-    gaps = {int(k): v["gap_to_upper_bound_pct"] for k, v in f4["by_size"].get("aisle", {}).items()
-            if v.get("gap_to_upper_bound_pct") is not None}
+    gaps = {
+        int(k): v["gap_to_upper_bound_pct"]
+        for k, v in f4["by_size"].get("aisle", {}).items()
+        if v.get("gap_to_upper_bound_pct") is not None
+    }
     if gaps:
         smallest = min(gaps)
-        add("AISLE about 0.8 % from the upper bound (Fig. 4)", "4", "0.8 %",
+        add(
+            "AISLE about 0.8 % from the upper bound (Fig. 4)",
+            "4",
+            "0.8 %",
             f"{gaps[smallest]:.2f} % at {smallest} pairs (range {min(gaps.values()):.2f} to {max(gaps.values()):.2f} % "
             f"over {len(gaps)} sizes)",
             "Same size of gap: AISLE learns the traversal's associations, and with the expert's associations the "
-            "episode is the upper bound's; the remaining gap is slots where the greedy policy picks another one.")
+            "episode is the upper bound's; the remaining gap is slots where the greedy policy picks another one.",
+        )
     # convergence time
     a = conv.get("aisle", {})
     if a:
         lo, hi = min(a), max(a)
-        fmt = lambda v: "not converged" if v is None else f"{v:.0f} s"            # noqa: E731
+        fmt = lambda v: "not converged" if v is None else f"{v:.0f} s"  # noqa: E731
         curve = pd.read_csv(d / "fig4_dataset_size.csv")
         curve = curve[(curve.kind == "curve") & (curve.scheme == "aisle") & (curve.expert_pairs == lo)]
         train_s = f4["by_size"]["aisle"][str(lo)].get("train_wall_s")
-        how = (f"Training here takes {train_s:.0f} s for {int(curve.episode.max()) + 1} episodes at {lo} pairs "
-               "(convex subproblems compiled once and warm-started, repeated slots memoised; docs/benchmarks.md), "
-               "against the paper's hours; " if len(curve) and train_s is not None else "")
-        add("AISLE converges in 12,619 s at 2000 pairs, 11,658 s at 6000", "4(f)", "12,619 s → 11,658 s",
+        how = (
+            f"Training here takes {train_s:.0f} s for {int(curve.episode.max()) + 1} episodes at {lo} pairs "
+            "(convex subproblems compiled once and warm-started, repeated slots memoised; docs/benchmarks.md), "
+            "against the paper's hours; "
+            if len(curve) and train_s is not None
+            else ""
+        )
+        add(
+            "AISLE converges in 12,619 s at 2000 pairs, 11,658 s at 6000",
+            "4(f)",
+            "12,619 s → 11,658 s",
             f"{fmt(a[lo])} at {lo} → {fmt(a[hi])} at {hi}",
             how + "when it counts as converged depends on when the soft policy stops straying from the expert "
             "(the spikes of Fig. 4), and learning starts only once the online replay holds as many transitions as "
-            "the expert set.")
+            "the expert set.",
+        )
         f_ = conv.get("fsd", {})
         faster = [k for k in a if f_.get(k) is not None and a[k] is not None and f_[k] < a[k]]
-        add("FSD converges faster than AISLE (Fig. 4(f))", "4(f)", "at every size",
-            f"at {len(faster)} of {len(a)} sizes" + (f" ({', '.join(str(k) for k in sorted(faster))} pairs)" if faster else ""),
+        add(
+            "FSD converges faster than AISLE (Fig. 4(f))",
+            "4(f)",
+            "at every size",
+            f"at {len(faster)} of {len(a)} sizes"
+            + (f" ({', '.join(str(k) for k in sorted(faster))} pairs)" if faster else ""),
             "FSD's P3 keeps one order and only optimises powers, so its slots are cheaper; whether it also settles "
-            "in fewer episodes depends on when its soft policy stops straying.")
+            "in fewer episodes depends on when its soft policy stops straying.",
+        )
     # elements
     f5 = sweeps["fig5_6_elements"]
     ae, ue = _mean(f5, "aisle"), _mean(f5, "upper_bound")
     if {100, 250} <= set(ae.index):
         trapped = {50, 100} <= set(ue.index) and ue[100] < ue[50]
-        add("+49.9 % EE from 100² to 250² elements (AISLE, Fig. 5)", "5", "+49.9 %", f"{_pct(ae[100], ae[250]):+.1f} %",
-            f"From {ae[100]:.3g} to {ae[250]:.3g} bit/J/Hz" + (
+        add(
+            "+49.9 % EE from 100² to 250² elements (AISLE, Fig. 5)",
+            "5",
+            "+49.9 %",
+            f"{_pct(ae[100], ae[250]):+.1f} %",
+            f"From {ae[100]:.3g} to {ae[250]:.3g} bit/J/Hz"
+            + (
                 f": at 100² the upper bound (AISLE's expert) is below its own {ue[50]:.3g} at 50² (the trap, "
-                "docs/model.md), so the sweep starts low and the relative rise is large." if trapped else
-                ": the reflected term grows as the square of the element count."))
+                "docs/model.md), so the sweep starts low and the relative rise is large."
+                if trapped
+                else ": the reflected term grows as the square of the element count."
+            ),
+        )
     if len(ue) > 1:
-        falls = [f"{_num(k0)}² → {_num(k1)}²" for k0, k1 in zip(ue.index[:-1], ue.index[1:]) if ue[k1] < ue[k0]]
-        add("more elements, more EE (Fig. 5)", "5", "rises at every step",
+        steps = zip(ue.index[:-1], ue.index[1:], strict=True)
+        falls = [f"{_num(k0)}² → {_num(k1)}²" for k0, k1 in steps if ue[k1] < ue[k0]]
+        add(
+            "more elements, more EE (Fig. 5)",
+            "5",
+            "rises at every step",
             "upper bound " + " → ".join(f"{v:.3g}" for v in ue.to_numpy()),
-            ("Falls at " + ", ".join(falls) + ": with more elements the reflected gain near an IRS can hold the "
-             "per-slot greedy UAV there (docs/model.md, the trap).") if falls else
-            f"Rises at every step, as in the paper ({ue.iloc[0]:.3g} → {ue.iloc[-1]:.3g} bit/J/Hz).")
+            (
+                "Falls at " + ", ".join(falls) + ": with more elements the reflected gain near an IRS can hold the "
+                "per-slot greedy UAV there (docs/model.md, the trap)."
+            )
+            if falls
+            else f"Rises at every step, as in the paper ({ue.iloc[0]:.3g} → {ue.iloc[-1]:.3g} bit/J/Hz).",
+        )
     thr = _mean(f5, "aisle", "avg_effective_throughput")
     if len(thr) > 1:
-        add("effective-throughput steps shrink from 1.4 to 0.9 bit/s/Hz (Fig. 6)", "6", "1.4 → 0.9",
+        add(
+            "effective-throughput steps shrink from 1.4 to 0.9 bit/s/Hz (Fig. 6)",
+            "6",
+            "1.4 → 0.9",
             " → ".join(f"{s:+.2f}" for s in np.diff(thr.to_numpy())),
             "Our SNR is far lower than the paper's (about 0 dB at 100 m with all power, docs/model.md), so fewer "
-            "slots clear R_min = 1 bit/s/Hz and the steps follow where the UAV ends up, not a saturating probability.")
+            "slots clear R_min = 1 bit/s/Hz and the steps follow where the UAV ends up, not a saturating probability.",
+        )
     # power
     f7 = sweeps["fig7_power"]
     ap, up = _mean(f7, "aisle"), _mean(f7, "upper_bound")
@@ -139,24 +194,41 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
         note = ""
         if {20, 30} <= set(up.index):
             off = [f"{_num(k)} dBm" for k in ap.index if k in up.index and abs(_pct(up[k], ap[k])) > 5]
-            note = (f"The upper bound rises {_pct(up[20], up[30]):+.0f} % too: at low SNR the rate grows almost "
-                    "linearly with the transmit power, which stays far below the flight power"
-                    + (f"; AISLE departs from its expert by more than 5 % at {_where(off)}." if off else "."))
-        add("+55.6 % EE from 20 to 30 dBm (AISLE, Fig. 7)", "7", "+55.6 %", f"{_pct(ap[20], ap[30]):+.1f} %",
-            note or "The upper bound is not in this figure.")
+            note = (
+                f"The upper bound rises {_pct(up[20], up[30]):+.0f} % too: at low SNR the rate grows almost "
+                "linearly with the transmit power, which stays far below the flight power"
+                + (f"; AISLE departs from its expert by more than 5 % at {_where(off)}." if off else ".")
+            )
+        add(
+            "+55.6 % EE from 20 to 30 dBm (AISLE, Fig. 7)",
+            "7",
+            "+55.6 %",
+            f"{_pct(ap[20], ap[30]):+.1f} %",
+            note or "The upper bound is not in this figure.",
+        )
     # slots
     f8 = sweeps["fig8_slots"]
     a8, t8 = _mean(f8, "aisle"), _mean(f8, "tdq")
     if len(a8) > 1:
         per200 = float(np.mean(np.diff(a8.to_numpy()) / np.diff(a8.index.to_numpy()) * 200))
-        add("about +7 bit/J/Hz per extra 200 slots (AISLE, Fig. 8)", "8", "+7 per 200 slots", f"{per200:+.2f} per 200 slots",
-            f"A settled slot gives {per200 / 200:.4f} bit/J/Hz here against the paper's 7/200 = 0.035: the SPEC's "
-            "constants give a far lower SNR (docs/model.md).")
+        add(
+            "about +7 bit/J/Hz per extra 200 slots (AISLE, Fig. 8)",
+            "8",
+            "+7 per 200 slots",
+            f"{per200:+.2f} per 200 slots",
+            f"A settled slot gives {per200 / 200:.4f} bit/J/Hz here against the paper's 7/200 = 0.035: "
+            "the paper's printed constants give a far lower SNR (docs/model.md).",
+        )
     if len(a8) > 1 and a8.index.equals(t8.index):
         g = (a8 - t8).to_numpy()
-        add("AISLE − TDQ gap widens from 0.08 to 1.55 bit/J/Hz (Fig. 8)", "8", "0.08 → 1.55", f"{g[0]:.2f} → {g[-1]:.2f}",
+        add(
+            "AISLE − TDQ gap widens from 0.08 to 1.55 bit/J/Hz (Fig. 8)",
+            "8",
+            "0.08 → 1.55",
+            f"{g[0]:.2f} → {g[-1]:.2f}",
             "Widens because both per-slot EEs are roughly constant once settled; its size follows how far from the "
-            "users TDQ's greedy path settles.")
+            "users TDQ's greedy path settles.",
+        )
     # starts
     f9 = _sweep(d, "fig9_start")
     a9, s9 = _mean(f9, "aisle", by="x_label"), _mean(f9, "fsd", by="x_label")
@@ -165,34 +237,53 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
         close = [k for k, v in rel.items() if abs(v) <= 10]
         above = [k for k, v in rel.items() if v > 10]
         below = [k for k, v in rel.items() if v < -10]
-        add("FSD close to AISLE from (0, 0) and (0, 500), not from (500, 0) and (500, 500) (Fig. 9)", "9",
-            "close, close, apart, apart", ", ".join(f"{k}: {v:+.0f} %" for k, v in rel.items()),
+        add(
+            "FSD close to AISLE from (0, 0) and (0, 500), not from (500, 0) and (500, 500) (Fig. 9)",
+            "9",
+            "close, close, apart, apart",
+            ", ".join(f"{k}: {v:+.0f} %" for k, v in rel.items()),
             f"Within 10 % from {_where(close)}; FSD above AISLE from {_where(above)}, below from {_where(below)}. "
             "FSD keeps the order of the first slot for the whole flight and AISLE imitates the greedy expert, so "
-            "which is ahead follows which of them an IRS holds from that start.")
+            "which is ahead follows which of them an IRS holds from that start.",
+        )
     tp, td = _mean(f9, "tps", by="x_label"), _mean(f9, "tdq", by="x_label")
     common = [k for k in tp.index if k in td.index]
     if common:
         above = [k for k in common if tp[k] > td[k]]
-        add("TPS above TDQ only from (0, 500) (Fig. 9)", "9", "(0, 500) only", _where(above),
+        add(
+            "TPS above TDQ only from (0, 500) (Fig. 9)",
+            "9",
+            "(0, 500) only",
+            _where(above),
             ("Both DQN baselines' training curves do not settle in the episodes given (Fig. 4); " if unsettled else "")
-            + "their ordering from a start is not stable across seeds (docs/benchmarks.md).")
+            + "their ordering from a start is not stable across seeds (docs/benchmarks.md).",
+        )
     # the upper bound against the trajectory-level result
     tj = json.loads((d / "trajectories.json").read_text())
     if "planned" in tj and "upper_bound" in tj:
         ratio = tj["planned"]["total_ee"] / tj["upper_bound"]["total_ee"]
-        add("the upper bound bounds the schemes (Figs. 4-9)", "4-9, trajectories", "an upper bound",
+        add(
+            "the upper bound bounds the schemes (Figs. 4-9)",
+            "4-9, trajectories",
+            "an upper bound",
             f"planned {tj['planned']['total_ee']:.3g} = {ratio:.2f} × upper bound {tj['upper_bound']['total_ee']:.3g}",
             "The paper's upper bound is the per-slot greedy optimum: planning all slots at once (aisle/planning.py) "
-            "flies past the IRS that holds it and serves the user from above." if ratio > 1 else
-            "The trajectory-level plan does not beat the per-slot greedy run here.")
+            "flies past the IRS that holds it and serves the user from above."
+            if ratio > 1
+            else "The trajectory-level plan does not beat the per-slot greedy run here.",
+        )
     return pd.DataFrame(rows)
 
 
 def claims_markdown(table: pd.DataFrame, profile: str) -> str:
-    lines = [f"# The paper's claims beside ours ({profile} profile)", "",
-             "Generated by `notebooks/claims.py` from the figures' CSVs; the causes are in docs/model.md.", "",
-             "| claim | figure | paper | ours | note |", "|---|---|---|---|---|"]
+    lines = [
+        f"# The paper's claims beside ours ({profile} profile)",
+        "",
+        "Generated by `notebooks/claims.py` from the figures' CSVs; the causes are in docs/model.md.",
+        "",
+        "| claim | figure | paper | ours | note |",
+        "|---|---|---|---|---|",
+    ]
     for r in table.itertuples():
         lines.append(f"| {r.claim} | {r.figure} | {r.paper} | {r.ours} | {r.note} |")
     return "\n".join(lines) + "\n"

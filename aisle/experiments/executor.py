@@ -14,7 +14,7 @@ project installed (``pip install -e .``) and this checkout's files at the same p
 from __future__ import annotations
 
 import os
-from typing import Callable, Iterable
+from collections.abc import Callable, Iterable
 
 __all__ = ["parallel_map", "scheduler_address"]
 
@@ -31,8 +31,15 @@ def _single_threaded(fn: Callable, item):
         return fn(item)
 
 
-def parallel_map(fn: Callable, items: Iterable, workers: int = 1, scheduler: str | None = None,
-                 progress: bool = False, desc: str = "runs", on_result: Callable | None = None) -> list:
+def parallel_map(
+    fn: Callable,
+    items: Iterable,
+    workers: int = 1,
+    scheduler: str | None = None,
+    progress: bool = False,
+    desc: str = "runs",
+    on_result: Callable | None = None,
+) -> list:
     """``[fn(item) for item in items]``, in parallel; results in item order.
 
     Parameters
@@ -69,11 +76,15 @@ def parallel_map(fn: Callable, items: Iterable, workers: int = 1, scheduler: str
             from dask.distributed import Client
 
             with Client(scheduler), parallel_config(backend="dask", wait_for_workers_timeout=60):
-                return collect(Parallel(n_jobs=-1, return_as="generator")(
-                    delayed(_single_threaded)(fn, it) for it in items))
+                return collect(
+                    Parallel(n_jobs=-1, return_as="generator")(delayed(_single_threaded)(fn, it) for it in items)
+                )
         if workers <= 1 or len(items) <= 1:
             return collect(_single_threaded(fn, it) for it in items)
-        return collect(Parallel(n_jobs=min(workers, len(items)), backend="loky", return_as="generator")(
-            delayed(_single_threaded)(fn, it) for it in items))
+        return collect(
+            Parallel(n_jobs=min(workers, len(items)), backend="loky", return_as="generator")(
+                delayed(_single_threaded)(fn, it) for it in items
+            )
+        )
     finally:
         bar.close()

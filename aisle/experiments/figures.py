@@ -18,12 +18,30 @@ from ..analysis import plots
 from ..model.episode import Episode
 from ..results import read_slots_csv
 
-__all__ = ["runs_path", "load_index", "fig4_data", "sweep_data", "sweep_outputs", "trajectories_data",
-           "episode_table", "qos_data", "figure_metrics", "write_outputs", "wide", "X_LABEL"]
+__all__ = [
+    "runs_path",
+    "load_index",
+    "fig4_data",
+    "sweep_data",
+    "sweep_outputs",
+    "trajectories_data",
+    "episode_table",
+    "qos_data",
+    "figure_metrics",
+    "write_outputs",
+    "wide",
+    "X_LABEL",
+]
 
 #: The x-axis of each sweep figure.
-X_LABEL = {"fig4_dataset_size": "expert dataset size (pairs)", "fig5_6_elements": "reflecting elements (J_b = J_I)",
-           "fig7_power": "p_max (dBm)", "fig8_slots": "slots T", "fig9_start": "UAV start", "qos": "rate floor (bit/s/Hz)"}
+X_LABEL = {
+    "fig4_dataset_size": "expert dataset size (pairs)",
+    "fig5_6_elements": "reflecting elements (J_b = J_I)",
+    "fig7_power": "p_max (dBm)",
+    "fig8_slots": "slots T",
+    "fig9_start": "UAV start",
+    "qos": "rate floor (bit/s/Hz)",
+}
 
 
 def runs_path(params_path: str | Path, profile: str, runs_dir: str | Path | None = None) -> Path:
@@ -39,17 +57,29 @@ def load_index(runs_dir: str | Path) -> pd.DataFrame:
     rows = []
     for p in index["points"]:
         s = json.loads((runs_dir / "eval" / p["eval_key"] / "summary.json").read_text())
-        rows.append({"figure": p["figure"], "x": p["x"], "scheme": p["scheme"], "seed": p["seed"],
-                     "eval_key": p["eval_key"], "train_key": p["train_key"], "total_ee": s["total_ee"],
-                     "avg_effective_throughput": s["avg_effective_throughput"], "train_wall_s": s["train_wall_s"],
-                     "converge_wall_s": s["converge_wall_s"], "converge_episode": s["converge_episode"],
-                     "solver_failures": s["solver_failures"], "constraint_violations": s["constraint_violations"],
-                     "slots": s["slots"]})
+        rows.append(
+            {
+                "figure": p["figure"],
+                "x": p["x"],
+                "scheme": p["scheme"],
+                "seed": p["seed"],
+                "eval_key": p["eval_key"],
+                "train_key": p["train_key"],
+                "total_ee": s["total_ee"],
+                "avg_effective_throughput": s["avg_effective_throughput"],
+                "train_wall_s": s["train_wall_s"],
+                "converge_wall_s": s["converge_wall_s"],
+                "converge_episode": s["converge_episode"],
+                "solver_failures": s["solver_failures"],
+                "constraint_violations": s["constraint_violations"],
+                "slots": s["slots"],
+            }
+        )
     return pd.DataFrame(rows)
 
 
 def _x_text(x) -> str:
-    return "(%g, %g)" % (x[0], x[1]) if isinstance(x, list) else str(x)
+    return f"({x[0]:g}, {x[1]:g})" if isinstance(x, list) else str(x)
 
 
 def sweep_data(runs_dir: str | Path, figure: str) -> pd.DataFrame:
@@ -57,8 +87,20 @@ def sweep_data(runs_dir: str | Path, figure: str) -> pd.DataFrame:
     df = load_index(runs_dir)
     df = df[df.figure == figure].copy()
     df["x_label"] = df.x.map(_x_text)
-    cols = ["figure", "scheme", "x", "x_label", "seed", "total_ee", "avg_effective_throughput", "slots",
-            "train_wall_s", "converge_wall_s", "solver_failures", "constraint_violations"]
+    cols = [
+        "figure",
+        "scheme",
+        "x",
+        "x_label",
+        "seed",
+        "total_ee",
+        "avg_effective_throughput",
+        "slots",
+        "train_wall_s",
+        "converge_wall_s",
+        "solver_failures",
+        "constraint_violations",
+    ]
     return df[cols].reset_index(drop=True)
 
 
@@ -81,10 +123,19 @@ def fig4_data(runs_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     for _, r in df[df.train_key.notna()].iterrows():
         with open(runs_dir / "train" / r.train_key / "training.csv", newline="") as fh:
             for row in csv.DictReader(fh):
-                curves.append({"scheme": r.scheme, "expert_pairs": r.x, "seed": r.seed, "episode": int(row["episode"]),
-                               "total_ee": float(row["total_ee"]), "wall_s": float(row["wall_s"])})
-    points = df.rename(columns={"x": "expert_pairs"})[["scheme", "expert_pairs", "seed", "total_ee", "converge_wall_s",
-                                                       "converge_episode", "train_wall_s"]]
+                curves.append(
+                    {
+                        "scheme": r.scheme,
+                        "expert_pairs": r.x,
+                        "seed": r.seed,
+                        "episode": int(row["episode"]),
+                        "total_ee": float(row["total_ee"]),
+                        "wall_s": float(row["wall_s"]),
+                    }
+                )
+    points = df.rename(columns={"x": "expert_pairs"})[
+        ["scheme", "expert_pairs", "seed", "total_ee", "converge_wall_s", "converge_episode", "train_wall_s"]
+    ]
     return pd.DataFrame(curves), points.reset_index(drop=True)
 
 
@@ -96,10 +147,18 @@ def trajectories_data(runs_dir: str | Path, start_xyz) -> dict[str, Episode]:
     out = {}
     for _, r in df.drop_duplicates("scheme").iterrows():
         t = read_slots_csv(runs_dir / "eval" / r.eval_key / "slots.csv")
-        out[r.scheme] = Episode(positions=np.vstack([np.asarray(start_xyz, float)[None], t["position"]]),
-                                assoc=t["assoc"], order=t["order"], powers_w=t["powers_w"], gains_w=t["gains_w"],
-                                rates_bps_hz=t["rates_bps_hz"], flight_power_w=t["p_flight_w"],
-                                transmit_power_w=t["p_comm_w"], ee=t["ee"], solver_failures=int(r.solver_failures))
+        out[r.scheme] = Episode(
+            positions=np.vstack([np.asarray(start_xyz, float)[None], t["position"]]),
+            assoc=t["assoc"],
+            order=t["order"],
+            powers_w=t["powers_w"],
+            gains_w=t["gains_w"],
+            rates_bps_hz=t["rates_bps_hz"],
+            flight_power_w=t["p_flight_w"],
+            transmit_power_w=t["p_comm_w"],
+            ee=t["ee"],
+            solver_failures=int(r.solver_failures),
+        )
     return out
 
 
@@ -125,20 +184,30 @@ def qos_data(runs_dir: str | Path) -> pd.DataFrame:
     for _, r in df.iterrows():
         t = read_slots_csv(runs_dir / "eval" / r.eval_key / "slots.csv")
         rates = t["rates_bps_hz"]
-        rows.append({"scheme": r.scheme, "min_rate_bps_hz": r.x, "seed": r.seed, "total_ee": r.total_ee,
-                     "weakest_user_mean_rate": float(rates.mean(axis=0).min()),
-                     "slots_floor_met": float(np.mean(np.all(rates >= r.x - 1e-7, axis=1))),
-                     "slots_all_users_served": float(np.mean(np.all(rates > 1e-6, axis=1)))})
+        rows.append(
+            {
+                "scheme": r.scheme,
+                "min_rate_bps_hz": r.x,
+                "seed": r.seed,
+                "total_ee": r.total_ee,
+                "weakest_user_mean_rate": float(rates.mean(axis=0).min()),
+                "slots_floor_met": float(np.mean(np.all(rates >= r.x - 1e-7, axis=1))),
+                "slots_all_users_served": float(np.mean(np.all(rates > 1e-6, axis=1))),
+            }
+        )
     return pd.DataFrame(rows)
 
 
 #: Panels of a sweep figure: column, axis label, and the name of its wide table for ``dvc plots``.
-SWEEP_PANELS = {"total_ee": ("total EE (bit/J/Hz)", "plot"),
-                "avg_effective_throughput": ("average effective throughput (bit/s/Hz)", "throughput_plot")}
+SWEEP_PANELS = {
+    "total_ee": ("total EE (bit/J/Hz)", "plot"),
+    "avg_effective_throughput": ("average effective throughput (bit/s/Hz)", "throughput_plot"),
+}
 
 
-def sweep_outputs(runs_dir: str | Path, figure: str, out_dir: str | Path | None, panels=("total_ee",),
-                  plot_tables: bool = True) -> pd.DataFrame:
+def sweep_outputs(
+    runs_dir: str | Path, figure: str, out_dir: str | Path | None, panels=("total_ee",), plot_tables: bool = True
+) -> pd.DataFrame:
     """A sweep figure end to end (Figs. 5-9): its data, one panel per column of ``panels`` against
     the sweep's x, metrics for total EE and effective throughput, and (``plot_tables``, for a
     numeric x) a wide table per panel; written by :func:`write_outputs`. Returns the tidy table."""
@@ -163,8 +232,9 @@ def wide(df: pd.DataFrame, index: str, value: str, columns: str = "scheme") -> p
     return df.pivot_table(index=index, columns=columns, values=value, aggfunc="mean", sort=False).reset_index()
 
 
-def write_outputs(out_dir: str | Path | None, name: str, fig, table: pd.DataFrame, metrics: dict,
-                  plot_tables: dict | None = None) -> list[Path]:
+def write_outputs(
+    out_dir: str | Path | None, name: str, fig, table: pd.DataFrame, metrics: dict, plot_tables: dict | None = None
+) -> list[Path]:
     """``<out_dir>/<name>.png``, ``.pdf``, ``.csv`` (every number plotted, tidy) and ``.json``
     (the headline numbers: DVC metrics), and ``<name>_<key>.csv`` for each of ``plot_tables`` (wide
     tables for ``dvc plots``). Nothing when ``out_dir`` is None (an interactive run: the notebook

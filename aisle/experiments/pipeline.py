@@ -1,7 +1,7 @@
 """The DVC pipeline, written from one description: ``dvc.yaml`` (the paper profile, and the
 scenario, solver and planning notebooks) and ``quick/dvc.yaml`` (the figure pipeline at the quick
 profile's sizes, into ``figures/quick/``). ``aisle experiments pipeline`` rewrites both;
-``tests/test_pipeline.py`` checks that the committed files are what it writes.
+``tests/test_experiments.py`` checks that the committed files are what it writes.
 
 Every stage's code deps are the files its commands import, transitively
 (:func:`aisle.sources.dependency_files`), so a hand-kept list cannot miss one. The stages:
@@ -23,8 +23,15 @@ from ..sources import ROOT, dependency_files
 __all__ = ["FIGURE_NOTEBOOKS", "pipeline", "render", "write", "notebook_modules"]
 
 #: The figure notebooks (notebooks/<name>.py), in stage order; claims comes last.
-FIGURE_NOTEBOOKS = ("fig4_dataset_size", "fig5_6_elements", "fig7_power", "fig8_slots", "fig9_start",
-                    "trajectories", "qos")
+FIGURE_NOTEBOOKS = (
+    "fig4_dataset_size",
+    "fig5_6_elements",
+    "fig7_power",
+    "fig8_slots",
+    "fig9_start",
+    "trajectories",
+    "qos",
+)
 _MODEL_SECTIONS = ["scenario", "channel", "energy", "noma", "metrics", "learning", "planning"]
 _PLOTS = {  # wide CSV -> (x column, title)
     "fig4_dataset_size_plot.csv": ("episode", "Fig. 4: total EE per training episode"),
@@ -55,9 +62,11 @@ def notebook_modules(name: str) -> list[str]:
 def _notebook_cmd(name: str, profile: str, params: dict) -> str:
     nbdir = f"results/{profile}/notebooks"
     args = " ".join(f"-p {k} {v}" for k, v in params.items())
-    return (f"mkdir -p {nbdir} && jupytext --quiet --to notebook notebooks/{name}.py -o {nbdir}/{name}.src.ipynb"
-            f" && papermill {nbdir}/{name}.src.ipynb {nbdir}/{name}.ipynb -k python3 --cwd notebooks"
-            f" --no-progress-bar {args}")
+    return (
+        f"mkdir -p {nbdir} && jupytext --quiet --to notebook notebooks/{name}.py -o {nbdir}/{name}.src.ipynb"
+        f" && papermill {nbdir}/{name}.src.ipynb {nbdir}/{name}.ipynb -k python3 --cwd notebooks"
+        f" --no-progress-bar {args}"
+    )
 
 
 def _notebook_deps(name: str) -> list[str]:
@@ -87,8 +96,16 @@ def _figure_stages(profile: str) -> dict:
         outs += [{f"{fig_dir}/{csv}": {"cache": False}} for csv in _PLOTS if csv.startswith(name + "_")]
         outs.append(f"{res}/notebooks/{name}.ipynb")
         stages[name] = {
-            "cmd": _notebook_cmd(name, profile, {"params_path": "../params.yaml", "profile": profile,
-                                                 "runs_dir": f"../{res}/runs", "out_dir": f"../{fig_dir}"}),
+            "cmd": _notebook_cmd(
+                name,
+                profile,
+                {
+                    "params_path": "../params.yaml",
+                    "profile": profile,
+                    "runs_dir": f"../{res}/runs",
+                    "out_dir": f"../{fig_dir}",
+                },
+            ),
             "deps": _notebook_deps(name) + [f"{res}/runs"],
             "params": [f"figures.{name}"],
             "outs": outs,
@@ -96,11 +113,16 @@ def _figure_stages(profile: str) -> dict:
         }
     claim_inputs = [f"{fig_dir}/{n}.{ext}" for n in FIGURE_NOTEBOOKS for ext in ("csv", "json")]
     stages["claims"] = {
-        "cmd": _notebook_cmd("claims", profile, {"params_path": "../params.yaml", "profile": profile,
-                                                 "out_dir": f"../{fig_dir}"}),
+        "cmd": _notebook_cmd(
+            "claims", profile, {"params_path": "../params.yaml", "profile": profile, "out_dir": f"../{fig_dir}"}
+        ),
         "deps": _notebook_deps("claims") + claim_inputs,
-        "outs": [{f"{fig_dir}/claims.md": {"cache": False}}, {f"{fig_dir}/claims.csv": {"cache": False}},
-                 {f"{fig_dir}/claims.json": {"cache": False}}, f"{res}/notebooks/claims.ipynb"],
+        "outs": [
+            {f"{fig_dir}/claims.md": {"cache": False}},
+            {f"{fig_dir}/claims.csv": {"cache": False}},
+            {f"{fig_dir}/claims.json": {"cache": False}},
+            f"{res}/notebooks/claims.ipynb",
+        ],
     }
     return stages
 
@@ -110,34 +132,58 @@ def _exploration_stages() -> dict:
     nb = "results/paper/notebooks"
     return {
         "scenario": {
-            "cmd": _notebook_cmd("scenario", "paper", {"params_path": "../params.yaml",
-                                                       "grid_n": "${notebooks.scenario.grid_n}",
-                                                       "altitude_m": "${notebooks.scenario.altitude_m}",
-                                                       "out_png": "../figures/scenario.png"}),
+            "cmd": _notebook_cmd(
+                "scenario",
+                "paper",
+                {
+                    "params_path": "../params.yaml",
+                    "grid_n": "${notebooks.scenario.grid_n}",
+                    "altitude_m": "${notebooks.scenario.altitude_m}",
+                    "out_png": "../figures/scenario.png",
+                },
+            ),
             "deps": _notebook_deps("scenario"),
             "params": ["scenario", "channel", "energy", "notebooks.scenario"],
             "outs": [{"figures/scenario.png": {"cache": False}}, f"{nb}/scenario.ipynb"],
         },
         "slot_solvers": {
-            "cmd": _notebook_cmd("slot_solvers", "paper", {"params_path": "../params.yaml",
-                                                           "seed": "${notebooks.slot_solvers.seed}",
-                                                           "n_p2_states": "${notebooks.slot_solvers.n_p2_states}",
-                                                           "n_p3_states": "${notebooks.slot_solvers.n_p3_states}",
-                                                           "out_png": "../figures/slot_solvers.png",
-                                                           "out_csv": "../figures/slot_solvers.csv"}),
+            "cmd": _notebook_cmd(
+                "slot_solvers",
+                "paper",
+                {
+                    "params_path": "../params.yaml",
+                    "seed": "${notebooks.slot_solvers.seed}",
+                    "n_p2_states": "${notebooks.slot_solvers.n_p2_states}",
+                    "n_p3_states": "${notebooks.slot_solvers.n_p3_states}",
+                    "out_png": "../figures/slot_solvers.png",
+                    "out_csv": "../figures/slot_solvers.csv",
+                },
+            ),
             "deps": _notebook_deps("slot_solvers"),
             "params": ["scenario", "channel", "energy", "noma", "notebooks.slot_solvers"],
-            "outs": [{"figures/slot_solvers.png": {"cache": False}}, {"figures/slot_solvers.csv": {"cache": False}},
-                     f"{nb}/slot_solvers.ipynb"],
+            "outs": [
+                {"figures/slot_solvers.png": {"cache": False}},
+                {"figures/slot_solvers.csv": {"cache": False}},
+                f"{nb}/slot_solvers.ipynb",
+            ],
         },
         "planning": {
-            "cmd": _notebook_cmd("planning", "paper", {"params_path": "../params.yaml",
-                                                       "out_png": "../figures/planning.png",
-                                                       "out_csv": "../figures/planning.csv"}),
+            "cmd": _notebook_cmd(
+                "planning",
+                "paper",
+                {
+                    "params_path": "../params.yaml",
+                    "out_png": "../figures/planning.png",
+                    "out_csv": "../figures/planning.csv",
+                },
+            ),
             "deps": _notebook_deps("planning"),
             "params": _MODEL_SECTIONS,
-            "outs": [{"figures/planning.png": {"cache": False}}, {"figures/planning.csv": {"cache": False}},
-                     f"{nb}/planning.ipynb"],
+            "outs": [
+                {"figures/planning.png": {"cache": False}},
+                {"figures/planning.csv": {"cache": False}},
+                f"{nb}/planning.ipynb",
+            ],
         },
     }
 
@@ -148,7 +194,7 @@ def pipeline(profile: str) -> dict:
     if profile == "paper":
         stages.update(_exploration_stages())
     stages.update(_figure_stages(profile))
-    fig_dir = "figures" if profile == "paper" else f"../figures/{profile}"      # plots: relative to the file
+    fig_dir = "figures" if profile == "paper" else f"../figures/{profile}"  # plots: relative to the file
     plots = [{f"{fig_dir}/{csv}": {"x": x, "title": title, "template": "linear"}} for csv, (x, title) in _PLOTS.items()]
     doc = {"stages": stages, "plots": plots}
     if profile != "paper":
@@ -161,8 +207,10 @@ def pipeline(profile: str) -> dict:
 def render(profile: str) -> str:
     """The file's text (a header comment, then the YAML)."""
     where = "dvc.yaml" if profile == "paper" else f"{profile}/dvc.yaml"
-    head = (f"# {where}: the {profile} profile's pipeline. Written by `aisle experiments pipeline`\n"
-            f"# (aisle/experiments/pipeline.py): edit that, not this file.\n")
+    head = (
+        f"# {where}: the {profile} profile's pipeline. Written by `aisle experiments pipeline`\n"
+        f"# (aisle/experiments/pipeline.py): edit that, not this file.\n"
+    )
     return head + yaml.safe_dump(pipeline(profile), sort_keys=False, width=120)
 
 

@@ -28,18 +28,34 @@ from pathlib import Path
 from typing import Any
 
 from ..config import SCHEMES, Configs, ParamError, load_configs, load_params
-from ..config.fields import (AnyMapping, Integer, Integers, Names, Numbers, Optional, Points, Section, Text,
-                             param)
+from ..config.fields import AnyMapping, Integer, Integers, Names, Numbers, Optional, Points, Section, Text, param
 from ..identity import evaluation_key, training_key
 
-__all__ = ["FIGURES", "PROFILES", "Point", "Resolved", "figure_points", "all_points", "resolve", "keys",
-           "experiments_config", "ExperimentsConfig", "load"]
+__all__ = [
+    "FIGURES",
+    "PROFILES",
+    "Point",
+    "Resolved",
+    "figure_points",
+    "all_points",
+    "resolve",
+    "keys",
+    "experiments_config",
+    "ExperimentsConfig",
+    "load",
+]
 
 PROFILES = ("paper", "quick")
 #: figure -> the sweep's key in its profile block (None: the default point only), and the kind of its values
-FIGURES = {"fig4_dataset_size": ("expert_pairs", Integers(1)), "fig5_6_elements": ("elements", Integers(1)),
-           "fig7_power": ("p_max_dbm", Numbers()), "fig8_slots": ("slots", Integers(1)),
-           "fig9_start": ("starts", Points()), "trajectories": (None, None), "qos": ("min_rate_bps_hz", Numbers())}
+FIGURES = {
+    "fig4_dataset_size": ("expert_pairs", Integers(1)),
+    "fig5_6_elements": ("elements", Integers(1)),
+    "fig7_power": ("p_max_dbm", Numbers()),
+    "fig8_slots": ("slots", Integers(1)),
+    "fig9_start": ("starts", Points()),
+    "trajectories": (None, None),
+    "qos": ("min_rate_bps_hz", Numbers()),
+}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -64,11 +80,11 @@ class FigureSpec:
     name: str
     schemes: tuple
     line: str | None
-    sweeps: dict                   # profile -> tuple of sweep values (None: the default point)
-    seeds: dict                    # profile -> tuple of seeds
+    sweeps: dict  # profile -> tuple of sweep values (None: the default point)
+    seeds: dict  # profile -> tuple of seeds
 
     @classmethod
-    def parse(cls, name: str, body: Any) -> "FigureSpec":
+    def parse(cls, name: str, body: Any) -> FigureSpec:
         key = f"figures.{name}"
         sweep, kind = FIGURES[name]
         block_fields = [("seeds", tuple, param(Integers(0)))]
@@ -83,9 +99,13 @@ class FigureSpec:
         for s in spec.schemes + ((line,) if line else ()):
             if s not in SCHEMES:
                 raise ParamError(f"{key}.schemes", f"unknown scheme {s!r}; known: {sorted(SCHEMES)}")
-        return cls(name, spec.schemes, line,
-                   {p: getattr(getattr(spec, p), sweep) if sweep else (None,) for p in PROFILES},
-                   {p: getattr(spec, p).seeds for p in PROFILES})
+        return cls(
+            name,
+            spec.schemes,
+            line,
+            {p: getattr(getattr(spec, p), sweep) if sweep else (None,) for p in PROFILES},
+            {p: getattr(spec, p).seeds for p in PROFILES},
+        )
 
 
 @dataclasses.dataclass(frozen=True)
@@ -93,7 +113,7 @@ class ExperimentsConfig:
     """The validated ``experiments`` and ``figures`` sections."""
 
     experiments: ExperimentsSection
-    figures: dict                  # name -> FigureSpec
+    figures: dict  # name -> FigureSpec
 
 
 def experiments_config(raw: dict) -> ExperimentsConfig:
@@ -130,8 +150,13 @@ class Point:
     overrides: tuple
 
     def as_dict(self) -> dict:
-        return {"figure": self.figure, "x": self.x, "scheme": self.scheme, "seed": self.seed,
-                "overrides": dict(self.overrides)}
+        return {
+            "figure": self.figure,
+            "x": self.x,
+            "scheme": self.scheme,
+            "seed": self.seed,
+            "overrides": dict(self.overrides),
+        }
 
 
 def _sweep_overrides(figure: str, x, base: Configs) -> dict:
@@ -145,7 +170,10 @@ def _sweep_overrides(figure: str, x, base: Configs) -> dict:
     if figure == "fig8_slots":
         return {"scenario.slots": x, "learning.train_slots": base.raw["scenario"]["slots"]}
     if figure == "fig9_start":
-        return {"scenario.start_xyz_m": list(x), "learning.train_start_xyz_m": list(base.raw["scenario"]["start_xyz_m"])}
+        return {
+            "scenario.start_xyz_m": list(x),
+            "learning.train_start_xyz_m": list(base.raw["scenario"]["start_xyz_m"]),
+        }
     if figure == "qos":
         return {"noma.min_rate_bps_hz": x}
     return {}
@@ -212,9 +240,16 @@ def keys(r: Resolved, code: str) -> tuple[str | None, str]:
     train_key = None
     if spec.trained:
         train_key = training_key(r.point.scheme, r.point.seed, r.lcfg.train_scenario(r.scenario), r.lcfg, code)
-    return train_key, evaluation_key(r.point.scheme, r.point.seed, r.scenario, r.lcfg, code, train_key,
-                                     planning=r.pcfg if spec.policy == "plan" else None,
-                                     climb_mps=r.lcfg.dqn.climb_mps if spec.motion == "moves" else None)
+    return train_key, evaluation_key(
+        r.point.scheme,
+        r.point.seed,
+        r.scenario,
+        r.lcfg,
+        code,
+        train_key,
+        planning=r.pcfg if spec.policy == "plan" else None,
+        climb_mps=r.lcfg.dqn.climb_mps if spec.motion == "moves" else None,
+    )
 
 
 def load(params_path: str | Path) -> dict:

@@ -30,15 +30,16 @@ from pathlib import Path
 
 import torch
 
-from ..learning.expert import load_or_generate
-from ..learning.loop import LOG_COLUMNS, format_row, time_to_converge
-from ..results import run_summary, write_json, write_slots_csv, write_text
 from ..identity import expert_key, runs_code
+from ..learning.expert import load_or_generate
+from ..learning.log import LOG_COLUMNS, format_row, time_to_converge
+from ..results import run_summary, write_json, write_slots_csv, write_text
 from ..schemes import SCHEMES, Trained, evaluate_scheme, train_scheme
 from .executor import parallel_map, scheduler_address
 from .points import all_points, keys, load, resolve
 
 __all__ = ["expert_stage", "runs_stage", "Store"]
+
 
 def _cost(r) -> float:
     """A rough cost of evaluating a point (slots, and the whole-trajectory planning), to start the
@@ -74,12 +75,22 @@ class Store:
         lines = [",".join(LOG_COLUMNS)] + [format_row(row[c] for c in LOG_COLUMNS) for row in tr.log]
         write_text(d / "training.csv", "\n".join(lines) + "\n")
         conv_ep, conv_wall = time_to_converge(tr.log)
-        write_json(d / "trained.json", {"scheme": tr.scheme, "seed": tr.seed, "obs_dim": tr.obs_dim,
-                                        "n_actions": tr.n_actions, "hidden": list(tr.hidden),
-                                        "train_wall_s": tr.train_wall_s, "converge_episode": conv_ep,
-                                        "converge_wall_s": conv_wall, "expert": tr.expert,
-                                        "training_solver_failures": tr.training_solver_failures,
-                                        "episodes": len(tr.log)})
+        write_json(
+            d / "trained.json",
+            {
+                "scheme": tr.scheme,
+                "seed": tr.seed,
+                "obs_dim": tr.obs_dim,
+                "n_actions": tr.n_actions,
+                "hidden": list(tr.hidden),
+                "train_wall_s": tr.train_wall_s,
+                "converge_episode": conv_ep,
+                "converge_wall_s": conv_wall,
+                "expert": tr.expert,
+                "training_solver_failures": tr.training_solver_failures,
+                "episodes": len(tr.log),
+            },
+        )
 
     def load_trained(self, key: str) -> Trained:
         d = self.train_dir(key)
@@ -88,12 +99,25 @@ class Store:
         import csv
 
         with open(d / "training.csv", newline="") as fh:
-            log = [{k: (float(v) if k not in ("episode", "updates", "solver_failures") else int(float(v)))
-                    for k, v in row.items()} for row in csv.DictReader(fh)]
-        return Trained(scheme=meta["scheme"], seed=meta["seed"], q_state=q_state, obs_dim=meta["obs_dim"],
-                       n_actions=meta["n_actions"], hidden=tuple(meta["hidden"]), log=log,
-                       train_wall_s=meta["train_wall_s"], expert=meta["expert"],
-                       training_solver_failures=meta["training_solver_failures"])
+            log = [
+                {
+                    k: (float(v) if k not in ("episode", "updates", "solver_failures") else int(float(v)))
+                    for k, v in row.items()
+                }
+                for row in csv.DictReader(fh)
+            ]
+        return Trained(
+            scheme=meta["scheme"],
+            seed=meta["seed"],
+            q_state=q_state,
+            obs_dim=meta["obs_dim"],
+            n_actions=meta["n_actions"],
+            hidden=tuple(meta["hidden"]),
+            log=log,
+            train_wall_s=meta["train_wall_s"],
+            expert=meta["expert"],
+            training_solver_failures=meta["training_solver_failures"],
+        )
 
     def prune(self, train_keys: set, eval_keys: set) -> int:
         """Remove entries no point refers to; returns how many."""
@@ -108,8 +132,9 @@ class Store:
         return gone
 
 
-def expert_stage(params_path: str | Path, profile: str, out_dir: str | Path, workers: int | None = None,
-                 progress: bool = False) -> list[dict]:
+def expert_stage(
+    params_path: str | Path, profile: str, out_dir: str | Path, workers: int | None = None, progress: bool = False
+) -> list[dict]:
     """Make every expert file the profile's trained points need (see the module docstring).
 
     Returns
@@ -128,14 +153,16 @@ def expert_stage(params_path: str | Path, profile: str, out_dir: str | Path, wor
         pairs = max(r.lcfg.expert_pairs, need.get(fp, (None, None, 0))[2])
         need[fp] = (train_sc, r.lcfg, pairs)
     out, keep = [], set()
-    for fp, (train_sc, lcfg, pairs) in need.items():
+    for train_sc, lcfg, pairs in need.values():
         t0 = time.perf_counter()
-        data, path = load_or_generate(out_dir, train_sc, lcfg.expert_seed, pairs,
-                                      workers or lcfg.workers, progress, warm_start=lcfg.warm_start)
+        data, path = load_or_generate(
+            out_dir, train_sc, lcfg.expert_seed, pairs, workers or lcfg.workers, progress, warm_start=lcfg.warm_start
+        )
         keep.add(path.name)
-        out.append({"path": str(path), "pairs": len(data), "episodes": data.n_episodes,
-                    "wall_s": time.perf_counter() - t0})
-    for stale in Path(out_dir).glob("expert-*.npz"):      # made for another scenario or other code
+        out.append(
+            {"path": str(path), "pairs": len(data), "episodes": data.n_episodes, "wall_s": time.perf_counter() - t0}
+        )
+    for stale in Path(out_dir).glob("expert-*.npz"):  # made for another scenario or other code
         if stale.name not in keep:
             stale.unlink()
     return out
@@ -151,8 +178,15 @@ def _eval_task(task):
     return evaluate_scheme(scheme, scenario, lcfg, seed, trained=trained, planning=pcfg)
 
 
-def runs_stage(params_path: str | Path, profile: str, expert_dir: str | Path, out_dir: str | Path,
-               workers: int | None = None, scheduler: str | None = None, progress: bool = False) -> dict:
+def runs_stage(
+    params_path: str | Path,
+    profile: str,
+    expert_dir: str | Path,
+    out_dir: str | Path,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    progress: bool = False,
+) -> dict:
     """Compute every point not in the store yet (see the module docstring).
 
     Returns
@@ -177,11 +211,24 @@ def runs_stage(params_path: str | Path, profile: str, expert_dir: str | Path, ou
             continue
         seen.add(tk)
         train_sc = r.lcfg.train_scenario(r.scenario)
-        expert, _ = load_or_generate(expert_dir, train_sc, r.lcfg.expert_seed, r.lcfg.expert_pairs,
-                                     warm_start=r.lcfg.warm_start, allow_generate=False)
+        expert, _ = load_or_generate(
+            expert_dir,
+            train_sc,
+            r.lcfg.expert_seed,
+            r.lcfg.expert_pairs,
+            warm_start=r.lcfg.warm_start,
+            allow_generate=False,
+        )
         todo_train.append((tk, (r.point.scheme, r.scenario, r.lcfg, r.point.seed, expert)))
-    parallel_map(_train_task, [t for _, t in todo_train], workers, scheduler, progress, "train",
-                 on_result=lambda i, tr: store.save_trained(todo_train[i][0], tr))      # saved as they come
+    parallel_map(
+        _train_task,
+        [t for _, t in todo_train],
+        workers,
+        scheduler,
+        progress,
+        "train",
+        on_result=lambda i, tr: store.save_trained(todo_train[i][0], tr),
+    )  # saved as they come
     t1 = time.perf_counter()
     # evaluations, one per key
     todo_eval, seen = [], set()
@@ -191,7 +238,7 @@ def runs_stage(params_path: str | Path, profile: str, expert_dir: str | Path, ou
         seen.add(ek)
         tr = store.load_trained(tk) if tk is not None else None
         todo_eval.append((ek, tk, r, (r.point.scheme, r.scenario, r.lcfg, r.pcfg, r.point.seed, tr)))
-    todo_eval.sort(key=lambda e: -_cost(e[2]))                                  # the longest first
+    todo_eval.sort(key=lambda e: -_cost(e[2]))  # the longest first
 
     def save(i, result):
         ek, tk, r, task = todo_eval[i]
@@ -204,14 +251,34 @@ def runs_stage(params_path: str | Path, profile: str, expert_dir: str | Path, ou
     pruned = store.prune(train_keys, eval_keys)
     index = [{**r.point.as_dict(), "train_key": tk, "eval_key": ek} for r, tk, ek in keyed]
     write_json(store.root / "index.json", {"profile": profile, "code": code, "points": index})
-    return {"points": len(points), "trainings": len(todo_train), "trainings_reused": len(train_keys) - len(todo_train),
-            "evaluations": len(todo_eval), "evaluations_reused": len(eval_keys) - len(todo_eval), "pruned": pruned,
-            "train_wall_s": t1 - t0, "eval_wall_s": t2 - t1}
+    return {
+        "points": len(points),
+        "trainings": len(todo_train),
+        "trainings_reused": len(train_keys) - len(todo_train),
+        "evaluations": len(todo_eval),
+        "evaluations_reused": len(eval_keys) - len(todo_eval),
+        "pruned": pruned,
+        "train_wall_s": t1 - t0,
+        "eval_wall_s": t2 - t1,
+    }
 
 
 def _save_eval(store: Store, ek, tk, r, trained, episode, eval_wall, plan_info) -> None:
     d = store.eval_dir(ek)
     d.mkdir(parents=True, exist_ok=True)
     write_slots_csv(d / "slots.csv", r.scenario, episode)
-    write_json(d / "summary.json", run_summary(r.scenario, r.point.scheme, r.point.seed, episode, eval_wall,
-                                               trained, plan_info, train_key=tk, eval_key=ek, params=r.raw))
+    write_json(
+        d / "summary.json",
+        run_summary(
+            r.scenario,
+            r.point.scheme,
+            r.point.seed,
+            episode,
+            eval_wall,
+            trained,
+            plan_info,
+            train_key=tk,
+            eval_key=ek,
+            params=r.raw,
+        ),
+    )

@@ -4,7 +4,7 @@ Every agent is a :class:`~aisle.learning.networks.QNetwork`, replay buffers
 (:class:`~aisle.learning.replay.ReplayBuffer`) and one update rule, written out below top to
 bottom. They take any environment with a ``Discrete`` action space and a flat ``Box`` state.
 
-IQ-Learn (Garg et al., NeurIPS 2021; paper eq. 18; SPEC §7), discrete soft-Q:
+IQ-Learn (Garg et al., NeurIPS 2021; paper eq. 18; docs/model.md, IQ-Learn), discrete soft-Q:
 
 - soft value V(s) = alpha logsumexp(Q(s, .)/alpha), policy softmax(Q/alpha), alpha fixed;
 - implicit reward r(s, a) = Q(s, a) - gamma (1 - done) V(s');
@@ -18,13 +18,13 @@ IQ-Learn (Garg et al., NeurIPS 2021; paper eq. 18; SPEC §7), discrete soft-Q:
 DQN (Mnih et al. 2015) and double DQN (van Hasselt et al. 2016): Huber TD loss against a target
 network copied every ``target_update`` updates; the bootstrap action is the target network's
 argmax (DQN) or the online network's (double DQN). The replay starts with the expert's transitions
-and grows (SPEC §8).
+and grows (docs/model.md, schemes).
 """
 
 from __future__ import annotations
 
 import copy
-from typing import Mapping
+from collections.abc import Mapping
 
 import numpy as np
 import torch
@@ -44,9 +44,16 @@ def soft_value(q: torch.Tensor, alpha: float) -> torch.Tensor:
     return alpha * torch.logsumexp(q / alpha, dim=1)
 
 
-def iq_loss(q_net: QNetwork, target_net: QNetwork | None, batch: Mapping[str, torch.Tensor],
-            is_expert: torch.Tensor, gamma: float, alpha: float, chi_c: float,
-            variant: str = "value") -> tuple[torch.Tensor, dict]:
+def iq_loss(
+    q_net: QNetwork,
+    target_net: QNetwork | None,
+    batch: Mapping[str, torch.Tensor],
+    is_expert: torch.Tensor,
+    gamma: float,
+    alpha: float,
+    chi_c: float,
+    variant: str = "value",
+) -> tuple[torch.Tensor, dict]:
     """IQ-Learn's loss for one mixed batch (the negated eq. 18 with the chi^2 phi).
 
     Parameters
@@ -77,24 +84,29 @@ def iq_loss(q_net: QNetwork, target_net: QNetwork | None, batch: Mapping[str, to
         with torch.no_grad():
             v_next = soft_value(target_net(batch["next_obs"]), alpha)
     y = (1.0 - batch["done"]) * gamma * v_next
-    reward = q_sa - y                                     # implicit reward r(s, a)
+    reward = q_sa - y  # implicit reward r(s, a)
     expert_term = -reward[is_expert].mean()
     rows = torch.ones_like(is_expert) if variant == "value" else is_expert
     value_term = (v - y)[rows].mean()
     chi2_term = (reward[is_expert] ** 2).mean() / (4.0 * chi_c)
     loss = expert_term + value_term + chi2_term
-    info = {"expert_term": expert_term, "value_term": value_term, "chi2_term": chi2_term,
-            "expert_reward": reward[is_expert].mean()}
+    info = {
+        "expert_term": expert_term,
+        "value_term": value_term,
+        "chi2_term": chi2_term,
+        "expert_reward": reward[is_expert].mean(),
+    }
     return loss, {k: float(v.detach()) for k, v in info.items()}
 
 
-def td_loss(q_net: QNetwork, target_net: QNetwork, batch: Mapping[str, torch.Tensor], gamma: float,
-            double: bool) -> torch.Tensor:
+def td_loss(
+    q_net: QNetwork, target_net: QNetwork, batch: Mapping[str, torch.Tensor], gamma: float, double: bool
+) -> torch.Tensor:
     """Huber TD loss of DQN (``double=False``) or double DQN (``double=True``)."""
     q_sa = q_net(batch["obs"]).gather(1, batch["action"][:, None]).squeeze(1)
     with torch.no_grad():
         q_next_target = target_net(batch["next_obs"])
-        if double:   # the online network picks the action, the target network values it
+        if double:  # the online network picks the action, the target network values it
             pick = q_net(batch["next_obs"]).argmax(dim=1, keepdim=True)
             q_next = q_next_target.gather(1, pick).squeeze(1)
         else:
@@ -146,8 +158,12 @@ class _QAgent:
             self.target.load_state_dict(self.q.state_dict())
 
     def state_dict(self) -> dict:
-        return {"q": self.q.state_dict(), "target": None if self.target is None else self.target.state_dict(),
-                "opt": self.opt.state_dict(), "updates": self.updates}
+        return {
+            "q": self.q.state_dict(),
+            "target": None if self.target is None else self.target.state_dict(),
+            "opt": self.opt.state_dict(),
+            "updates": self.updates,
+        }
 
     def load_state_dict(self, state: dict) -> None:
         self.q.load_state_dict(state["q"])
@@ -177,8 +193,19 @@ class IQLearn(_QAgent):
     generator : torch.Generator
     """
 
-    def __init__(self, obs_dim: int, n_actions: int, expert: Mapping[str, np.ndarray], gamma: float,
-                 batch: int, hidden, iq, online_capacity: int, learn_start: int, generator: torch.Generator):
+    def __init__(
+        self,
+        obs_dim: int,
+        n_actions: int,
+        expert: Mapping[str, np.ndarray],
+        gamma: float,
+        batch: int,
+        hidden,
+        iq,
+        online_capacity: int,
+        learn_start: int,
+        generator: torch.Generator,
+    ):
         super().__init__(obs_dim, n_actions, hidden, iq.lr, generator)
         self.gamma, self.batch, self.cfg = gamma, batch, iq
         self.alpha = iq.temperature
@@ -212,8 +239,7 @@ class IQLearn(_QAgent):
         is_expert = torch.zeros(len(batch["action"]), dtype=torch.bool)
         is_expert[: len(parts[0]["action"])] = True
         variant = "value_expert" if offline else self.cfg.loss
-        loss, info = iq_loss(self.q, self.target, batch, is_expert, self.gamma, self.alpha,
-                             self.cfg.chi_c, variant)
+        loss, info = iq_loss(self.q, self.target, batch, is_expert, self.gamma, self.alpha, self.cfg.chi_c, variant)
         self._step(loss)
         self._sync_target(self.cfg.target_update)
         info["loss"] = float(loss.detach())
@@ -248,9 +274,20 @@ class DQN(_QAgent):
     generator : torch.Generator
     """
 
-    def __init__(self, obs_dim: int, n_actions: int, seed_transitions: Mapping[str, np.ndarray], gamma: float,
-                 batch: int, hidden, dqn, capacity: int, double: bool, total_steps: int,
-                 generator: torch.Generator):
+    def __init__(
+        self,
+        obs_dim: int,
+        n_actions: int,
+        seed_transitions: Mapping[str, np.ndarray],
+        gamma: float,
+        batch: int,
+        hidden,
+        dqn,
+        capacity: int,
+        double: bool,
+        total_steps: int,
+        generator: torch.Generator,
+    ):
         super().__init__(obs_dim, n_actions, hidden, dqn.lr, generator)
         self.gamma, self.batch, self.cfg, self.double = gamma, batch, dqn, double
         self.total_steps = total_steps
@@ -259,7 +296,7 @@ class DQN(_QAgent):
         s = seed_transitions
         self.replay.extend(s["obs"], s["action"], s["reward"], s["next_obs"], s["done"])
         self.learn_start = dqn.learn_start
-        self.steps = 0                      # online transitions seen, for epsilon and learn_start
+        self.steps = 0  # online transitions seen, for epsilon and learn_start
 
     @property
     def epsilon(self) -> float:
@@ -302,7 +339,7 @@ class GreedyQ(_QAgent):
         super().__init__(obs_dim, n_actions, hidden, 1e-3, torch.Generator().manual_seed(0))
 
     @classmethod
-    def from_state(cls, obs_dim: int, n_actions: int, hidden, q_state: dict) -> "GreedyQ":
+    def from_state(cls, obs_dim: int, n_actions: int, hidden, q_state: dict) -> GreedyQ:
         agent = cls(obs_dim, n_actions, hidden)
         agent.q.load_state_dict(q_state)
         return agent

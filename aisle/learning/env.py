@@ -1,4 +1,4 @@
-"""The association MDP as a gymnasium environment (paper §III-A, SPEC §7).
+"""The association MDP as a gymnasium environment (paper §III-A; docs/model.md, the MDP).
 
 State: the UAV position normalised to [0, 1]^3 (x / X, y / Y, (z - Z_min) / (Z_max - Z_min)),
 with t/T appended when ``time_feature`` is on. An episode is T slots from the start.
@@ -29,12 +29,13 @@ import math
 import gymnasium as gym
 import numpy as np
 
+from ..config import Scenario
 from ..model.associations import all_associations, best_index
 from ..model.channel import composite_gain
-from ..config import Scenario
 from ..model.energy import flight_power, min_power_speed
 from ..model.noma import order_by_gain
-from ..slot.run import SlotRecord, run_fixed_slot, run_slot
+from ..slot.pool import SlotJob
+from ..slot.run import SlotRecord
 
 __all__ = ["UavEnv", "normalise_position", "move_set", "HEADINGS"]
 
@@ -51,7 +52,7 @@ def normalise_position(scenario: Scenario, xyz: np.ndarray) -> np.ndarray:
 
 
 def move_set(scenario: Scenario, climb_mps: float) -> np.ndarray:
-    """The discrete moves of TDQ and TPS (SPEC §8): 8 headings x {the power-minimising speed,
+    """The discrete moves of TDQ and TPS (docs/model.md, schemes): 8 headings x {the power-minimising speed,
     V_max} x {climb, level, descend}.
 
     A climb or descent is ``climb_mps * tau`` vertically; the horizontal step is shortened where
@@ -68,7 +69,7 @@ def move_set(scenario: Scenario, climb_mps: float) -> np.ndarray:
     for h in HEADINGS:
         for v in speeds:
             for dz in (climb_mps * tau, 0.0, -climb_mps * tau):
-                rho = min(v * tau, math.sqrt(max(step ** 2 - dz ** 2, 0.0)))
+                rho = min(v * tau, math.sqrt(max(step**2 - dz**2, 0.0)))
                 out.append((rho * math.cos(h), rho * math.sin(h), dz))
     return np.array(out)
 
@@ -110,10 +111,20 @@ class UavEnv(gym.Env):
 
     metadata = {"render_modes": []}
 
-    def __init__(self, scenario: Scenario, moves: np.ndarray | None = None, p3_method: str = "penalty_sca",
-                 fix_order: bool = False, reward: str = "ee", reward_scale: float = 1.0,
-                 time_feature: bool = False, cache_size: int = 200_000,
-                 cache: collections.OrderedDict | None = None, pool=None, warm_start: bool = False):
+    def __init__(
+        self,
+        scenario: Scenario,
+        moves: np.ndarray | None = None,
+        p3_method: str = "penalty_sca",
+        fix_order: bool = False,
+        reward: str = "ee",
+        reward_scale: float = 1.0,
+        time_feature: bool = False,
+        cache_size: int = 200_000,
+        cache: collections.OrderedDict | None = None,
+        pool=None,
+        warm_start: bool = False,
+    ):
         if reward not in ("ee", "sum_rate"):
             raise ValueError(f"reward: must be 'ee' or 'sum_rate' (got {reward!r})")
         self.scenario = scenario
@@ -128,12 +139,12 @@ class UavEnv(gym.Env):
         self.time_feature = time_feature
         self.observation_space = gym.spaces.Box(0.0, 1.0, shape=(4 if time_feature else 3,), dtype=np.float32)
         self.action_space = gym.spaces.Discrete(len(self.assocs) * self.n_moves)
-        self._cache: collections.OrderedDict = collections.OrderedDict() if cache is None else cache
+        self.cache: collections.OrderedDict = collections.OrderedDict() if cache is None else cache
         self._cache_size = cache_size
         self.pool = pool
         self.warm_start = warm_start
-        self._here: dict = {}          # action -> record, evaluated at the current state
-        self._before: dict = {}        # the same, at the last state
+        self._here: dict = {}  # action -> record, evaluated at the current state
+        self._before: dict = {}  # the same, at the last state
         self._last: SlotRecord | None = None
         self.cache_hits = 0
         self.uav = np.asarray(scenario.start_xyz, dtype=float).copy()
@@ -179,15 +190,23 @@ class UavEnv(gym.Env):
         self.prev_velocity = rec.velocity_xy.copy()
         self.t += 1
         end = self.t >= self.scenario.slots
-        return (self.observation(), self.reward_of(rec), end and self.time_feature,
-                end and not self.time_feature, {"record": rec})
+        return (
+            self.observation(),
+            self.reward_of(rec),
+            end and self.time_feature,
+            end and not self.time_feature,
+            {"record": rec},
+        )
 
-    def set_state(self, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None = None, t: int = 0) -> None:
-        """Put the UAV at ``uav_xyz`` at slot ``t`` (to evaluate actions from any state)."""
+    def set_state(
+        self, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None = None, t: int = 0, last: SlotRecord | None = None
+    ) -> None:
+        """Put the UAV at ``uav_xyz`` at slot ``t`` (to evaluate actions from any state); ``last``
+        is the record of the slot before, whose order and powers warm-start this one."""
         self.uav = np.asarray(uav_xyz, dtype=float).copy()
         self.prev_velocity = None if prev_velocity is None else np.asarray(prev_velocity, dtype=float).copy()
         self.t = int(t)
-        self._here, self._before, self._last = {}, {}, None
+        self._here, self._before, self._last = {}, {}, last
 
     # ------------------------------------------------------------------ the slot
     def observation(self) -> np.ndarray:
@@ -209,8 +228,9 @@ class UavEnv(gym.Env):
         uav = self.uav if uav is None else np.asarray(uav, dtype=float)
         p = uav + self.moves[move]
         s = self.scenario
-        return np.array([min(max(p[0], 0.0), s.area_m[0]), min(max(p[1], 0.0), s.area_m[1]),
-                         min(max(p[2], s.z_min_m), s.z_max_m)])
+        return np.array(
+            [min(max(p[0], 0.0), s.area_m[0]), min(max(p[1], 0.0), s.area_m[1]), min(max(p[2], s.z_min_m), s.z_max_m)]
+        )
 
     def episode_order(self, assoc: np.ndarray) -> np.ndarray:
         """FSD's order: fixed at the first slot (ascending gain at the start, first association)."""
@@ -230,34 +250,37 @@ class UavEnv(gym.Env):
         order = self.episode_order(assoc) if self.fix_order else None
         pv = self.prev_velocity
         start = self._start(action)
-        key = (self.uav.tobytes(), None if (pv is None or self.moves is not None) else pv.tobytes(), action,
-               None if order is None else order.tobytes(),
-               None if start is None else start[0].tobytes() + start[1].tobytes())
+        key = (
+            self.uav.tobytes(),
+            None if (pv is None or self.moves is not None) else pv.tobytes(),
+            action,
+            None if order is None else order.tobytes(),
+            None if start is None else start[0].tobytes() + start[1].tobytes(),
+        )
         if self.moves is None:
-            job = ("p2", self.uav, pv, assoc, self.p3_method, order, start)
+            job = SlotJob("p2", self.uav, pv, assoc, self.p3_method, order, start)
         else:
-            job = ("fixed", self.uav, self.target_position(move), assoc, self.p3_method, order, start)
+            job = SlotJob("fixed", self.uav, self.target_position(move), assoc, self.p3_method, order, start)
         return key, job
 
     def _remember(self, key, rec: SlotRecord) -> None:
-        self._cache[key] = rec
-        if len(self._cache) > self._cache_size:
-            self._cache.popitem(last=False)
+        self.cache[key] = rec
+        if len(self.cache) > self._cache_size:
+            self.cache.popitem(last=False)
 
     def _lookup(self, key) -> SlotRecord | None:
-        rec = self._cache.get(key)
+        rec = self.cache.get(key)
         if rec is not None:
-            self._cache.move_to_end(key)
+            self.cache.move_to_end(key)
             self.cache_hits += 1
         return rec
 
     def slot_record(self, action: int) -> SlotRecord:
         """The record ``action`` would give from the current state (memoised)."""
-        key, (kind, uav, other, assoc, p3_method, order, start) = self._key_and_job(action)
+        key, job = self._key_and_job(action)
         rec = self._lookup(key)
         if rec is None:
-            fn = run_slot if kind == "p2" else run_fixed_slot
-            rec = fn(self.scenario, uav, other, assoc, p3_method=p3_method, order=order, start=start)
+            rec = job.run(self.scenario)
             self._remember(key, rec)
         self._here[action] = rec
         return rec
@@ -270,7 +293,7 @@ class UavEnv(gym.Env):
         keyed = [self._key_and_job(a) for a in range(n)]
         recs = [self._lookup(key) for key, _ in keyed]
         todo = [a for a in range(n) if recs[a] is None]
-        for a, rec in zip(todo, self.pool.map([keyed[a][1] for a in todo])):
+        for a, rec in zip(todo, self.pool.map([keyed[a][1] for a in todo]), strict=False):
             recs[a] = rec
             self._remember(keyed[a][0], rec)
         self._here.update(enumerate(recs))

@@ -1,4 +1,4 @@
-"""Expert data: traversal episodes from random starts (paper §IV-A, SPEC §7).
+"""Expert data: traversal episodes from random starts (paper §IV-A; docs/model.md, expert data).
 
 An expert episode starts at a random point of the area (x, y uniform, altitude uniform in
 [Z_min, Z_max]) at least one slot's reach (tau V_max) from the training start L0, and runs T
@@ -48,8 +48,15 @@ from ..config import Scenario
 from ..identity import expert_inputs, expert_key
 from .env import UavEnv, normalise_position
 
-__all__ = ["ExpertData", "expert_path", "generate", "load_or_generate", "episode_start", "expert_episode",
-           "joint_transitions"]
+__all__ = [
+    "ExpertData",
+    "expert_path",
+    "generate",
+    "load_or_generate",
+    "episode_start",
+    "expert_episode",
+    "joint_transitions",
+]
 
 _ARRAYS = ("pos", "prev_velocity", "action", "next_pos", "reward_ee", "sum_rate", "done", "episode", "t")
 
@@ -76,13 +83,13 @@ class ExpertData:
     def n_episodes(self) -> int:
         return int(self.episode.max()) + 1 if len(self) else 0
 
-    def prefix(self, pairs: int) -> "ExpertData":
+    def prefix(self, pairs: int) -> ExpertData:
         """The first ``pairs`` transitions."""
         if pairs > len(self):
             raise ValueError(f"pairs: {pairs} requested, the set holds {len(self)}")
         return ExpertData(**{a: getattr(self, a)[:pairs] for a in _ARRAYS}, meta=dict(self.meta))
 
-    def select(self, mask: np.ndarray) -> "ExpertData":
+    def select(self, mask: np.ndarray) -> ExpertData:
         """The rows where ``mask`` is true (e.g. some episodes held out)."""
         return ExpertData(**{a: getattr(self, a)[mask] for a in _ARRAYS}, meta=dict(self.meta))
 
@@ -93,8 +100,12 @@ class ExpertData:
             obs = np.column_stack([obs, self.t / scenario.slots])
             nxt = np.column_stack([nxt, (self.t + 1) / scenario.slots])
         done = self.done.astype(np.float32) if time_feature else np.zeros(len(self), np.float32)
-        return {"obs": obs.astype(np.float32), "action": self.action.astype(np.int64),
-                "next_obs": nxt.astype(np.float32), "done": done}
+        return {
+            "obs": obs.astype(np.float32),
+            "action": self.action.astype(np.int64),
+            "next_obs": nxt.astype(np.float32),
+            "done": done,
+        }
 
     def save(self, path: str | Path) -> None:
         """Write atomically (a temporary file renamed into place)."""
@@ -105,12 +116,12 @@ class ExpertData:
         os.replace(tmp, path)
 
     @classmethod
-    def load(cls, path: str | Path) -> "ExpertData":
+    def load(cls, path: str | Path) -> ExpertData:
         with np.load(path, allow_pickle=False) as z:
             return cls(**{a: z[a] for a in _ARRAYS}, meta=json.loads(str(z["meta"])))
 
     @classmethod
-    def concatenate(cls, parts: list["ExpertData"], meta: dict) -> "ExpertData":
+    def concatenate(cls, parts: list[ExpertData], meta: dict) -> ExpertData:
         return cls(**{a: np.concatenate([getattr(p, a) for p in parts]) for a in _ARRAYS}, meta=meta)
 
 
@@ -143,16 +154,30 @@ def expert_episode(scenario: Scenario, expert_seed: int, k: int, warm_start: boo
         action = env.expert_action()
         _, _, _, _, info = env.step(action)
         rec = info["record"]
-        for a, v in (("pos", pos), ("prev_velocity", pv), ("action", action), ("next_pos", rec.position),
-                     ("reward_ee", rec.ee), ("sum_rate", rec.sum_rate), ("done", t == scenario.slots - 1),
-                     ("episode", k), ("t", t)):
+        for a, v in (
+            ("pos", pos),
+            ("prev_velocity", pv),
+            ("action", action),
+            ("next_pos", rec.position),
+            ("reward_ee", rec.ee),
+            ("sum_rate", rec.sum_rate),
+            ("done", t == scenario.slots - 1),
+            ("episode", k),
+            ("t", t),
+        ):
             rows[a].append(v)
     dtypes = {"action": np.int64, "done": bool, "episode": np.int64, "t": np.int64}
     return ExpertData(**{a: np.asarray(v, dtype=dtypes.get(a, float)) for a, v in rows.items()}, meta={})
 
 
-def generate(scenario: Scenario, expert_seed: int, episodes: range, workers: int = 1,
-             progress: bool = False, warm_start: bool = False) -> list[ExpertData]:
+def generate(
+    scenario: Scenario,
+    expert_seed: int,
+    episodes: range,
+    workers: int = 1,
+    progress: bool = False,
+    warm_start: bool = False,
+) -> list[ExpertData]:
     """Expert episodes ``episodes`` (indices), on ``workers`` processes (joblib, loky).
 
     The result does not depend on ``workers``: each episode is a function of its index.
@@ -165,13 +190,21 @@ def generate(scenario: Scenario, expert_seed: int, episodes: range, workers: int
         it = (expert_episode(scenario, expert_seed, k, warm_start) for k in episodes)
     else:
         it = Parallel(n_jobs=min(workers, len(episodes)), return_as="generator")(
-            delayed(expert_episode)(scenario, expert_seed, k, warm_start) for k in episodes)
+            delayed(expert_episode)(scenario, expert_seed, k, warm_start) for k in episodes
+        )
     return list(tqdm(it, total=len(episodes), desc="expert", unit="ep", disable=not progress, leave=False))
 
 
-def load_or_generate(expert_dir: str | Path, scenario: Scenario, expert_seed: int, pairs: int,
-                     workers: int = 1, progress: bool = False, warm_start: bool = False,
-                     allow_generate: bool = True) -> tuple[ExpertData, Path]:
+def load_or_generate(
+    expert_dir: str | Path,
+    scenario: Scenario,
+    expert_seed: int,
+    pairs: int,
+    workers: int = 1,
+    progress: bool = False,
+    warm_start: bool = False,
+    allow_generate: bool = True,
+) -> tuple[ExpertData, Path]:
     """The first ``pairs`` expert transitions for ``scenario`` (its ``slots`` is the episode length).
 
     Reads ``<expert_dir>/expert-<key>.npz``; if it holds fewer episodes than needed, the
@@ -189,25 +222,34 @@ def load_or_generate(expert_dir: str | Path, scenario: Scenario, expert_seed: in
     need = math.ceil(pairs / scenario.slots)
     have = ExpertData.load(path) if path.is_file() else None
     if have is not None and have.meta.get("key") != fp:
-        have = None                                   # a stale or foreign file: make it again
+        have = None  # a stale or foreign file: make it again
     have_eps = have.n_episodes if have is not None else 0
     if have_eps < need and not allow_generate:
-        raise FileNotFoundError(f"{path}: the expert set of this scenario holds {have_eps} of the {need} episodes "
-                                f"needed (run the expert stage first)")
+        raise FileNotFoundError(
+            f"{path}: the expert set of this scenario holds {have_eps} of the {need} episodes "
+            f"needed (run the expert stage first)"
+        )
     if have_eps < need:
         t0 = time.perf_counter()
         parts = generate(scenario, expert_seed, range(have_eps, need), workers, progress, warm_start)
         wall = time.perf_counter() - t0 + (have.meta.get("wall_s", 0.0) if have is not None else 0.0)
-        meta = {"key": fp, "inputs": expert_inputs(scenario, expert_seed, warm_start),
-                "expert_seed": int(expert_seed), "warm_start": bool(warm_start), "slots": scenario.slots,
-                "episodes": need, "wall_s": wall, "workers": workers}
+        meta = {
+            "key": fp,
+            "inputs": expert_inputs(scenario, expert_seed, warm_start),
+            "expert_seed": int(expert_seed),
+            "warm_start": bool(warm_start),
+            "slots": scenario.slots,
+            "episodes": need,
+            "wall_s": wall,
+            "workers": workers,
+        }
         have = ExpertData.concatenate(([have] if have is not None else []) + parts, meta)
         have.save(path)
     return have.prefix(pairs), path
 
 
 def joint_transitions(expert: ExpertData, env: UavEnv) -> dict[str, np.ndarray]:
-    """The expert's transitions as true transitions of a move-set env (TDQ, TPS; SPEC §8).
+    """The expert's transitions as true transitions of a move-set env (TDQ, TPS; docs/model.md, DQN).
 
     Each expert slot (L[t], association, L[t+1]) becomes the joint action (association, the move
     whose target lies nearest to the expert's L[t+1]); the next state is where that move goes and the

@@ -13,17 +13,15 @@ import contextlib
 import math
 import os
 import time
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable, Sequence
 
 import numpy as np
 import torch
 
-__all__ = ["train", "train_offline", "greedy_episode", "LOG_COLUMNS", "CheckpointError", "format_row",
-           "time_to_converge"]
+from .log import LOG_COLUMNS, format_row
 
-#: Columns of training.csv.
-LOG_COLUMNS = ("episode", "total_ee", "total_reward", "wall_s", "updates", "loss", "epsilon", "solver_failures")
+__all__ = ["train", "train_offline", "greedy_episode", "CheckpointError", "load_checkpoint"]
 
 
 class CheckpointError(ValueError):
@@ -39,11 +37,6 @@ def single_thread():
         yield
     finally:
         torch.set_num_threads(before)
-
-
-def format_row(values) -> str:
-    """One CSV line; floats in their shortest exact form (``repr``)."""
-    return ",".join(repr(float(v)) if isinstance(v, (float, np.floating)) else str(v) for v in values)
 
 
 def _save(path: Path, state: dict) -> None:
@@ -66,10 +59,21 @@ def load_checkpoint(path: Path, run_key: str | None) -> dict:
     return state
 
 
-def train(env, agent, episodes: int, rng: np.random.Generator, *, start_xyz=None,
-          checkpoint: str | Path | None = None, checkpoint_every: int = 5, resume: bool = False,
-          run_key: str | None = None, log_path: str | Path | None = None, progress: bool = False,
-          on_episode: Callable[[int, dict], None] | None = None) -> list[dict]:
+def train(
+    env,
+    agent,
+    episodes: int,
+    rng: np.random.Generator,
+    *,
+    start_xyz=None,
+    checkpoint: str | Path | None = None,
+    checkpoint_every: int = 5,
+    resume: bool = False,
+    run_key: str | None = None,
+    log_path: str | Path | None = None,
+    progress: bool = False,
+    on_episode: Callable[[int, dict], None] | None = None,
+) -> list[dict]:
     """Train ``agent`` online in ``env`` for ``episodes`` episodes.
 
     Each step: the agent acts (its exploration policy), the transition is stored, and once the
@@ -135,20 +139,33 @@ def train(env, agent, episodes: int, rng: np.random.Generator, *, start_xyz=None
                     if agent.ready():
                         losses.append(agent.update(rng)["loss"])
                     obs, total_reward, done = next_obs, total_reward + reward, terminated or truncated
-                row = {"episode": episode, "total_ee": float(getattr(env, "total_ee", total_reward)),
-                       "total_reward": float(total_reward), "wall_s": wall_before + time.perf_counter() - t0,
-                       "updates": agent.updates, "loss": float(np.mean(losses)) if losses else math.nan,
-                       "epsilon": float(getattr(agent, "epsilon", 0.0)),
-                       "solver_failures": int(sum(r.rejected for r in getattr(env, "records", ())))}
+                row = {
+                    "episode": episode,
+                    "total_ee": float(getattr(env, "total_ee", total_reward)),
+                    "total_reward": float(total_reward),
+                    "wall_s": wall_before + time.perf_counter() - t0,
+                    "updates": agent.updates,
+                    "loss": float(np.mean(losses)) if losses else math.nan,
+                    "epsilon": float(getattr(agent, "epsilon", 0.0)),
+                    "solver_failures": int(sum(r.rejected for r in getattr(env, "records", ()))),
+                }
                 log.append(row)
                 if log_file is not None:
                     log_file.write(format_row(row[c] for c in LOG_COLUMNS) + "\n")
                     log_file.flush()
                 done_eps = episode + 1
                 if checkpoint is not None and (done_eps % checkpoint_every == 0 or done_eps == episodes):
-                    _save(Path(checkpoint), {"agent": agent.state_dict(), "rng": rng.bit_generator.state,
-                                             "log": log, "episode": done_eps, "wall_s": row["wall_s"],
-                                             "run_key": run_key})
+                    _save(
+                        Path(checkpoint),
+                        {
+                            "agent": agent.state_dict(),
+                            "rng": rng.bit_generator.state,
+                            "log": log,
+                            "episode": done_eps,
+                            "wall_s": row["wall_s"],
+                            "run_key": run_key,
+                        },
+                    )
                 bar.update(1)
                 bar.set_postfix(total_ee=f"{row['total_ee']:.4g}")
                 if on_episode is not None:
@@ -183,27 +200,3 @@ def greedy_episode(env, agent, start_xyz=None) -> float:
             total += reward
             done = terminated or truncated
     return float(getattr(env, "total_ee", total))
-
-
-def time_to_converge(log: Sequence[dict], tol: float = 0.01, last: int = 5) -> tuple[int | None, float | None]:
-    """When training converged: the first episode after which every episode's total EE stays
-    within ``tol`` (relative) of the mean of the last ``last`` episodes.
-
-    Returns
-    -------
-    episode : int or None
-        Its index (None if even the last episode lies outside the band, or the log is empty).
-    wall_s : float or None
-        The cumulative training wall time at the end of that episode (s).
-    """
-    if not log:
-        return None, None
-    ee = np.array([row["total_ee"] for row in log])
-    ref = float(np.mean(ee[-last:]))
-    inside = np.abs(ee - ref) <= tol * abs(ref)
-    if not inside[-1]:
-        return None, None
-    k = len(ee) - 1
-    while k > 0 and inside[k - 1]:
-        k -= 1
-    return int(log[k]["episode"]), float(log[k]["wall_s"])

@@ -32,7 +32,7 @@ class QNetwork(nn.Module):
         super().__init__()
         widths = [obs_dim, *hidden, n_actions]
         layers: list[nn.Module] = []
-        for k, (w_in, w_out) in enumerate(zip(widths[:-1], widths[1:])):
+        for k, (w_in, w_out) in enumerate(zip(widths[:-1], widths[1:], strict=False)):
             layers.append(nn.Linear(w_in, w_out))
             if k < len(widths) - 2:
                 layers.append(nn.ELU())

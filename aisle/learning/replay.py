@@ -29,7 +29,7 @@ class ReplayBuffer:
         self.next_obs = np.zeros((capacity, obs_dim), np.float32)
         self.done = np.zeros(capacity, np.float32)
         self.size = 0
-        self.head = 0           # next slot to write
+        self.head = 0  # next slot to write
 
     def __len__(self) -> int:
         return self.size
@@ -44,7 +44,7 @@ class ReplayBuffer:
 
     def extend(self, obs, action, reward, next_obs, done) -> None:
         """Append many transitions (arrays with a leading batch axis), in order."""
-        for row in zip(obs, action, reward, next_obs, done):
+        for row in zip(obs, action, reward, next_obs, done, strict=False):
             self.add(*row)
 
     def sample(self, rng: np.random.Generator, n: int) -> dict[str, torch.Tensor]:
@@ -55,8 +55,12 @@ class ReplayBuffer:
         return {f: torch.from_numpy(getattr(self, f)[idx]) for f in self.FIELDS}
 
     def state_dict(self) -> dict:
-        return {"capacity": self.capacity, "size": self.size, "head": self.head,
-                **{f: getattr(self, f)[: self.size].copy() for f in self.FIELDS}}
+        return {
+            "capacity": self.capacity,
+            "size": self.size,
+            "head": self.head,
+            **{f: getattr(self, f)[: self.size].copy() for f in self.FIELDS},
+        }
 
     def load_state_dict(self, state: dict) -> None:
         if state["capacity"] != self.capacity:

@@ -29,7 +29,7 @@ def all_associations(scenario: Scenario) -> np.ndarray:
 
 
 def best_index(ee: np.ndarray, floor_met: np.ndarray) -> int:
-    """The traversal's pick among candidate associations (SPEC §7, with the rate floor).
+    """The traversal's pick among candidate associations (docs/model.md, the traversal; with the rate floor).
 
     The highest slot EE among those whose powers meet the rate floor ``noma.min_rate_bps_hz``
     (P3 reports it); if none meets it, the highest EE of all (P3 then gives each candidate its best

@@ -5,22 +5,32 @@ association ``assoc`` of shape (N,) or (..., N) give per-user arrays of shape (.
 An association is an int array: ``assoc[i]`` is the IRS serving user i (C1-C2 hold by
 construction; C3 is checked by :func:`rows_per_user`).
 
-Conventions (SPEC §2): the LoS part (eq. 9) is the design channel; with the optimal phases
+Conventions (docs/model.md, channel): the LoS part (eq. 9) is the design channel; with the optimal phases
 (Theorem 1) the reflected amplitude adds coherently over the J_I x J_{s,i} elements user i
 holds, so eq. (12) carries J_I J_{s,i} (the paper's J_b J_{s,i} is a slip).
 """
 
 from __future__ import annotations
 
-from typing import NamedTuple, Sequence
+from collections.abc import Sequence
+from typing import NamedTuple
 
 import numpy as np
 
 from ..config import Scenario
 
 __all__ = [
-    "irs_load", "rows_per_user", "GainCoefficients", "gain_coefficients", "gain_terms", "link_distances",
-    "composite_gain", "gain_parts", "composite_gain_explicit", "steering_vector",
+    "irs_load",
+    "rows_per_user",
+    "GainCoefficients",
+    "gain_coefficients",
+    "gain_terms",
+    "gain_tangent",
+    "link_distances",
+    "composite_gain",
+    "gain_parts",
+    "composite_gain_explicit",
+    "steering_vector",
 ]
 
 
@@ -42,7 +52,7 @@ def irs_load(assoc: np.ndarray, n_irs: int) -> np.ndarray:
 
 
 def rows_per_user(scenario: Scenario, assoc: np.ndarray) -> np.ndarray:
-    """Rows J_{s,i} = floor(J_b / n_s) that user i gets from its IRS (SPEC §2, C3).
+    """Rows J_{s,i} = floor(J_b / n_s) that user i gets from its IRS (docs/model.md, channel; C3).
 
     Parameters
     ----------
@@ -109,15 +119,15 @@ def gain_coefficients(scenario: Scenario, assoc: np.ndarray) -> GainCoefficients
         Fields of shape (..., N); units W/W m^xi (a), W/W m^2 (b), W/W m^(1+xi/2) (d).
     """
     assoc = np.asarray(assoc)
-    elements = scenario.cols * rows_per_user(scenario, assoc)           # J_I J_si
+    elements = scenario.cols * rows_per_user(scenario, assoc)  # J_I J_si
     kappa_ug = scenario.rician_ug / (scenario.rician_ug + 1.0)
     kappa_rg = scenario.rician_rg / (scenario.rician_rg + 1.0)
     d_rg = np.linalg.norm(scenario.irs_xyz[:, None, :] - scenario.users_xyz[None, :, :], axis=-1)  # (S, N)
-    d_rg_user = d_rg[assoc, np.arange(scenario.n_users)]               # (..., N)
+    d_rg_user = d_rg[assoc, np.arange(scenario.n_users)]  # (..., N)
     beta, amp, xi_rg = scenario.beta, scenario.amplitude, scenario.pathloss_exp_rg
     a = np.broadcast_to(beta * kappa_ug, assoc.shape).astype(float)
-    b = (amp * beta * elements) ** 2 * kappa_rg / d_rg_user ** xi_rg
-    d = 2.0 * amp * beta ** 1.5 * elements * np.sqrt(kappa_ug * kappa_rg) / d_rg_user ** (xi_rg / 2.0)
+    b = (amp * beta * elements) ** 2 * kappa_rg / d_rg_user**xi_rg
+    d = 2.0 * amp * beta**1.5 * elements * np.sqrt(kappa_ug * kappa_rg) / d_rg_user ** (xi_rg / 2.0)
     return GainCoefficients(a, b, d, scenario.pathloss_exp_ug)
 
 
@@ -136,10 +146,10 @@ def link_distances(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray) -
     d_ug, d_ur : ndarray, shape (..., N)
         Distances (m).
     """
-    uav = np.asarray(uav_xyz, dtype=float)[..., None, :]                 # (..., 1, 3)
-    to_user = uav - scenario.users_xyz                                   # (..., N, 3)
+    uav = np.asarray(uav_xyz, dtype=float)[..., None, :]  # (..., 1, 3)
+    to_user = uav - scenario.users_xyz  # (..., N, 3)
     to_irs = uav - scenario.irs_xyz[np.asarray(assoc)]
-    d_ug = np.sqrt(np.einsum("...k,...k->...", to_user, to_user))        # (..., N)
+    d_ug = np.sqrt(np.einsum("...k,...k->...", to_user, to_user))  # (..., N)
     d_ur = np.sqrt(np.einsum("...k,...k->...", to_irs, to_irs))
     d_ug, d_ur = np.broadcast_arrays(d_ug, d_ur)
     return d_ug, d_ur
@@ -155,11 +165,24 @@ def gain_parts(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray) -> tu
 def gain_terms(coef: GainCoefficients, d_ug: np.ndarray, d_ur: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Eq. (24) at given distances: a/G^xi, b/R^2, d/(G^(xi/2) R), each of shape (..., N)."""
     xi = coef.xi
-    return coef.a / d_ug ** xi, coef.b / d_ur ** 2, coef.d / (d_ug ** (xi / 2.0) * d_ur)
+    return coef.a / d_ug**xi, coef.b / d_ur**2, coef.d / (d_ug ** (xi / 2.0) * d_ur)
 
 
-def composite_gain(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray,
-                   coef: GainCoefficients | None = None) -> np.ndarray:
+def gain_tangent(
+    coef: GainCoefficients, d_ug: np.ndarray, d_ur: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eq. (24)'s gain a/G^xi + b/R^2 + d/(G^(xi/2) R) at G = ``d_ug``, R = ``d_ur`` and its partial
+    derivatives in G and R (eq. 28's tangent plane), each of shape (..., N): W/W, W/W per m."""
+    a, b, d, xi = coef
+    value = a / d_ug**xi + b / d_ur**2 + d / (d_ug ** (xi / 2) * d_ur)
+    d_g = -xi * a / d_ug ** (xi + 1) - (xi / 2) * d / (d_ug ** (xi / 2 + 1) * d_ur)
+    d_r = -2 * b / d_ur**3 - d / (d_ug ** (xi / 2) * d_ur**2)
+    return value, d_g, d_r
+
+
+def composite_gain(
+    scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray, coef: GainCoefficients | None = None
+) -> np.ndarray:
     """Composite LoS channel power gain |Q_i|^2 with optimal IRS phases, eq. (12).
 
     Batched: ``uav_xyz`` (..., 3) and ``assoc`` (N,) or (..., N) broadcast, so a grid of
@@ -189,8 +212,9 @@ def composite_gain(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray,
 # ------------------------------------------------------------------------------------------
 # Explicit form: steering vectors (eqs. 3, 5), phase matrix (eqs. 6, 10), eqs. (1), (2), (4), (7)-(9)
 # ------------------------------------------------------------------------------------------
-def steering_vector(n_cols: int, n_rows: int, psi_col: float, psi_row: float, spacing_m: float,
-                    wavelength_m: float) -> np.ndarray:
+def steering_vector(
+    n_cols: int, n_rows: int, psi_col: float, psi_row: float, spacing_m: float, wavelength_m: float
+) -> np.ndarray:
     """UPA response of eqs. (3) and (5): a_cols(psi_col) kron a_rows(psi_row).
 
     ``psi_col`` is sin(theta) cos(phi) and ``psi_row`` sin(theta) sin(phi). Element (m, n)
@@ -214,12 +238,16 @@ def _horizontal_angles(dx: float, dy: float) -> tuple[float, float]:
     return dx / rho, dy / rho
 
 
-def composite_gain_explicit(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray,
-                            phases: Sequence[np.ndarray] | None = None,
-                            nlos_rng: np.random.Generator | None = None) -> np.ndarray:
+def composite_gain_explicit(
+    scenario: Scenario,
+    uav_xyz: np.ndarray,
+    assoc: np.ndarray,
+    phases: Sequence[np.ndarray] | None = None,
+    nlos_rng: np.random.Generator | None = None,
+) -> np.ndarray:
     """|O_i|^2 from the element-level model, eqs. (1)-(9).
 
-    With ``phases=None`` the phases are the optimum of Theorem 1 (eq. 10 as mended in SPEC §2:
+    With ``phases=None`` the phases are the optimum of Theorem 1 (eq. 10 as mended in docs/model.md, channel:
     phi_mn = arg h_RG,mn - arg h_UR,mn); with ``nlos_rng=None`` only the LoS parts are kept
     (eq. 9), and the result equals :func:`composite_gain`.
 
@@ -257,8 +285,9 @@ def composite_gain_explicit(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.n
         d_rg = np.linalg.norm(irs - user)
         # eq. (1): direct link, LoS phase 0
         nlos_ug = _cn(nlos_rng, ()) if nlos_rng is not None else 0.0
-        h_direct = np.sqrt(beta / d_ug ** scenario.pathloss_exp_ug) * (
-            np.sqrt(g_ug / (g_ug + 1.0)) + np.sqrt(1.0 / (g_ug + 1.0)) * nlos_ug)
+        h_direct = np.sqrt(beta / d_ug**scenario.pathloss_exp_ug) * (
+            np.sqrt(g_ug / (g_ug + 1.0)) + np.sqrt(1.0 / (g_ug + 1.0)) * nlos_ug
+        )
         # eq. (3): UAV -> IRS angles
         sin_t_ur = (uav[2] - irs[2]) / d_ur
         sin_p_ur, cos_p_ur = _horizontal_angles(irs[0] - uav[0], uav[1] - irs[1])
@@ -268,10 +297,11 @@ def composite_gain_explicit(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.n
         sin_p_rg, cos_p_rg = _horizontal_angles(user[0] - irs[0], user[1] - irs[1])
         h_rg = steering_vector(scenario.cols, j_rows[i], sin_t_rg * cos_p_rg, sin_t_rg * sin_p_rg, dsp, lam)
         # eqs. (2), (4)
-        big_h_ur = np.sqrt(beta / d_ur ** 2) * h_ur
+        big_h_ur = np.sqrt(beta / d_ur**2) * h_ur
         nlos_rg = _cn(nlos_rng, h_rg.shape) if nlos_rng is not None else 0.0
-        big_h_rg = np.sqrt(beta / d_rg ** scenario.pathloss_exp_rg) * (
-            np.sqrt(g_rg / (g_rg + 1.0)) * h_rg + np.sqrt(1.0 / (g_rg + 1.0)) * nlos_rg)
+        big_h_rg = np.sqrt(beta / d_rg**scenario.pathloss_exp_rg) * (
+            np.sqrt(g_rg / (g_rg + 1.0)) * h_rg + np.sqrt(1.0 / (g_rg + 1.0)) * nlos_rg
+        )
         # eqs. (6), (10): phase matrix
         if phases is None:
             phi = np.angle(h_rg) - np.angle(h_ur)
@@ -281,7 +311,7 @@ def composite_gain_explicit(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.n
                 raise ValueError(f"phases[{i}]: must have {h_ur.size} entries (J_I x J_si)")
         # eq. (7): A (H_RG)^H Phi H_UR, Phi diagonal
         h_cascade = scenario.amplitude * np.sum(np.conj(big_h_rg) * np.exp(1j * phi) * big_h_ur)
-        out[i] = np.abs(h_direct + h_cascade) ** 2                      # eq. (8)
+        out[i] = np.abs(h_direct + h_cascade) ** 2  # eq. (8)
     return out
 
 

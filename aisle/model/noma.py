@@ -3,16 +3,31 @@
 An *order* is a permutation of the users listing them from the one that suffers every other
 user's signal (decodes first, treating all others as noise) to the one that suffers none
 (cancels all). Its w matrix has w[j, i] = 1 when user j's signal stays as interference at user
-i, i.e. when j comes after i in the order (SPEC §3). C9 (p_j >= w[i, j] p_i) then says the
+i, i.e. when j comes after i in the order (docs/model.md, NOMA). C9 (p_j >= w[i, j] p_i) then says the
 powers do not increase along the order.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-__all__ = ["rates", "rates_w", "later_power", "sum_rate", "order_to_w", "w_to_order", "c9_violation",
-           "order_by_gain"]
+__all__ = [
+    "LN2",
+    "rates",
+    "rates_w",
+    "later_power",
+    "sum_rate",
+    "order_to_w",
+    "w_to_order",
+    "c9_violation",
+    "order_by_gain",
+]
+
+
+#: ln 2: nats per bit (the solvers work in nats, rates are in bit/s/Hz).
+LN2 = math.log(2.0)
 
 
 def rates(gains_w: np.ndarray, powers_w: np.ndarray, order: np.ndarray, noise_w: float) -> np.ndarray:
@@ -38,13 +53,13 @@ def rates(gains_w: np.ndarray, powers_w: np.ndarray, order: np.ndarray, noise_w:
         Rates in user index order (bit/s/Hz).
     """
     g, p, order = np.asarray(gains_w, float), np.asarray(powers_w, float), np.asarray(order)
-    if g.ndim == p.ndim == order.ndim == 1:      # one slot: plain indexing (the solvers' hot path)
+    if g.ndim == p.ndim == order.ndim == 1:  # one slot: plain indexing (the solvers' hot path)
         return np.log2(1.0 + p * g / (g * later_power(p, order) + noise_w))
     g, p = np.broadcast_arrays(g, p)
     order = np.broadcast_to(order, g.shape)
     g_o = np.take_along_axis(g, order, axis=-1)
     p_o = np.take_along_axis(p, order, axis=-1)
-    after = np.flip(np.cumsum(np.flip(p_o, -1), axis=-1), -1) - p_o   # powers of later users
+    after = np.flip(np.cumsum(np.flip(p_o, -1), axis=-1), -1) - p_o  # powers of later users
     r_o = np.log2(1.0 + p_o * g_o / (g_o * after + noise_w))
     out = np.empty_like(r_o)
     np.put_along_axis(out, order, r_o, axis=-1)
@@ -57,16 +72,23 @@ def later_power(powers: np.ndarray, order: np.ndarray) -> np.ndarray:
 
     Parameters
     ----------
-    powers : ndarray, shape (N,)
-    order : int ndarray, shape (N,)
+    powers : ndarray, shape (..., N)
+    order : int ndarray, shape (..., N)
 
     Returns
     -------
-    ndarray, shape (N,), in user index order
+    ndarray, shape (..., N), in user index order
     """
-    p_o = np.asarray(powers, float)[order]
-    out = np.empty_like(p_o)
-    out[order] = p_o.sum() - np.cumsum(p_o)
+    powers, order = np.asarray(powers, float), np.asarray(order)
+    if powers.ndim == order.ndim == 1:  # one slot: plain indexing (the solvers' hot path)
+        p_o = powers[order]
+        out = np.empty_like(p_o)
+        out[order] = p_o.sum() - np.cumsum(p_o)
+        return out
+    p_o = np.take_along_axis(powers, order, axis=-1)
+    tail = p_o.sum(axis=-1, keepdims=True) - np.cumsum(p_o, axis=-1)
+    out = np.empty_like(tail)
+    np.put_along_axis(out, order, tail, axis=-1)
     return out
 
 
@@ -137,7 +159,7 @@ def w_to_order(w: np.ndarray, tol: float = 1e-6) -> np.ndarray:
         raise ValueError("w: entries must be 0 or 1 (C7)")
     if np.any((wb + wb.T)[off] != 1):
         raise ValueError("w: w[i, j] + w[j, i] must be 1 (C8)")
-    pos = (wb * off).sum(axis=1)           # row j counts the users j comes after: its position
+    pos = (wb * off).sum(axis=1)  # row j counts the users j comes after: its position
     order = np.argsort(pos, kind="stable")
     if not np.array_equal(np.sort(pos), np.arange(n)):
         raise ValueError("w: not transitive, no decoding order has this w (C7-C8)")
@@ -164,5 +186,5 @@ def c9_violation(powers_w: np.ndarray, order: np.ndarray) -> np.ndarray:
 
 
 def order_by_gain(gains_w: np.ndarray) -> np.ndarray:
-    """Order by ascending gain (weakest user first), the paper's initial order (SPEC §6)."""
+    """Order by ascending gain (weakest user first), the paper's initial order (docs/model.md, P3)."""
     return np.argsort(np.asarray(gains_w), axis=-1, kind="stable")

@@ -63,17 +63,24 @@ class Report:
     def __str__(self) -> str:
         if self.ok:
             return "C1-C11 hold"
-        return "; ".join(f"{c} fails by {self.worst(c):.3g} (" +
-                         next(v.detail for v in self.violations if v.constraint == c) + ")"
-                         for c in self.failed())
+        return "; ".join(
+            f"{c} fails by {self.worst(c):.3g} (" + next(v.detail for v in self.violations if v.constraint == c) + ")"
+            for c in self.failed()
+        )
 
     def raise_if_failed(self) -> None:
         if not self.ok:
             raise ConstraintError(str(self))
 
 
-def verify(scenario: Scenario, positions_xyz: np.ndarray, assoc: np.ndarray, decoding: np.ndarray,
-           powers_w: np.ndarray, tol: float = 1e-6) -> Report:
+def verify(
+    scenario: Scenario,
+    positions_xyz: np.ndarray,
+    assoc: np.ndarray,
+    decoding: np.ndarray,
+    powers_w: np.ndarray,
+    tol: float = 1e-6,
+) -> Report:
     """Check C1-C11 of P0 for a run of T slots.
 
     Parameters
@@ -101,8 +108,16 @@ def verify(scenario: Scenario, positions_xyz: np.ndarray, assoc: np.ndarray, dec
     p = np.asarray(powers_w, dtype=float)
     n, n_irs = scenario.n_users, scenario.n_irs
     if pos.ndim != 2 or pos.shape[1] != 3 or p.ndim != 2 or p.shape[1] != n or pos.shape[0] != p.shape[0] + 1:
-        return Report([Violation("shape", None, float("nan"),
-                                 f"positions must be (T+1, 3) and powers (T, {n}); got {pos.shape}, {p.shape}")])
+        return Report(
+            [
+                Violation(
+                    "shape",
+                    None,
+                    float("nan"),
+                    f"positions must be (T+1, 3) and powers (T, {n}); got {pos.shape}, {p.shape}",
+                )
+            ]
+        )
     t_slots = p.shape[0]
 
     alpha = _as_alpha(np.asarray(assoc), n_irs, n, t_slots, out)
@@ -112,7 +127,7 @@ def verify(scenario: Scenario, positions_xyz: np.ndarray, assoc: np.ndarray, dec
 
     def add(name: str, amounts: np.ndarray, detail: str) -> None:
         amounts = np.asarray(amounts, float)
-        for t in np.flatnonzero(~(amounts <= 0)):   # NaN counts as a failure
+        for t in np.flatnonzero(~(amounts <= 0)):  # NaN counts as a failure
             out.append(Violation(name, int(t), float(amounts[t]), detail))
 
     # C1: alpha binary; C2: one IRS per user; C3: users per IRS <= J_b
@@ -129,13 +144,19 @@ def verify(scenario: Scenario, positions_xyz: np.ndarray, assoc: np.ndarray, dec
         out.append(Violation("C5", None, float(err0), f"L[0] must be {scenario.start_xyz.tolist()}"))
     # C6: Z_min <= z <= Z_max, for every slot's position
     z = pos[1:, 2]
-    add("C6", np.maximum(scenario.z_min_m - z, z - scenario.z_max_m) - tol * z_scale,
-        f"altitude in [{scenario.z_min_m:g}, {scenario.z_max_m:g}] m")
+    add(
+        "C6",
+        np.maximum(scenario.z_min_m - z, z - scenario.z_max_m) - tol * z_scale,
+        f"altitude in [{scenario.z_min_m:g}, {scenario.z_max_m:g}] m",
+    )
     # C7: w binary; C8: w_ij + w_ji = 1 (and transitive, so that w is a decoding order)
     off = ~np.eye(n, dtype=bool)
     add("C7", np.max(np.where(off, np.abs(w - np.rint(w)), 0.0), axis=(1, 2)) - tol, "w must be 0 or 1")
-    add("C8", np.max(np.where(off, np.abs(w + np.swapaxes(w, 1, 2) - 1.0), 0.0), axis=(1, 2)) - tol,
-        "w[i, j] + w[j, i] = 1")
+    add(
+        "C8",
+        np.max(np.where(off, np.abs(w + np.swapaxes(w, 1, 2) - 1.0), 0.0), axis=(1, 2)) - tol,
+        "w[i, j] + w[j, i] = 1",
+    )
     wb = np.rint(w) * off
     ranks = np.sort(wb.sum(axis=2), axis=1)
     add("C8", np.where(np.all(ranks == np.arange(n), axis=1), 0.0, 1.0), "w must be a total order (transitive)")
@@ -155,7 +176,7 @@ def _as_alpha(assoc: np.ndarray, n_irs: int, n: int, t_slots: int, out: list) ->
             out.append(Violation("C1", None, 1.0, "assoc must hold integer IRS indices"))
             return None
         alpha = (assoc[:, None, :] == np.arange(n_irs)[None, :, None]).astype(float)
-        return alpha      # an index outside [0, S) leaves its column empty: C2 catches it
+        return alpha  # an index outside [0, S) leaves its column empty: C2 catches it
     if assoc.shape == (t_slots, n_irs, n):
         return assoc.astype(float)
     out.append(Violation("shape", None, float("nan"), f"assoc must be (T, N) or (T, S, N); got {assoc.shape}"))

@@ -1,4 +1,4 @@
-"""P3: SIC decoding order and power allocation at a fixed UAV position (eqs. 33-38, SPEC §6).
+"""P3: SIC decoding order and power allocation at a fixed UAV position (eqs. 33-38, docs/model.md, P3).
 
 P3 maximises the sum rate (its denominator is fixed by C10). Three methods:
 
@@ -23,20 +23,19 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
-from functools import lru_cache
+from functools import cache
 
 import cvxpy as cp
 import numpy as np
 
 from ..config import Scenario
-from ..model.noma import later_power, order_by_gain, order_to_w, rates
+from ..model.noma import LN2, later_power, order_by_gain, order_to_w, rates
 from ..solvers.compiled import CompiledConic, SolveStats, solve
 
-__all__ = ["P3Result", "solve_p3", "project_to_order", "ZETAS"]
+__all__ = ["P3Result", "solve_p3", "project_to_order", "ZETAS", "penalty_problem", "fixed_order_problem"]
 
-#: Penalty schedule of the paper's method (SPEC §6).
+#: Penalty schedule of the paper's method (docs/model.md, P3).
 ZETAS = (0.0, 0.01, 0.1, 1.0, 10.0)
-LN2 = math.log(2.0)
 
 
 @dataclasses.dataclass
@@ -84,7 +83,7 @@ class P3Result:
 # ------------------------------------------------------------------------------------------
 def _pava_nonincreasing(y: np.ndarray) -> np.ndarray:
     """Euclidean projection onto nonincreasing sequences (pool adjacent violators); keeps the sum."""
-    blocks: list[list[float]] = []     # [sum, count]
+    blocks: list[list[float]] = []  # [sum, count]
     for v in y:
         blocks.append([float(v), 1.0])
         while len(blocks) > 1 and blocks[-2][0] / blocks[-2][1] < blocks[-1][0] / blocks[-1][1]:
@@ -121,20 +120,25 @@ def _ordered_vertices(gam_o: np.ndarray, r_min: float) -> np.ndarray:
     n = gam_o.size
     rows, rhs = [], []
     for k in range(n - 1):
-        a = np.zeros(n); a[k], a[k + 1] = 1.0, -1.0
-        rows.append(a); rhs.append(0.0)
-    a = np.zeros(n); a[-1] = 1.0
-    rows.append(a); rhs.append(0.0)
+        a = np.zeros(n)
+        a[k], a[k + 1] = 1.0, -1.0
+        rows.append(a)
+        rhs.append(0.0)
+    a = np.zeros(n)
+    a[-1] = 1.0
+    rows.append(a)
+    rhs.append(0.0)
     if r_min > 0:
-        f = 2.0 ** r_min
+        f = 2.0**r_min
         for k in range(n):
             a = np.zeros(n)
-            a[k:] += gam_o[k]          # gamma_k S_k
-            a[k + 1:] -= f * gam_o[k]  # - f gamma_k S_{k+1}
-            rows.append(a); rhs.append(f - 1.0)
+            a[k:] += gam_o[k]  # gamma_k S_k
+            a[k + 1 :] -= f * gam_o[k]  # - f gamma_k S_{k+1}
+            rows.append(a)
+            rhs.append(f - 1.0)
     a_mat, b = np.array(rows), np.array(rhs)
     combos = np.array(list(itertools.combinations(range(len(rows)), n - 1)), dtype=int).reshape(-1, n - 1)
-    systems = np.concatenate([a_mat[combos], np.ones((len(combos), 1, n))], axis=1)     # (C, n, n)
+    systems = np.concatenate([a_mat[combos], np.ones((len(combos), 1, n))], axis=1)  # (C, n, n)
     rhs_all = np.concatenate([b[combos], np.ones((len(combos), 1))], axis=1)
     det = np.linalg.det(systems)
     ok = np.abs(det) > 1e-12
@@ -159,7 +163,7 @@ class _FixedOrderProblem:
         q = cp.Variable(n, name="q")
         upper = np.triu(np.ones((n, n)))
         s = upper @ q
-        s_next = upper[1:] @ q                              # S_2 .. S_N
+        s_next = upper[1:] @ q  # S_2 .. S_N
         gam = cp.Parameter(n, nonneg=True, name="gam")
         slope = cp.Parameter(n - 1, nonneg=True, name="slope")
         obj = cp.sum(cp.log(cp.multiply(gam, s) + 1.0)) - slope @ s_next
@@ -171,21 +175,21 @@ class _FixedOrderProblem:
             cons.append(cp.multiply(gam, s) + 1.0 >= cp.multiply(fgam, s_after) + f)
         self.compiled = CompiledConic(cp.Problem(cp.Maximize(obj), cons), {"q": q})
 
-    def run(self, gam_o, q0_o, r_min, stats, max_iter=20, tol=1e-9):
+    def run(self, gam_o, q0_o, r_min, stats, max_iter=20, tol=1e-9, solver_mode=None):
         """DC iterations from the feasible q0 (order positions). Returns (q, history in nats)."""
         order = np.arange(self.n)
         cc = self.compiled
         cc.set(gam=gam_o)
         if r_min > 0:
-            f = 2.0 ** r_min
+            f = 2.0**r_min
             cc.set(f=f, fgam=f * gam_o)
         q = q0_o
         best = _sum_rate_nats(gam_o, q, order)
         history = [best]
         for _ in range(max_iter):
-            s_next = later_power(q, order)[:-1]              # tail sums S_2 .. S_N
+            s_next = later_power(q, order)[:-1]  # tail sums S_2 .. S_N
             cc.set(slope=gam_o[:-1] / (gam_o[:-1] * s_next + 1.0))
-            sol = solve(cc, stats)
+            sol = solve(cc, stats, solver_mode)
             if sol is None:
                 break
             cand = np.clip(sol["q"], 0.0, None)
@@ -203,12 +207,17 @@ class _FixedOrderProblem:
         return q, history
 
 
-@lru_cache(maxsize=None)
+@cache
 def _fixed_order_problem(n: int, with_floor: bool) -> _FixedOrderProblem:
     return _FixedOrderProblem(n, with_floor)
 
 
-def _fixed_order(gam, order, r_min, stats):
+def fixed_order_problem(n: int, with_floor: bool = False) -> CompiledConic:
+    """The fixed-order DC step for N users (with the rate floor's constraints or not), compiled once."""
+    return _fixed_order_problem(n, with_floor).compiled
+
+
+def _fixed_order(gam, order, r_min, stats, solver_mode=None):
     """Best power split for one order. Returns (q, met_floor, history)."""
     n = gam.size
     gam_o = gam[order]
@@ -217,12 +226,12 @@ def _fixed_order(gam, order, r_min, stats):
         return q, _meets_min_rate(gam, q, order, r_min), [_sum_rate_nats(gam, q, order)]
     verts = _ordered_vertices(gam_o, r_min)
     met = True
-    if len(verts) == 0:                      # the floor cannot be met with this order
+    if len(verts) == 0:  # the floor cannot be met with this order
         met, r_min = False, 0.0
         verts = _ordered_vertices(gam_o, 0.0)
     values = np.array([_sum_rate_nats(gam_o, v, np.arange(n)) for v in verts])
     q0 = verts[int(np.argmax(values))]
-    q_o, history = _fixed_order_problem(n, r_min > 0).run(gam_o, q0, r_min, stats)
+    q_o, history = _fixed_order_problem(n, r_min > 0).run(gam_o, q0, r_min, stats, solver_mode=solver_mode)
     q = np.empty(n)
     q[order] = q_o
     return q, met, history
@@ -232,7 +241,7 @@ def _fixed_order(gam, order, r_min, stats):
 # penalty SCA over (p, w), one compiled problem per N (and per floor on/off)
 # ------------------------------------------------------------------------------------------
 class _PenaltyProblem:
-    """One convex restriction of P3'' (eq. 36) at an expansion point (SPEC §6).
+    """One convex restriction of P3'' (eq. 36) at an expansion point (docs/model.md, P3).
 
     z[j, i] stands for w[j, i] p_j (McCormick, exact at binary w); interference at i is
     sum_j z[j, i]; C9 reads p_j >= z[i, j].
@@ -245,33 +254,44 @@ class _PenaltyProblem:
         z = cp.Variable((n, n), name="z")
         eye = np.eye(n)
         ones_row = np.ones((1, n))
-        p_rows = cp.reshape(p, (n, 1), order="C") @ ones_row      # [j, i] -> p_j
-        p_cols = p_rows.T                                         # [i, j] -> p_j
-        interference = cp.sum(z, axis=0)                          # I_i = sum_j z[j, i]
+        p_rows = cp.reshape(p, (n, 1), order="C") @ ones_row  # [j, i] -> p_j
+        p_cols = p_rows.T  # [i, j] -> p_j
+        interference = cp.sum(z, axis=0)  # I_i = sum_j z[j, i]
         gam = cp.Parameter(n, nonneg=True, name="gam")
-        slope = cp.Parameter(n, nonneg=True, name="slope")   # gam_i / (gam_i I0_i + 1)
-        pen = cp.Parameter((n, n), name="pen")               # zeta (1 - 2 w0)
+        slope = cp.Parameter(n, nonneg=True, name="slope")  # gam_i / (gam_i I0_i + 1)
+        pen = cp.Parameter((n, n), name="pen")  # zeta (1 - 2 w0)
         useful = cp.log(cp.multiply(gam, interference + p) + 1.0)
         obj = cp.sum(useful) - slope @ interference - cp.sum(cp.multiply(pen, w))
         cons = [
-            cp.sum(p) == 1.0, p >= 0, z >= 0,
-            w >= 0, w <= 1 - eye, w + w.T == 1 - eye,             # C19, C8 (diagonal 0)
-            z <= w, z <= p_rows, z >= p_rows + w - 1.0,           # McCormick, p in [0, 1]
+            cp.sum(p) == 1.0,
+            p >= 0,
+            z >= 0,
+            w >= 0,
+            w <= 1 - eye,
+            w + w.T == 1 - eye,  # C19, C8 (diagonal 0)
+            z <= w,
+            z <= p_rows,
+            z >= p_rows + w - 1.0,  # McCormick, p in [0, 1]
             cp.multiply(eye, z) == 0,
-            p_cols >= z,                                          # C9: p_j >= w_ij p_i
+            p_cols >= z,  # C9: p_j >= w_ij p_i
         ]
         for i, j, k in itertools.permutations(range(n), 3):
-            if i < j and i < k:                                   # each 3-cycle once per direction
+            if i < j and i < k:  # each 3-cycle once per direction
                 cons.append(w[i, j] + w[j, k] + w[k, i] <= 2.0)
         if with_floor:
-            floor = cp.Parameter(n, name="floor")            # r ln2 + log(gam I0 + 1) - slope I0
+            floor = cp.Parameter(n, name="floor")  # r ln2 + log(gam I0 + 1) - slope I0
             cons.append(useful >= cp.multiply(slope, interference) + floor)
         self.compiled = CompiledConic(cp.Problem(cp.Maximize(obj), cons), {"p": p, "w": w, "z": z})
 
 
-@lru_cache(maxsize=None)
+@cache
 def _penalty_problem(n: int, with_floor: bool) -> _PenaltyProblem:
     return _PenaltyProblem(n, with_floor)
+
+
+def penalty_problem(n: int, with_floor: bool = False) -> CompiledConic:
+    """The penalty SCA step for N users (with the rate floor's constraints or not), compiled once."""
+    return _penalty_problem(n, with_floor).compiled
 
 
 def _penalised_objective(gam, p, w, z, zeta) -> float:
@@ -279,17 +299,17 @@ def _penalised_objective(gam, p, w, z, zeta) -> float:
     off = ~np.eye(gam.size, dtype=bool)
     interference = z.sum(axis=0)
     rate = np.log(gam * (interference + p) + 1.0) - np.log(gam * interference + 1.0)
-    return float(rate.sum() - zeta * np.sum((w - w ** 2)[off]))
+    return float(rate.sum() - zeta * np.sum((w - w**2)[off]))
 
 
 def _order_from_w(w: np.ndarray) -> np.ndarray:
     """Order from a (near-)binary w: users sorted by how many users they come after."""
     off = ~np.eye(w.shape[0], dtype=bool)
-    position = (np.clip(w, 0.0, 1.0) * off).sum(axis=1)     # row j: users j comes after
+    position = (np.clip(w, 0.0, 1.0) * off).sum(axis=1)  # row j: users j comes after
     return np.argsort(position, kind="stable")
 
 
-def _penalty_sca(gam, order0, q0, r_min, stats, zetas=ZETAS, max_inner=8, tol=1e-4):
+def _penalty_sca(gam, order0, q0, r_min, stats, zetas=ZETAS, max_inner=8, tol=1e-4, solver_mode=None):
     n = gam.size
     w = order_to_w(order0).astype(float)
     p = q0.copy()
@@ -301,28 +321,30 @@ def _penalty_sca(gam, order0, q0, r_min, stats, zetas=ZETAS, max_inner=8, tol=1e
     history, history_zeta = [], []
     for zeta in zetas:
         current = _penalised_objective(gam, p, w, z, zeta)
-        history.append(current); history_zeta.append(zeta)
+        history.append(current)
+        history_zeta.append(zeta)
         for _ in range(max_inner):
             interference = z.sum(axis=0)
             slope = gam / (gam * interference + 1.0)
             cc.set(slope=slope, pen=zeta * (1.0 - 2.0 * w))
             if floor_on:
                 cc.set(floor=r_min * LN2 + np.log(gam * interference + 1.0) - slope * interference)
-            sol = solve(cc, stats)
+            sol = solve(cc, stats, solver_mode)
             if sol is None:
                 break
             p_new, w_new, z_new = np.clip(sol["p"], 0, None), np.clip(sol["w"], 0, 1), np.clip(sol["z"], 0, None)
             val = _penalised_objective(gam, p_new, w_new, z_new, zeta)
             if val < current - 1e-9 * max(1.0, abs(current)):
-                break                                   # no ascent: keep the last point
+                break  # no ascent: keep the last point
             gain = val - current
             p, w, z, current = p_new, w_new, z_new, val
-            history.append(current); history_zeta.append(zeta)
+            history.append(current)
+            history_zeta.append(zeta)
             if gain <= tol * max(1.0, abs(current)):
                 break
         off = ~np.eye(n, dtype=bool)
         if zeta > 0 and np.max(np.abs(w - np.rint(w))[off], initial=0.0) < 1e-6:
-            break                                       # binary: higher penalties change nothing
+            break  # binary: higher penalties change nothing
     order = _order_from_w(w)
     return order, project_to_order(p, order), history, history_zeta
 
@@ -330,9 +352,16 @@ def _penalty_sca(gam, order0, q0, r_min, stats, zetas=ZETAS, max_inner=8, tol=1e
 # ------------------------------------------------------------------------------------------
 # public entry point
 # ------------------------------------------------------------------------------------------
-def solve_p3(scenario: Scenario, gains_w: np.ndarray, method: str = "penalty_sca",
-             order: np.ndarray | None = None, min_rate: float | None = None,
-             init: tuple[np.ndarray, np.ndarray] | None = None, zetas: tuple = ZETAS) -> P3Result:
+def solve_p3(
+    scenario: Scenario,
+    gains_w: np.ndarray,
+    method: str = "penalty_sca",
+    order: np.ndarray | None = None,
+    min_rate: float | None = None,
+    init: tuple[np.ndarray, np.ndarray] | None = None,
+    zetas: tuple = ZETAS,
+    solver_mode: str | None = None,
+) -> P3Result:
     """Solve P3 at one UAV position.
 
     Parameters
@@ -352,6 +381,8 @@ def solve_p3(scenario: Scenario, gains_w: np.ndarray, method: str = "penalty_sca
         Penalty levels of ``penalty_sca``. From a binary warm start, the last level alone keeps w
         binary and re-optimises the powers (what :func:`aisle.slot.run_slot` does after its
         first round).
+    solver_mode : {"fast", "cvxpy", "rebuild"}, optional
+        How each convex step is solved (:func:`aisle.solvers.compiled.solve`).
 
     Returns
     -------
@@ -371,12 +402,12 @@ def solve_p3(scenario: Scenario, gains_w: np.ndarray, method: str = "penalty_sca
         order = order_by_gain(gains) if order is None else np.asarray(order, dtype=int)
         if sorted(order.tolist()) != list(range(n)):
             raise ValueError(f"order: must be a permutation of 0..{n - 1} (got {order.tolist()})")
-        q, met, history = _fixed_order(gam, order, r_min, stats)
+        q, met, history = _fixed_order(gam, order, r_min, stats, solver_mode)
     elif method == "exact":
         best = None
         for perm in itertools.permutations(range(n)):
             perm = np.array(perm)
-            q_k, met_k, _ = _fixed_order(gam, perm, r_min, stats)
+            q_k, met_k, _ = _fixed_order(gam, perm, r_min, stats, solver_mode)
             key = (met_k, _sum_rate_nats(gam, q_k, perm))
             if best is None or key > best[0]:
                 best = (key, perm, q_k)
@@ -390,24 +421,36 @@ def solve_p3(scenario: Scenario, gains_w: np.ndarray, method: str = "penalty_sca
                 raise ValueError(f"init: order must be a permutation of 0..{n - 1} (got {order0.tolist()})")
             q0 = project_to_order(np.asarray(init[1], float) / scenario.p_max_w, order0)
         met = _meets_min_rate(gam, q0, order0, r_min)
-        if not met:                      # phase 1: start from a split that meets the floor, if any
+        if not met:  # phase 1: start from a split that meets the floor, if any
             start = _floor_start(gam, r_min)
             if start is not None:
                 (order0, q0), met = start, True
-        order, q, history, history_zeta = _penalty_sca(gam, order0, q0, r_min if met else 0.0, stats, zetas)
+        order, q, history, history_zeta = _penalty_sca(
+            gam, order0, q0, r_min if met else 0.0, stats, zetas, solver_mode=solver_mode
+        )
         # never return worse than the starting point (which is feasible)
         cands = [(order, q), (order0, q0)]
-        scored = [(_meets_min_rate(gam, qq, oo, r_min), _sum_rate_nats(gam, qq, oo), i) for i, (oo, qq) in enumerate(cands)]
+        scored = [
+            (_meets_min_rate(gam, qq, oo, r_min), _sum_rate_nats(gam, qq, oo), i) for i, (oo, qq) in enumerate(cands)
+        ]
         pick = max(scored)
         order, q = cands[pick[2]]
         met = pick[0]
     else:
         raise ValueError(f"method: unknown P3 method {method!r}; choose penalty_sca, fixed_order or exact")
     r = rates(gam, q, order, 1.0)
-    return P3Result(powers_w=q * scenario.p_max_w, order=np.asarray(order, dtype=int), rates_bps_hz=r,
-                    sum_rate=float(r.sum()), method=method, min_rate_bps_hz=r_min,
-                    min_rate_met=bool(met and _meets_min_rate(gam, q, order, r_min)), stats=stats,
-                    history=history, history_zeta=history_zeta)
+    return P3Result(
+        powers_w=q * scenario.p_max_w,
+        order=np.asarray(order, dtype=int),
+        rates_bps_hz=r,
+        sum_rate=float(r.sum()),
+        method=method,
+        min_rate_bps_hz=r_min,
+        min_rate_met=bool(met and _meets_min_rate(gam, q, order, r_min)),
+        stats=stats,
+        history=history,
+        history_zeta=history_zeta,
+    )
 
 
 def _floor_start(gam: np.ndarray, r_min: float):

@@ -1,4 +1,4 @@
-"""One slot end to end: P2 and P3 alternating for a given association (SPEC §7, Theorem 4).
+"""One slot end to end: P2 and P3 alternating for a given association (docs/model.md, one slot; Theorem 4).
 
 Start from the paper's initial point (order by ascending gain at L[t], equal powers), then
 alternate P2 (position) and P3 (order and powers, warm-started from the current ones; after the
@@ -15,13 +15,13 @@ import time
 
 import numpy as np
 
-from ..model.channel import composite_gain, gain_coefficients
 from ..config import Scenario
+from ..model.channel import composite_gain, gain_coefficients
 from ..model.energy import flight_power, transmit_power
 from ..model.noma import order_by_gain
-from .power import ZETAS, solve_p3
 from ..solvers.compiled import SolveStats
 from .position import solve_p2
+from .power import ZETAS, solve_p3
 
 __all__ = ["SlotRecord", "run_slot", "run_fixed_slot"]
 
@@ -82,9 +82,18 @@ class SlotRecord:
     clarabel_s: float
 
 
-def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None,
-             assoc: np.ndarray, p3_method: str = "penalty_sca", order: np.ndarray | None = None,
-             rounds: int = 3, tol: float = 1e-4, start: tuple | None = None) -> SlotRecord:
+def run_slot(
+    scenario: Scenario,
+    uav_xyz: np.ndarray,
+    prev_velocity: np.ndarray | None,
+    assoc: np.ndarray,
+    p3_method: str = "penalty_sca",
+    order: np.ndarray | None = None,
+    rounds: int = 3,
+    tol: float = 1e-4,
+    start: tuple | None = None,
+    solver_mode: str | None = None,
+) -> SlotRecord:
     """Run one slot for a fixed association.
 
     Parameters
@@ -107,6 +116,8 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
         e.g. the last slot's solution); P3 then runs its last penalty level only (w is binary).
         ``learning.warm_start`` (on by default) makes every scheme pass it after an episode's
         first slot; benchmarks/bench_warmstart.py measures what it changes.
+    solver_mode : {"fast", "cvxpy", "rebuild"}, optional
+        How every convex step is solved (:func:`aisle.solvers.compiled.solve`).
 
     Returns
     -------
@@ -126,42 +137,81 @@ def run_slot(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
     p_fly = None
     for done in range(1, rounds + 1):
         # the first round's powers are provisional: a coarse P2 is enough there
-        p2 = solve_p2(scenario, uav, prev_velocity, assoc, powers, cur_order, warm_xyz=position,
-                      tol=max(tol, 1e-3) if done == 1 and rounds > 1 else tol, coef=coef)
+        p2 = solve_p2(
+            scenario,
+            uav,
+            prev_velocity,
+            assoc,
+            powers,
+            cur_order,
+            warm_xyz=position,
+            tol=max(tol, 1e-3) if done == 1 and rounds > 1 else tol,
+            coef=coef,
+            solver_mode=solver_mode,
+        )
         p2_stats.merge(p2.stats)
         gains = composite_gain(scenario, p2.position, assoc, coef)
-        p3 = solve_p3(scenario, gains, p3_method, order=cur_order if p3_method == "fixed_order" else None,
-                      init=(cur_order, powers), zetas=ZETAS if done == 1 and start is None else ZETAS[-1:])
+        p3 = solve_p3(
+            scenario,
+            gains,
+            p3_method,
+            order=cur_order if p3_method == "fixed_order" else None,
+            init=(cur_order, powers),
+            zetas=ZETAS if done == 1 and start is None else ZETAS[-1:],
+            solver_mode=solver_mode,
+        )
         p3_stats.merge(p3.stats)
         new_ee = p3.sum_rate / (p2.flight_power_w + float(transmit_power(scenario, p3.powers_w)))
-        if new_ee < ee:                  # cannot happen in exact arithmetic; keep the better point
+        if new_ee < ee:  # cannot happen in exact arithmetic; keep the better point
             break
         gain = new_ee - ee
-        settled = (np.array_equal(p3.order, cur_order)
-                   and np.max(np.abs(p3.powers_w - powers)) <= 1e-6 * scenario.p_max_w)
+        settled = (
+            np.array_equal(p3.order, cur_order) and np.max(np.abs(p3.powers_w - powers)) <= 1e-6 * scenario.p_max_w
+        )
         position, p_fly, ee, met = p2.position, p2.flight_power_w, new_ee, p3.min_rate_met
         cur_order, powers, slot_gains, slot_rates = p3.order, p3.powers_w, gains, p3.rates_bps_hz
-        if gain <= tol * ee or settled:      # settled: P3 kept its input, so P2 would too
+        if gain <= tol * ee or settled:  # settled: P3 kept its input, so P2 would too
             break
     statuses = dict(p2_stats.statuses + p3_stats.statuses)
-    return SlotRecord(position=position, velocity_xy=(position[:2] - uav[:2]) / scenario.slot_s,
-                      assoc=assoc.copy(), order=np.asarray(cur_order).copy(), powers_w=powers.copy(),
-                      gains_w=slot_gains, rates_bps_hz=slot_rates, sum_rate=float(slot_rates.sum()),
-                      flight_power_w=float(p_fly),
-                      transmit_power_w=float(transmit_power(scenario, powers)), ee=float(ee), rounds=done,
-                      p2_solves=p2_stats.solves, p3_solves=p3_stats.solves,
-                      rejected=p2_stats.rejected + p3_stats.rejected, statuses=statuses,
-                      min_rate_met=bool(met), wall_s=time.perf_counter() - t0,
-                      solve_wall_s=p2_stats.wall_s + p3_stats.wall_s, clarabel_s=p2_stats.solver_s + p3_stats.solver_s)
+    return SlotRecord(
+        position=position,
+        velocity_xy=(position[:2] - uav[:2]) / scenario.slot_s,
+        assoc=assoc.copy(),
+        order=np.asarray(cur_order).copy(),
+        powers_w=powers.copy(),
+        gains_w=slot_gains,
+        rates_bps_hz=slot_rates,
+        sum_rate=float(slot_rates.sum()),
+        flight_power_w=float(p_fly),
+        transmit_power_w=float(transmit_power(scenario, powers)),
+        ee=float(ee),
+        rounds=done,
+        p2_solves=p2_stats.solves,
+        p3_solves=p3_stats.solves,
+        rejected=p2_stats.rejected + p3_stats.rejected,
+        statuses=statuses,
+        min_rate_met=bool(met),
+        wall_s=time.perf_counter() - t0,
+        solve_wall_s=p2_stats.wall_s + p3_stats.wall_s,
+        clarabel_s=p2_stats.solver_s + p3_stats.solver_s,
+    )
 
 
-def run_fixed_slot(scenario: Scenario, uav_xyz: np.ndarray, position_xyz: np.ndarray, assoc: np.ndarray,
-                   p3_method: str = "penalty_sca", order: np.ndarray | None = None,
-                   start: tuple | None = None) -> SlotRecord:
+def run_fixed_slot(
+    scenario: Scenario,
+    uav_xyz: np.ndarray,
+    position_xyz: np.ndarray,
+    assoc: np.ndarray,
+    p3_method: str = "penalty_sca",
+    order: np.ndarray | None = None,
+    start: tuple | None = None,
+    solver_mode: str | None = None,
+) -> SlotRecord:
     """One slot whose position is given (a move chosen by a learned policy, or hover): P3 alone.
 
     P3 starts from the paper's initial point (order by ascending gain at the slot's position, equal
-    powers), or from ``start`` when given; the flight power comes from v = (position - L[t])_xy / tau under the scenario's energy
+    powers), or from ``start`` when given; the flight power comes from v = (position - L[t])_xy / tau
+    under the scenario's energy
     model (at zero speed: the V_min floor under ``paper``, P0 + Pi under ``exact``).
 
     Parameters
@@ -177,6 +227,7 @@ def run_fixed_slot(scenario: Scenario, uav_xyz: np.ndarray, position_xyz: np.nda
         The order to keep with ``p3_method="fixed_order"``.
     start : (order, powers_w), optional
         Warm start of the penalty SCA (its last level only), as in :func:`run_slot`.
+    solver_mode : {"fast", "cvxpy", "rebuild"}, optional
 
     Returns
     -------
@@ -189,16 +240,38 @@ def run_fixed_slot(scenario: Scenario, uav_xyz: np.ndarray, position_xyz: np.nda
     assoc = np.asarray(assoc)
     gains = composite_gain(scenario, position, assoc)
     warm = start is not None and p3_method == "penalty_sca"
-    p3 = solve_p3(scenario, gains, p3_method, order=order if p3_method == "fixed_order" else None,
-                  init=(np.asarray(start[0]), np.asarray(start[1], float)) if warm else None,
-                  zetas=ZETAS[-1:] if warm else ZETAS)
+    p3 = solve_p3(
+        scenario,
+        gains,
+        p3_method,
+        order=order if p3_method == "fixed_order" else None,
+        init=(np.asarray(start[0]), np.asarray(start[1], float)) if warm else None,
+        zetas=ZETAS[-1:] if warm else ZETAS,
+        solver_mode=solver_mode,
+    )
     velocity = (position[:2] - uav[:2]) / scenario.slot_s
     p_fly = float(flight_power(scenario, velocity))
     p_comm = float(transmit_power(scenario, p3.powers_w))
     st = p3.stats
-    return SlotRecord(position=position, velocity_xy=velocity, assoc=assoc.copy(), order=p3.order.copy(),
-                      powers_w=p3.powers_w.copy(), gains_w=gains, rates_bps_hz=p3.rates_bps_hz,
-                      sum_rate=float(p3.sum_rate), flight_power_w=p_fly, transmit_power_w=p_comm,
-                      ee=float(p3.sum_rate / (p_fly + p_comm)), rounds=1, p2_solves=0, p3_solves=st.solves,
-                      rejected=st.rejected, statuses=dict(st.statuses), min_rate_met=bool(p3.min_rate_met),
-                      wall_s=time.perf_counter() - t0, solve_wall_s=st.wall_s, clarabel_s=st.solver_s)
+    return SlotRecord(
+        position=position,
+        velocity_xy=velocity,
+        assoc=assoc.copy(),
+        order=p3.order.copy(),
+        powers_w=p3.powers_w.copy(),
+        gains_w=gains,
+        rates_bps_hz=p3.rates_bps_hz,
+        sum_rate=float(p3.sum_rate),
+        flight_power_w=p_fly,
+        transmit_power_w=p_comm,
+        ee=float(p3.sum_rate / (p_fly + p_comm)),
+        rounds=1,
+        p2_solves=0,
+        p3_solves=st.solves,
+        rejected=st.rejected,
+        statuses=dict(st.statuses),
+        min_rate_met=bool(p3.min_rate_met),
+        wall_s=time.perf_counter() - t0,
+        solve_wall_s=st.wall_s,
+        clarabel_s=st.solver_s,
+    )

@@ -1,5 +1,5 @@
-"""The traversal (the expert step, SPEC §7): every association allowed by C1-C3 through one slot,
-the best kept."""
+"""The traversal (the expert step; docs/model.md, the traversal): every association allowed by C1-C3
+through one slot, the best kept."""
 
 from __future__ import annotations
 
@@ -39,10 +39,10 @@ class Traversal:
         return self.records[self.best]
 
 
-def traverse(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None,
-             **slot_kwargs) -> Traversal:
+def traverse(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None, **slot_kwargs) -> Traversal:
     """The expert (traversal) step: run the slot for every association allowed by C1-C3 and keep
-    the best EE (SPEC §7) among those that meet the rate floor (:func:`best_index`). ``slot_kwargs`` go to :func:`aisle.slot.run_slot`.
+    the best EE (docs/model.md, the traversal) among those that meet the rate floor
+    (:func:`aisle.model.associations.best_index`). ``slot_kwargs`` go to :func:`aisle.slot.run.run_slot`.
 
     Returns
     -------

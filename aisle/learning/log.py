@@ -1,0 +1,44 @@
+"""The training log: one line per episode (``training.csv``) and when a training converged.
+
+No torch here: the figures read training logs without loading the learners.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+__all__ = ["LOG_COLUMNS", "format_row", "time_to_converge"]
+
+#: Columns of training.csv.
+LOG_COLUMNS = ("episode", "total_ee", "total_reward", "wall_s", "updates", "loss", "epsilon", "solver_failures")
+
+
+def format_row(values) -> str:
+    """One CSV line; floats in their shortest exact form (``repr``)."""
+    return ",".join(repr(float(v)) if isinstance(v, (float, np.floating)) else str(v) for v in values)
+
+
+def time_to_converge(log: Sequence[dict], tol: float = 0.01, last: int = 5) -> tuple[int | None, float | None]:
+    """When training converged: the first episode after which every episode's total EE stays
+    within ``tol`` (relative) of the mean of the last ``last`` episodes.
+
+    Returns
+    -------
+    episode : int or None
+        Its index (None if even the last episode lies outside the band, or the log is empty).
+    wall_s : float or None
+        The cumulative training wall time at the end of that episode (s).
+    """
+    if not log:
+        return None, None
+    ee = np.array([row["total_ee"] for row in log])
+    ref = float(np.mean(ee[-last:]))
+    inside = np.abs(ee - ref) <= tol * abs(ref)
+    if not inside[-1]:
+        return None, None
+    k = len(ee) - 1
+    while k > 0 and inside[k - 1]:
+        k -= 1
+    return int(log[k]["episode"]), float(log[k]["wall_s"])
