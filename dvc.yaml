@@ -58,6 +58,7 @@ stages:
     - aisle/model/energy.py
     - aisle/model/noma.py
     - aisle/slot/__init__.py
+    - aisle/slot/kernels.py
     - aisle/slot/position.py
     - aisle/slot/power.py
     - aisle/slot/run.py
@@ -112,10 +113,12 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/planning/__init__.py
+    - aisle/planning/kernels.py
     - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
     - aisle/slot/__init__.py
+    - aisle/slot/kernels.py
     - aisle/slot/pool.py
     - aisle/slot/position.py
     - aisle/slot/power.py
@@ -173,10 +176,12 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/planning/__init__.py
+    - aisle/planning/kernels.py
     - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
     - aisle/slot/__init__.py
+    - aisle/slot/kernels.py
     - aisle/slot/pool.py
     - aisle/slot/position.py
     - aisle/slot/power.py
@@ -234,10 +239,12 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/planning/__init__.py
+    - aisle/planning/kernels.py
     - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
     - aisle/slot/__init__.py
+    - aisle/slot/kernels.py
     - aisle/slot/pool.py
     - aisle/slot/position.py
     - aisle/slot/power.py

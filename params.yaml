@@ -44,6 +44,8 @@ energy:
 
 noma:
   min_rate_bps_hz: 0.0          # per-user rate floor (0 = the paper)
+  p3_method: optimal            # optimal: P3's optimum in closed form without a floor (all power to the strongest
+                                # user), the penalty SCA with one | penalty_sca: the paper's method always
 
 metrics:
   r_min_bps_hz: 1.0             # effective-throughput threshold R_min

@@ -38,10 +38,12 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/planning/__init__.py
+    - aisle/planning/kernels.py
     - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
     - aisle/slot/__init__.py
+    - aisle/slot/kernels.py
     - aisle/slot/pool.py
     - aisle/slot/position.py
     - aisle/slot/power.py
@@ -100,10 +102,12 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/planning/__init__.py
+    - aisle/planning/kernels.py
     - aisle/planning/planner.py
     - aisle/results.py
     - aisle/schemes.py
     - aisle/slot/__init__.py
+    - aisle/slot/kernels.py
     - aisle/slot/pool.py
     - aisle/slot/position.py
     - aisle/slot/power.py

@@ -18,6 +18,12 @@ def small(scenario):
     return scenario.replace(slots=3)
 
 
+@pytest.fixture(scope="module")
+def small_sca(scenario):
+    """The paper's P3 (penalty SCA): warm starts change its solves (the closed form has none)."""
+    return scenario.replace(slots=3, p3_method="penalty_sca")
+
+
 @pytest.mark.parametrize("kind", ["p2", "moves", "hover"])
 def test_passes_gymnasium_env_checker(small, kind):
     moves = {"p2": None, "moves": move_set(small, 5.0), "hover": np.zeros((1, 3))}[kind]
@@ -85,7 +91,8 @@ def test_expert_action_honours_the_rate_floor(scenario):
     assert recs[a].min_rate_met and not recs[int(np.argmax([r.ee for r in recs]))].min_rate_met
 
 
-def test_memo_keys_on_every_input_of_a_slot(small):
+def test_memo_keys_on_every_input_of_a_slot(small_sca):
+    small = small_sca
     """A memoised record is returned only for the same inputs: a change of the last velocity, of
     FSD's order or of the warm start gives the fresh result of those inputs, not the memo."""
     env = UavEnv(small)
@@ -196,7 +203,8 @@ def test_traversal_on_worker_processes_equals_the_serial_one(small):
     assert par.expert_action() == serial.expert_action()  # now from the memo
 
 
-def test_warm_start_takes_the_last_slot_solution(small):
+def test_warm_start_takes_the_last_slot_solution(small_sca):
+    small = small_sca
     env = UavEnv(small, warm_start=True)
     env.reset()
     assocs = all_associations(small)

@@ -320,7 +320,30 @@ def test_the_loss_variant_is_the_one_configured():
     batch = {k: torch.cat([p[k] for p in parts]) for k in parts[0]}
     is_expert = torch.tensor([True] * len(parts[0]["action"]) + [False] * len(parts[1]["action"]))
     want, _ = iq_loss(a.q, None, batch, is_expert, 0.9, 0.1, 0.5, "value")
-    assert a.update(rng)["loss"] == pytest.approx(float(want.detach()), rel=1e-6)
+    # the update computes the same loss with one forward pass over states and next states (float32)
+    assert a.update(rng)["loss"] == pytest.approx(float(want.detach()), rel=1e-5)
+
+
+@pytest.mark.parametrize("steps", [1, 25])
+def test_adam_is_torchs_adam(steps):
+    """Oracle: torch.optim.Adam. The same network, the same gradients: the same parameters."""
+    from aisle.learning.agents import Adam
+
+    mine, ref = _net(3), _net(3)
+    ours, theirs = Adam(mine.parameters(), lr=1e-2), torch.optim.Adam(ref.parameters(), lr=1e-2)
+    rng = np.random.default_rng(4)
+    for _ in range(steps):
+        x = torch.from_numpy(rng.random((5, 3), dtype=np.float32))
+        for net, opt in ((mine, ours), (ref, theirs)):
+            opt.zero_grad()
+            (net(x) ** 2).sum().backward()
+            opt.step()
+    for p, q in zip(mine.parameters(), ref.parameters(), strict=True):
+        np.testing.assert_allclose(p.detach().numpy(), q.detach().numpy(), rtol=1e-5, atol=1e-7)
+    assert any(
+        not np.allclose(p.detach().numpy(), q.detach().numpy())
+        for p, q in zip(mine.parameters(), _net(3).parameters(), strict=True)
+    )  # it moved
 
 
 def test_greedy_episode_takes_the_argmax():

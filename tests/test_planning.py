@@ -125,20 +125,49 @@ def test_planned_beats_the_greedy_run(case, scenario, tmp_path):
 
 
 @pytest.mark.parametrize("model", ["paper", "exact"])
-def test_chained_blocks_equal_the_whole_problem_built_by_cvxpy(scenario, model):
-    """The position step assembles T one-slot blocks into one Clarabel problem; cvxpy building the
-    whole trajectory at once must give the same step (to the subproblem's flatness)."""
+def test_chained_blocks_equal_the_whole_problem_built_by_cvxpy(scenario, model, monkeypatch):
+    """The position step three ways: the compiled barrier kernel (the default), T one-slot blocks
+    assembled into one Clarabel problem, and cvxpy building the whole trajectory at once: the same
+    convex problem, so the same optimum (to Clarabel's tolerance) and nearly the same step."""
+    from aisle.planning.kernels import ChainKernel
+
     sc = scenario.replace(slots=12, energy_model=model)
     stats = SolveStats()
     start = initial_allocation(sc, circle_start(sc, 1, 32.0), stats)
-    chained = position_step(sc, start, stats, max_iter=1, tol=0.0, chained=True)
+    seen = {}
+    run = ChainKernel.run
+
+    def keep(self, mode="fast"):
+        seen["kernel"] = self
+        return run(self, mode)
+
+    ChainKernel.run = keep
+    try:
+        kernel = position_step(sc, start, stats, max_iter=1, tol=0.0, solver_mode="fast")
+    finally:
+        ChainKernel.run = run
+    chained = position_step(sc, start, stats, max_iter=1, tol=0.0, solver_mode="compiled")
     whole = position_step(sc, start, stats, max_iter=1, tol=0.0, chained=False)
     assert stats.rejected == 0
-    # the same convex problem: the same optimum (to the solvers' tolerance) ...
-    assert position_chain(12, 3, model).objective == pytest.approx(
-        whole_trajectory_problem(12, 3, model).problem.value, rel=1e-5
+    optimum = whole_trajectory_problem(12, 3, model).problem.value
+    assert position_chain(12, 3, model).objective == pytest.approx(optimum, rel=1e-5)
+    # the kernel solves far more tightly than Clarabel's 1e-7: never below Clarabel's optimum, and
+    # equal to the optimum cvxpy reaches at a 1e-9 tolerance
+    assert seen["kernel"].objective >= optimum * (1 - 1e-7)
+    import aisle.solvers.compiled as solvers
+
+    for key in ("tol_gap_abs", "tol_gap_rel", "tol_feas"):
+        monkeypatch.setitem(solvers.CLARABEL_OPTIONS, key, 1e-9)
+    position_step(sc, start, SolveStats(), max_iter=1, tol=0.0, chained=False)
+    ref = whole_trajectory_problem(12, 3, model)
+    assert seen["kernel"].objective == pytest.approx(ref.problem.value, rel=1e-6)
+    tight_positions = np.array([ref.variables[f"L_{t}"].value for t in range(12)]) * 100.0
+    # the optimum is flat in some directions (the altitude, to a few decimetres at Clarabel's 1e-7):
+    # the Clarabel chain is near the whole problem at that tolerance, the kernel near the tight one
+    np.testing.assert_allclose(chained.positions, whole.positions, atol=0.25)  # metres
+    np.testing.assert_allclose(kernel.positions[1:], tight_positions, atol=0.05)
+    assert chained.total_ee == pytest.approx(whole.total_ee, rel=5e-4) and chained.total_ee > start.total_ee
+    at_tight = Episode.evaluate(
+        sc, np.vstack([start.positions[:1], tight_positions]), start.assoc, start.order, start.powers_w
     )
-    # ... and, the optimum being flat in some directions, nearly the same step
-    np.testing.assert_allclose(chained.positions, whole.positions, atol=0.1)  # metres
-    assert chained.total_ee == pytest.approx(whole.total_ee, rel=5e-4)
-    assert chained.total_ee > start.total_ee
+    assert kernel.total_ee == pytest.approx(at_tight.total_ee, rel=5e-5) and kernel.total_ee > start.total_ee

@@ -25,10 +25,11 @@ def one_slot_report(scenario, uav, rec):
     )
 
 
-def test_record_is_consistent_and_feasible(scenario):
+@pytest.mark.parametrize("p3_method", ["optimal", "penalty_sca"])
+def test_record_is_consistent_and_feasible(scenario, p3_method):
     rng = np.random.default_rng(0)
     for model in ("paper", "exact"):
-        s = scenario.replace(energy_model=model)
+        s = scenario.replace(energy_model=model, p3_method=p3_method)
         for _ in range(4):
             uav = np.array([*rng.uniform(0, 500, 2), rng.uniform(50, 150)])
             rec = run_slot(s, uav, rng.uniform(-10, 10, 2), rng.integers(0, 2, 3))
@@ -40,7 +41,8 @@ def test_record_is_consistent_and_feasible(scenario):
             assert rec.sum_rate == pytest.approx(r.sum())
             assert rec.flight_power_w == pytest.approx(fly)
             assert rec.ee == pytest.approx(r.sum() / (fly + float(transmit_power(s, rec.powers_w))), rel=1e-9)
-            assert rec.rounds >= 1 and rec.p2_solves >= 1 and rec.p3_solves >= 1
+            assert rec.rounds >= 1 and rec.p2_solves >= 1
+            assert rec.p3_solves >= 1 if p3_method == "penalty_sca" else rec.p3_solves == 0  # the closed form
 
 
 def test_alternation_beats_its_starting_point(scenario):

@@ -204,7 +204,8 @@ def _failing(kind, every=1):
 def test_injected_failures_keep_the_slot_feasible(scenario, monkeypatch, kind, every):
     monkeypatch.setattr(solvers, "call_solver", _failing(kind, every))
     uav = np.array([120.0, 330.0, 90.0])
-    rec = run_slot(scenario, uav, np.array([8.0, -3.0]), np.array([0, 1, 0]))
+    sca = scenario.replace(p3_method="penalty_sca")
+    rec = run_slot(sca, uav, np.array([8.0, -3.0]), np.array([0, 1, 0]), solver_mode="compiled")
     assert rec.rejected > 0
     values = [rec.ee, rec.sum_rate, rec.flight_power_w, *rec.position, *rec.powers_w]
     assert np.all(np.isfinite(values))
@@ -219,10 +220,45 @@ def test_injected_failures_keep_the_slot_feasible(scenario, monkeypatch, kind, e
     assert sum(v for k, v in rec.statuses.items() if k != cp.OPTIMAL) == rec.rejected
 
 
+@pytest.mark.parametrize("kind", ["exception", "nan", "status"])
+def test_a_failing_kernel_keeps_the_slot_feasible(scenario, monkeypatch, kind):
+    """P2's compiled kernel failing (an exception, a non-finite result, a step it cannot take): the
+    slot is solved the reference way or keeps its last point, is feasible and finite, and the
+    trouble is counted."""
+    from aisle.slot import kernels
+
+    real = kernels.p2_kernel
+
+    def broken(*args):
+        if kind == "exception":
+            raise ZeroDivisionError("injected")
+        out = list(real(*args))
+        if kind == "nan":
+            args[-1][:] = np.nan
+        else:
+            out[5] = kernels.NO_CONVERGENCE
+        return tuple(out)
+
+    monkeypatch.setattr(kernels, "p2_kernel", broken)
+    uav = np.array([120.0, 330.0, 90.0])
+    rec = run_slot(scenario, uav, np.array([8.0, -3.0]), np.array([0, 1, 0]))
+    assert rec.rejected > 0 and np.all(np.isfinite([rec.ee, *rec.position, *rec.powers_w]))
+    rep = verify(
+        scenario.replace(start_xyz=uav),
+        np.vstack([uav, rec.position]),
+        rec.assoc[None],
+        rec.order[None],
+        rec.powers_w[None],
+    )
+    assert rep.ok, str(rep)
+    assert any(k.startswith("kernel:") for k in rec.statuses)
+
+
 def test_all_solves_failing_keeps_the_start(scenario, monkeypatch):
     """Nothing solves: P2 keeps its best starting candidate, P3 the paper's initial point."""
     monkeypatch.setattr(solvers, "call_solver", _failing("exception"))
-    tr = traverse(scenario, scenario.start_xyz, None)
+    sca = scenario.replace(p3_method="penalty_sca")
+    tr = traverse(sca, scenario.start_xyz, None, solver_mode="compiled")
     for rec in tr.records:
         assert rec.ee > 0 and np.isfinite(rec.ee)
         np.testing.assert_allclose(rec.powers_w, scenario.p_max_w / 3)

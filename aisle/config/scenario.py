@@ -123,9 +123,14 @@ class EnergySection(Section):
     rotor_area_m2: float = param(POSITIVE)
 
 
+#: How P3 is solved (:func:`aisle.slot.power.solve_p3`; docs/model.md, P3).
+P3_METHODS = ("optimal", "penalty_sca")
+
+
 @dataclasses.dataclass(frozen=True)
 class NomaSection(Section):
     min_rate_bps_hz: float = param(NONNEG)
+    p3_method: str = param(Choice("P3 method", P3_METHODS))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -188,10 +193,14 @@ def _real(nonneg: bool):
     return coerce
 
 
-def _model(name: str, value: Any) -> str:
-    if value not in ENERGY_MODELS:
-        raise ParamError(name, f"unknown energy model {value!r}; choose one of {list(ENERGY_MODELS)}")
+def _choice(name: str, value: Any, choices: tuple, label: str) -> str:
+    if value not in choices:
+        raise ParamError(name, f"unknown {label} {value!r}; choose one of {list(choices)}")
     return value
+
+
+def _model(name: str, value: Any) -> str:
+    return _choice(name, value, ENERGY_MODELS, "energy model")
 
 
 def _si(key: str, coerce: Callable, convert: Callable | None = float) -> Any:
@@ -256,6 +265,9 @@ class Scenario:
         Rotary-wing constants (Zeng, Xu, Zhang 2019).
     min_rate_bps_hz : float
         Per-user rate floor of P3 (0 = the paper).
+    p3_method : {"optimal", "penalty_sca"}
+        How P3 is solved: its optimum in closed form where known (no rate floor), else the paper's
+        penalty SCA; or the penalty SCA always.
     r_min_bps_hz : float
         Effective-throughput threshold R_min.
     """
@@ -293,6 +305,7 @@ class Scenario:
     solidity: float = _si("energy.solidity", _POS)
     rotor_area_m2: float = _si("energy.rotor_area_m2", _POS)
     min_rate_bps_hz: float = _si("noma.min_rate_bps_hz", _NONNEG)
+    p3_method: str = _si("noma.p3_method", lambda name, v: _choice(name, v, P3_METHODS, "P3 method"), str)
     r_min_bps_hz: float = _si("metrics.r_min_bps_hz", _NONNEG)
 
     # ---------------------------------------------------------------- construction

@@ -24,6 +24,7 @@ and grows (docs/model.md, schemes).
 from __future__ import annotations
 
 import copy
+import math
 from collections.abc import Mapping
 
 import numpy as np
@@ -33,7 +34,7 @@ import torch.nn.functional as F
 from .networks import QNetwork
 from .replay import ReplayBuffer
 
-__all__ = ["soft_value", "iq_loss", "td_loss", "IQLearn", "DQN", "GreedyQ", "epsilon_at"]
+__all__ = ["soft_value", "iq_loss", "td_loss", "IQLearn", "DQN", "GreedyQ", "epsilon_at", "Adam"]
 
 
 # ------------------------------------------------------------------------------------------
@@ -121,6 +122,47 @@ def epsilon_at(step: int, total_steps: int, start: float, end: float, fraction: 
     return float(start + (end - start) * min(1.0, step / horizon))
 
 
+class Adam:
+    """Adam (Kingma and Ba 2015) as ``torch.optim.Adam`` computes it with its defaults (betas 0.9,
+    0.999, eps 1e-8, no weight decay), written with torch's multi-tensor ops: the same update
+    without the optimiser framework's per-step bookkeeping, which costs more than the whole
+    update of a 64-64 network (docs/benchmarks.md). ``tests/test_learning_core.py`` checks it
+    against ``torch.optim.Adam``.
+    """
+
+    def __init__(self, params, lr: float, betas=(0.9, 0.999), eps: float = 1e-8):
+        self.params = [p for p in params]
+        self.lr, self.beta1, self.beta2, self.eps = lr, betas[0], betas[1], eps
+        self.m = [torch.zeros_like(p) for p in self.params]
+        self.v = [torch.zeros_like(p) for p in self.params]
+        self.t = 0
+
+    def zero_grad(self) -> None:
+        for p in self.params:
+            p.grad = None
+
+    @torch.no_grad()
+    def step(self) -> None:
+        self.t += 1
+        grads = [p.grad for p in self.params]
+        torch._foreach_lerp_(self.m, grads, 1.0 - self.beta1)
+        torch._foreach_mul_(self.v, self.beta2)
+        torch._foreach_addcmul_(self.v, grads, grads, value=1.0 - self.beta2)
+        c1, c2 = 1.0 - self.beta1**self.t, 1.0 - self.beta2**self.t
+        denom = torch._foreach_sqrt(self.v)
+        torch._foreach_div_(denom, math.sqrt(c2))
+        torch._foreach_add_(denom, self.eps)
+        torch._foreach_addcdiv_(self.params, self.m, denom, value=-self.lr / c1)
+
+    def state_dict(self) -> dict:
+        return {"m": [x.clone() for x in self.m], "v": [x.clone() for x in self.v], "t": self.t}
+
+    def load_state_dict(self, state: dict) -> None:
+        for dst, src in zip(self.m + self.v, state["m"] + state["v"], strict=True):
+            dst.copy_(src)
+        self.t = int(state["t"])
+
+
 # ------------------------------------------------------------------------------------------
 # agents
 # ------------------------------------------------------------------------------------------
@@ -131,16 +173,16 @@ class _QAgent:
         self.obs_dim, self.n_actions = obs_dim, n_actions
         self.q = QNetwork(obs_dim, n_actions, hidden, generator)
         self.target: QNetwork | None = None
-        self.opt = torch.optim.Adam(self.q.parameters(), lr=lr)
+        self.opt = Adam(self.q.parameters(), lr=lr)
         self.updates = 0
 
     def q_values(self, obs: np.ndarray) -> np.ndarray:
         """Q(s, .) of one state (obs_dim,) or a batch (B, obs_dim), float64."""
-        with torch.no_grad():
-            x = torch.as_tensor(np.asarray(obs, np.float32))
-            q = self.q(x[None] if x.ndim == 1 else x)
-        q = q.double().numpy()
-        return q[0] if np.ndim(obs) == 1 else q
+        x = np.asarray(obs, np.float32)
+        with torch.inference_mode():
+            q = self.q(torch.from_numpy(x[None] if x.ndim == 1 else x))
+        q = q.numpy().astype(np.float64)
+        return q[0] if x.ndim == 1 else q
 
     def greedy(self, obs: np.ndarray) -> int:
         return int(np.argmax(self.q_values(obs)))
@@ -230,20 +272,39 @@ class IQLearn(_QAgent):
         return len(self.online) >= max(1, self.learn_start)
 
     def update(self, rng: np.random.Generator, offline: bool = False) -> dict:
-        """One gradient step on a batch half expert, half online (all expert if ``offline``)."""
+        """One gradient step on a batch half expert, half online (all expert if ``offline``).
+
+        :func:`iq_loss` on that batch, computed with one forward pass over its states and next
+        states together (``tests/test_learning_core.py`` checks the two agree)."""
         n_exp = self.batch if offline else self.batch // 2
-        parts = [self.expert.sample(rng, n_exp)]
-        if not offline:
-            parts.append(self.online.sample(rng, self.batch - n_exp))
-        batch = {k: torch.cat([p[k] for p in parts]) for k in parts[0]}
-        is_expert = torch.zeros(len(batch["action"]), dtype=torch.bool)
-        is_expert[: len(parts[0]["action"])] = True
-        variant = "value_expert" if offline else self.cfg.loss
-        loss, info = iq_loss(self.q, self.target, batch, is_expert, self.gamma, self.alpha, self.cfg.chi_c, variant)
+        e = self.expert.indices(rng, n_exp)
+        o = self.online.indices(rng, self.batch - n_exp) if not offline else np.zeros(0, np.int64)
+        ne, b = len(e), len(e) + len(o)
+        ex, on = self.expert, self.online
+        obs = np.concatenate([ex.obs[e], on.obs[o]])
+        nxt = np.concatenate([ex.next_obs[e], on.next_obs[o]])
+        action = torch.from_numpy(np.concatenate([ex.action[e], on.action[o]]))
+        done = torch.from_numpy(np.concatenate([ex.done[e], on.done[o]]))
+        if self.target is None:
+            q_all = self.q(torch.from_numpy(np.concatenate([obs, nxt])))
+            q, q_next = q_all[:b], q_all[b:]
+        else:
+            q = self.q(torch.from_numpy(obs))
+            with torch.no_grad():
+                q_next = self.target(torch.from_numpy(nxt))
+        alpha = self.alpha
+        y = (1.0 - done) * self.gamma * soft_value(q_next, alpha)
+        reward = q.gather(1, action[:, None]).squeeze(1) - y  # implicit reward r(s, a)
+        value_rows = ne if (offline or self.cfg.loss == "value_expert") else b
+        expert_r = reward[:ne]
+        loss = (
+            -expert_r.mean()
+            + (soft_value(q, alpha) - y)[:value_rows].mean()
+            + (expert_r**2).mean() / (4.0 * self.cfg.chi_c)
+        )
         self._step(loss)
         self._sync_target(self.cfg.target_update)
-        info["loss"] = float(loss.detach())
-        return info
+        return {"loss": float(loss.detach())}
 
     def state_dict(self) -> dict:
         return {**super().state_dict(), "online": self.online.state_dict()}
@@ -317,6 +378,7 @@ class DQN(_QAgent):
         return self.steps >= self.learn_start and len(self.replay) > 0
 
     def update(self, rng: np.random.Generator) -> dict:
+        """One TD step (:func:`td_loss`) on a uniform batch of the replay."""
         batch = self.replay.sample(rng, self.batch)
         loss = td_loss(self.q, self.target, batch, self.gamma, self.double)
         self._step(loss, self.cfg.grad_clip)

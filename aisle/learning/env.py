@@ -83,7 +83,7 @@ class UavEnv(gym.Env):
         ``slots`` is T; ``start_xyz`` the start unless :meth:`reset` gets another.
     moves : ndarray, shape (M, 3), optional
         Displacements of a discrete move set (m); None lets P2 choose the position.
-    p3_method : {"penalty_sca", "fixed_order", "exact"}
+    p3_method : {"optimal", "penalty_sca", "fixed_order", "exact"}, optional
         How each slot's order and powers are found.
     fix_order : bool
         FSD: the decoding order is fixed for the episode at the first slot's initial order (users by
@@ -115,7 +115,7 @@ class UavEnv(gym.Env):
         self,
         scenario: Scenario,
         moves: np.ndarray | None = None,
-        p3_method: str = "penalty_sca",
+        p3_method: str | None = None,
         fix_order: bool = False,
         reward: str = "ee",
         reward_scale: float = 1.0,
@@ -131,7 +131,7 @@ class UavEnv(gym.Env):
         self.assocs = all_associations(scenario)
         self.moves = None if moves is None else np.asarray(moves, dtype=float).reshape(-1, 3)
         self.n_moves = 1 if self.moves is None else len(self.moves)
-        self.p3_method = "fixed_order" if fix_order else p3_method
+        self.p3_method = "fixed_order" if fix_order else (scenario.p3_method if p3_method is None else p3_method)
         self.fix_order = fix_order
         self.reward_kind = reward
         p_min = float(flight_power(scenario, np.array([min_power_speed(scenario), 0.0])))

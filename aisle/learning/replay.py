@@ -47,11 +47,15 @@ class ReplayBuffer:
         for row in zip(obs, action, reward, next_obs, done, strict=False):
             self.add(*row)
 
-    def sample(self, rng: np.random.Generator, n: int) -> dict[str, torch.Tensor]:
-        """``min(n, len)`` distinct transitions drawn uniformly, as tensors."""
+    def indices(self, rng: np.random.Generator, n: int) -> np.ndarray:
+        """``min(n, len)`` distinct rows drawn uniformly (the draw :meth:`sample` makes)."""
         if self.size == 0:
             raise ValueError("cannot sample from an empty replay buffer")
-        idx = rng.choice(self.size, size=min(n, self.size), replace=False)
+        return rng.choice(self.size, size=min(n, self.size), replace=False)
+
+    def sample(self, rng: np.random.Generator, n: int) -> dict[str, torch.Tensor]:
+        """``min(n, len)`` distinct transitions drawn uniformly, as tensors."""
+        idx = self.indices(rng, n)
         return {f: torch.from_numpy(getattr(self, f)[idx]) for f in self.FIELDS}
 
     def state_dict(self) -> dict:

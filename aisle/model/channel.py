@@ -13,6 +13,7 @@ holds, so eq. (12) carries J_I J_{s,i} (the paper's J_b J_{s,i} is a slip).
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
@@ -116,9 +117,25 @@ def gain_coefficients(scenario: Scenario, assoc: np.ndarray) -> GainCoefficients
     Returns
     -------
     GainCoefficients
-        Fields of shape (..., N); units W/W m^xi (a), W/W m^2 (b), W/W m^(1+xi/2) (d).
+        Fields of shape (..., N); units W/W m^xi (a), W/W m^2 (b), W/W m^(1+xi/2) (d). For one
+        association (shape (N,)) they are computed once per scenario and association and returned
+        read-only.
     """
     assoc = np.asarray(assoc)
+    if assoc.ndim == 1 and np.issubdtype(assoc.dtype, np.integer):
+        return _one_association(scenario, tuple(int(k) for k in assoc))
+    return _coefficients(scenario, assoc)
+
+
+@lru_cache(maxsize=4096)
+def _one_association(scenario: Scenario, assoc: tuple) -> GainCoefficients:
+    coef = _coefficients(scenario, np.array(assoc))
+    for arr in coef[:3]:
+        arr.setflags(write=False)
+    return coef
+
+
+def _coefficients(scenario: Scenario, assoc: np.ndarray) -> GainCoefficients:
     elements = scenario.cols * rows_per_user(scenario, assoc)  # J_I J_si
     kappa_ug = scenario.rician_ug / (scenario.rician_ug + 1.0)
     kappa_rg = scenario.rician_rg / (scenario.rician_rg + 1.0)

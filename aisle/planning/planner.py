@@ -50,7 +50,8 @@ from ..slot.position import (
 )
 from ..slot.power import ZETAS, solve_p3
 from ..solvers.chain import Chain
-from ..solvers.compiled import SolveStats, solve
+from ..solvers.compiled import SolveStats, default_mode, solve
+from .kernels import ChainKernel
 
 __all__ = [
     "plan_trajectory",
@@ -108,7 +109,14 @@ def position_step(
     }
     if scenario.energy_model == "paper":
         fixed["vmin"] = np.full(T, scenario.v_min_mps)
-    if chained:
+    mode = default_mode() if solver_mode is None else solver_mode
+    if chained and mode == "fast":
+        problem = ChainKernel(T, scenario.energy_model == "exact")
+        problem.set_start(plan.positions[0] / ell)
+
+        def set_all(values: dict) -> None:
+            problem.set(**values)
+    elif chained:
         problem = position_chain(T, n, scenario.energy_model)
         problem.set_start(plan.positions[0] / ell)
 
@@ -125,6 +133,8 @@ def position_step(
     cur = plan
     for _ in range(max_iter):
         pos = cur.positions
+        if isinstance(problem, ChainKernel):
+            problem.set_plan(pos[1:] / ell)
         tv = tangent_values(scenario, coef, pos[1:], assoc=cur.assoc, interf=interf, q=q, active=active)
         y = np.sqrt(cur.sum_rate * LN2) / ((cur.flight_power_w + cur.transmit_power_w) / p_ref)
         set_all(
@@ -141,7 +151,7 @@ def position_step(
                 **speed_values(scenario, np.diff(pos, axis=0)[:, :2] / tau),
             }
         )
-        sol = solve(problem, stats, solver_mode)
+        sol = solve(problem, stats, mode)
         if sol is None:
             break
         new_l = sol["L"] if chained else np.array([sol[f"L_{t}"] for t in range(T)])
@@ -183,7 +193,7 @@ def association_step(scenario: Scenario, plan: Episode, stats: SolveStats, solve
             p3 = solve_p3(
                 scenario,
                 gains_all[t, k],
-                "penalty_sca",
+                None,
                 init=(plan.order[t], plan.powers_w[t]) if same else None,
                 zetas=ZETAS[-1:] if same else ZETAS,
                 solver_mode=solver_mode,

@@ -37,7 +37,7 @@ from ..config import Scenario
 from ..model.channel import GainCoefficients, composite_gain, gain_coefficients, gain_tangent, link_distances
 from ..model.energy import flight_power, min_power_speed, transmit_power
 from ..model.noma import LN2, later_power, rates
-from ..solvers.compiled import CachedProblem, CompiledConic, SolveStats, solve
+from ..solvers.compiled import CachedProblem, CompiledConic, SolveStats, default_mode, solve
 
 __all__ = [
     "P2Result",
@@ -383,13 +383,20 @@ def solve_p2(
         the result is at least as good as it.
     coef : GainCoefficients, optional
         :func:`aisle.model.channel.gain_coefficients` of ``assoc``, if already at hand.
-    solver_mode : {"fast", "cvxpy", "rebuild"}, optional
-        How each convex step is solved (:func:`aisle.solvers.compiled.solve`).
+    solver_mode : {"fast", "compiled", "cvxpy", "rebuild"}, optional
+        How each convex step is solved: ``fast`` (the default) runs the whole of P2 compiled to
+        machine code, each step by a barrier method (:mod:`aisle.slot.kernels`); the others build
+        each step as the DPP problem :func:`restriction` and solve it by Clarabel
+        (:func:`aisle.solvers.compiled.solve`: ``compiled`` through the recorded data map,
+        ``cvxpy`` and ``rebuild`` through cvxpy, the reference).
 
     Returns
     -------
     P2Result
     """
+    mode = default_mode() if solver_mode is None else solver_mode
+    if mode == "fast":
+        return _solve_p2_kernel(scenario, uav_xyz, prev_velocity, assoc, powers_w, order, max_iter, tol, warm_xyz, coef)
     uav = np.asarray(uav_xyz, dtype=float)
     assoc = np.asarray(assoc)
     powers = np.asarray(powers_w, dtype=float)
@@ -434,7 +441,7 @@ def solve_p2(
             w_ind=varpi * c_ind,
             **speed_values(scenario, (L[:2] - uav[:2]) / scenario.slot_s),
         )
-        sol = solve(problem, stats, solver_mode)
+        sol = solve(problem, stats, "compiled" if mode == "fast" else mode)
         if sol is None:
             break
         L_new = _project(scenario, uav, sol["L"] * ell)
@@ -454,6 +461,96 @@ def solve_p2(
         sum_rate=sr,
         flight_power_w=pf,
         history=history,
+        stats=stats,
+    )
+
+
+# ------------------------------------------------------------------------------------------
+# the same P2 compiled to machine code
+# ------------------------------------------------------------------------------------------
+#: What a rejected kernel step is counted as (:mod:`aisle.slot.kernels` status codes).
+_KERNEL_REJECT = {0: "no_ascent", 1: "kernel:no_interior", 2: "kernel:no_convergence", 3: "kernel:bad_step"}
+
+
+@lru_cache(maxsize=64)
+def _kernel_base(scenario: Scenario) -> np.ndarray:
+    """The kernel's scalar parameters that depend on the scenario alone (:class:`aisle.slot.kernels.P`)."""
+    from .kernels import N_PARAMS, P
+
+    prm = np.zeros(N_PARAMS)
+    s = scenario
+    prm[P.P_MAX], prm[P.NOISE], prm[P.SLOT_S], prm[P.STEP] = s.p_max_w, s.noise_w, s.slot_s, s.max_step_m
+    prm[P.Z_MIN], prm[P.Z_MAX], prm[P.V_MAX] = s.z_min_m, s.z_max_m, s.v_max_mps
+    prm[P.V_LO] = s.v_min_mps if s.energy_model == "paper" else 0.0
+    prm[P.V_STAR] = min_power_speed(s, s.energy_model)
+    prm[P.EXACT] = 1.0 if s.energy_model == "exact" else 0.0
+    prm[P.P0], prm[P.PI], prm[P.U_TIP], prm[P.V0H] = s.p0_w, s.pi_w, s.u_tip_mps, s.v0_mps
+    prm[P.K_CUBE] = 0.5 * s.d0 * s.rho_kgpm3 * s.solidity * s.rotor_area_m2
+    prm[P.V_MIN], prm[P.ELL], prm[P.XI] = s.v_min_mps, LENGTH_SCALE_M, s.pathloss_exp_ug
+    return prm
+
+
+def _solve_p2_kernel(scenario, uav_xyz, prev_velocity, assoc, powers_w, order, max_iter, tol, warm_xyz, coef):
+    """:func:`solve_p2` by :func:`aisle.slot.kernels.p2_kernel`: the same algorithm, compiled."""
+    import time
+
+    from .kernels import P, p2_kernel
+
+    uav = np.asarray(uav_xyz, dtype=float)
+    assoc = np.asarray(assoc)
+    powers = np.asarray(powers_w, dtype=float)
+    order = np.asarray(order)
+    coef = gain_coefficients(scenario, assoc) if coef is None else coef
+    prm = _kernel_base(scenario).copy()
+    prm[P.P_COMM] = float(transmit_power(scenario, powers))
+    prm[P.MAX_ITER], prm[P.TOL] = max_iter, tol
+    q = powers / scenario.p_max_w
+    pv = np.zeros(2) if prev_velocity is None else np.asarray(prev_velocity, dtype=float)
+    warm = np.zeros(3) if warm_xyz is None else np.asarray(warm_xyz, dtype=float)
+    history = np.empty(max_iter + 1)
+    pos = np.empty(3)
+    t0 = time.perf_counter()
+    try:
+        n_hist, ee, sr, pf, solves, reject = p2_kernel(
+            uav,
+            pv,
+            prev_velocity is not None,
+            warm,
+            warm_xyz is not None,
+            scenario.users_xyz,
+            np.ascontiguousarray(scenario.irs_xyz[assoc]),
+            np.ascontiguousarray(coef.a, dtype=float),
+            np.ascontiguousarray(coef.b, dtype=float),
+            np.ascontiguousarray(coef.d, dtype=float),
+            powers,
+            later_power(powers, order),
+            q,
+            later_power(q, order),
+            prm,
+            history,
+            pos,
+        )
+        trouble = None if np.all(np.isfinite(pos)) and np.isfinite(ee) and np.isfinite(pf) else "kernel:nan"
+    except Exception as exc:  # solver trouble never crashes a run: solve this slot the reference way
+        trouble = f"kernel:exception:{type(exc).__name__}"
+    if trouble is not None:
+        res = solve_p2(scenario, uav, prev_velocity, assoc, powers, order, max_iter, tol, warm_xyz, coef, "compiled")
+        res.stats.reject(trouble)
+        return res
+    wall = time.perf_counter() - t0
+    stats = SolveStats(solves=int(solves), wall_s=wall, solver_s=wall)
+    accepted = int(solves) - (1 if reject >= 0 else 0)
+    if accepted:
+        stats.statuses["optimal"] += accepted
+    if reject >= 0:
+        stats.reject(_KERNEL_REJECT[int(reject)])
+    return P2Result(
+        position=pos,
+        velocity_xy=(pos[:2] - uav[:2]) / scenario.slot_s,
+        ee=float(ee),
+        sum_rate=float(sr),
+        flight_power_w=float(pf),
+        history=history[:n_hist].tolist(),
         stats=stats,
     )
 

@@ -32,7 +32,15 @@ from ..config import Scenario
 from ..model.noma import LN2, later_power, order_by_gain, order_to_w, rates
 from ..solvers.compiled import CompiledConic, SolveStats, solve
 
-__all__ = ["P3Result", "solve_p3", "project_to_order", "ZETAS", "penalty_problem", "fixed_order_problem"]
+__all__ = [
+    "P3Result",
+    "solve_p3",
+    "broadcast_optimum",
+    "project_to_order",
+    "ZETAS",
+    "penalty_problem",
+    "fixed_order_problem",
+]
 
 #: Penalty schedule of the paper's method (docs/model.md, P3).
 ZETAS = (0.0, 0.01, 0.1, 1.0, 10.0)
@@ -355,7 +363,7 @@ def _penalty_sca(gam, order0, q0, r_min, stats, zetas=ZETAS, max_inner=8, tol=1e
 def solve_p3(
     scenario: Scenario,
     gains_w: np.ndarray,
-    method: str = "penalty_sca",
+    method: str | None = None,
     order: np.ndarray | None = None,
     min_rate: float | None = None,
     init: tuple[np.ndarray, np.ndarray] | None = None,
@@ -370,7 +378,10 @@ def solve_p3(
         ``p_max_w``, ``noise_w`` and the default rate floor ``min_rate_bps_hz``.
     gains_w : ndarray, shape (N,)
         Channel power gains |Q_i|^2 (W/W).
-    method : {"penalty_sca", "fixed_order", "exact"}
+    method : {"optimal", "penalty_sca", "fixed_order", "exact"}, optional
+        Default ``scenario.p3_method``. ``optimal``: the global optimum in closed form where it is
+        known (no rate floor: all power to the strongest user, :func:`broadcast_optimum`), the
+        penalty SCA otherwise.
     order : int ndarray, shape (N,), optional
         The order for ``fixed_order`` (default: ascending gains).
     min_rate : float, optional
@@ -395,10 +406,16 @@ def solve_p3(
     r_min = scenario.min_rate_bps_hz if min_rate is None else float(min_rate)
     if r_min < 0 or not math.isfinite(r_min):
         raise ValueError(f"min_rate: must be >= 0 (got {min_rate!r})")
+    if init is not None and sorted(np.asarray(init[0]).tolist()) != list(range(n)):
+        raise ValueError(f"init: order must be a permutation of 0..{n - 1} (got {np.asarray(init[0]).tolist()})")
     gam = gains * scenario.p_max_w / scenario.noise_w
     stats = SolveStats()
     history, history_zeta = [], []
-    if method == "fixed_order":
+    method = scenario.p3_method if method is None else method
+    if method == "optimal" and r_min <= 0:
+        order, q = broadcast_optimum(gam)
+        met = True
+    elif method == "fixed_order":
         order = order_by_gain(gains) if order is None else np.asarray(order, dtype=int)
         if sorted(order.tolist()) != list(range(n)):
             raise ValueError(f"order: must be a permutation of 0..{n - 1} (got {order.tolist()})")
@@ -412,7 +429,7 @@ def solve_p3(
             if best is None or key > best[0]:
                 best = (key, perm, q_k)
         (met, _), order, q = best
-    elif method == "penalty_sca":
+    elif method in ("penalty_sca", "optimal"):
         if init is None:
             order0, q0 = order_by_gain(gains), np.full(n, 1.0 / n)
         else:
@@ -437,7 +454,7 @@ def solve_p3(
         order, q = cands[pick[2]]
         met = pick[0]
     else:
-        raise ValueError(f"method: unknown P3 method {method!r}; choose penalty_sca, fixed_order or exact")
+        raise ValueError(f"method: unknown P3 method {method!r}; choose optimal, penalty_sca, fixed_order or exact")
     r = rates(gam, q, order, 1.0)
     return P3Result(
         powers_w=q * scenario.p_max_w,
@@ -451,6 +468,28 @@ def solve_p3(
         history=history,
         history_zeta=history_zeta,
     )
+
+
+def broadcast_optimum(gam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """P3's global optimum without a rate floor: the sum capacity of the degraded broadcast channel.
+
+    For any order and split the sum rate telescopes to at most log2(1 + max_i gamma_i): every
+    user's rate is bounded by the best channel's share of the total. All power on the strongest
+    user (the lowest index among equals) reaches it; placed first in the order, it suffers the
+    others' signals, which carry no power, so C9 holds. The others follow by descending gain.
+
+    Returns
+    -------
+    order : int ndarray, shape (N,)
+    q : ndarray, shape (N,)
+        Power fractions of p_max.
+    """
+    gam = np.asarray(gam, dtype=float)
+    k = int(np.argmax(gam))
+    rest = [int(i) for i in np.argsort(-gam, kind="stable") if i != k]
+    q = np.zeros(gam.size)
+    q[k] = 1.0
+    return np.array([k] + rest), q
 
 
 def _floor_start(gam: np.ndarray, r_min: float):

@@ -87,7 +87,7 @@ def run_slot(
     uav_xyz: np.ndarray,
     prev_velocity: np.ndarray | None,
     assoc: np.ndarray,
-    p3_method: str = "penalty_sca",
+    p3_method: str | None = None,
     order: np.ndarray | None = None,
     rounds: int = 3,
     tol: float = 1e-4,
@@ -104,7 +104,8 @@ def run_slot(
     prev_velocity : ndarray, shape (2,), or None
         The last slot's horizontal velocity (m/s), a starting candidate for P2.
     assoc : int ndarray, shape (N,)
-    p3_method : {"penalty_sca", "fixed_order", "exact"}
+    p3_method : {"optimal", "penalty_sca", "fixed_order", "exact"}, optional
+        Default ``scenario.p3_method`` (:func:`aisle.slot.power.solve_p3`).
     order : int ndarray, shape (N,), optional
         A decoding order to keep (FSD); with ``p3_method="fixed_order"`` only powers change.
     rounds : int
@@ -130,7 +131,8 @@ def run_slot(
     coef = gain_coefficients(scenario, assoc)
     cur_order = order_by_gain(composite_gain(scenario, uav, assoc, coef)) if order is None else np.asarray(order)
     powers = np.full(n, scenario.p_max_w / n)
-    if start is not None and p3_method == "penalty_sca":
+    p3_method = scenario.p3_method if p3_method is None else p3_method
+    if start is not None and p3_method in ("penalty_sca", "optimal"):
         cur_order, powers = np.asarray(start[0]), np.asarray(start[1], float)
     p2_stats, p3_stats = SolveStats(), SolveStats()
     position, ee, met, done = None, -np.inf, True, 0
@@ -202,7 +204,7 @@ def run_fixed_slot(
     uav_xyz: np.ndarray,
     position_xyz: np.ndarray,
     assoc: np.ndarray,
-    p3_method: str = "penalty_sca",
+    p3_method: str | None = None,
     order: np.ndarray | None = None,
     start: tuple | None = None,
     solver_mode: str | None = None,
@@ -222,7 +224,8 @@ def run_fixed_slot(
     position_xyz : ndarray, shape (3,)
         The slot's position L[t+1] (m); the caller keeps C4-C6.
     assoc : int ndarray, shape (N,)
-    p3_method : {"penalty_sca", "fixed_order", "exact"}
+    p3_method : {"optimal", "penalty_sca", "fixed_order", "exact"}, optional
+        Default ``scenario.p3_method`` (:func:`aisle.slot.power.solve_p3`).
     order : int ndarray, shape (N,), optional
         The order to keep with ``p3_method="fixed_order"``.
     start : (order, powers_w), optional
@@ -239,7 +242,8 @@ def run_fixed_slot(
     position = np.asarray(position_xyz, dtype=float).copy()
     assoc = np.asarray(assoc)
     gains = composite_gain(scenario, position, assoc)
-    warm = start is not None and p3_method == "penalty_sca"
+    p3_method = scenario.p3_method if p3_method is None else p3_method
+    warm = start is not None and p3_method in ("penalty_sca", "optimal")
     p3 = solve_p3(
         scenario,
         gains,

@@ -2,9 +2,10 @@
 
 Every subproblem of the project is a DPP cvxpy problem built once, with every number a Parameter,
 and re-solved with new values (:class:`ParametricProblem` is the registry of those Parameters that
-every solvable problem shares). Three ways to solve one, chosen by ``mode``:
+every solvable problem shares). Three ways to solve one, chosen by ``mode`` (``"fast"``, the
+default, is ``"compiled"`` here; P2 has a faster path of its own, :mod:`aisle.slot.kernels`):
 
-``"fast"`` (:class:`CompiledConic`, the default)
+``"compiled"`` (:class:`CompiledConic`)
     cvxpy canonicalises the problem a single time; the map from Parameter values to Clarabel's data
     (P, q, A, b) is affine, so it is recorded once as matrices, and a re-solve is four matrix-vector
     products and ``clarabel.DefaultSolver.update`` on a solver kept alive (the sparsity never
@@ -56,8 +57,10 @@ __all__ = [
     "WARNED",
 ]
 
-#: The ways :func:`solve` can solve a problem (see the module docstring).
-MODES = ("fast", "cvxpy", "rebuild")
+#: The ways a convex step can be solved (see the module docstring). ``fast`` is the fastest path a
+#: problem has: for P2 its compiled kernel (:mod:`aisle.slot.kernels`), for every other problem
+#: ``compiled``.
+MODES = ("fast", "compiled", "cvxpy", "rebuild")
 
 #: Clarabel tolerances for every subproblem, every path. 1e-7 instead of the default 1e-8 saves
 #: about two interior-point iterations in twenty; the SCA loops accept a step only if the true
@@ -427,7 +430,7 @@ class CompiledConic(_CvxpyProblem):
 
         On "optimal", :attr:`values` holds the variables' values.
         """
-        if mode != "fast":
+        if mode not in ("fast", "compiled"):
             return self.solve_with_cvxpy(rebuild=mode == "rebuild")
         if not self._compiled:
             self._compile()
