@@ -31,9 +31,7 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
-
-try:                                    # this checkout's layout, or the one before issue 12
+try:  # this checkout's layout, or the one before issue 12
     from aisle.config import load_configs
 
     def configs(overrides):
@@ -42,9 +40,10 @@ try:                                    # this checkout's layout, or the one bef
 
     from aisle.learning.env import UavEnv
     from aisle.slot.run import run_slot
-except ImportError:                     # pragma: no cover - the older layout
-    from aisle.config import Scenario, load_params
+except ImportError:  # pragma: no cover - the older layout
     from aisle.learning.config import LearningConfig
+
+    from aisle.config import Scenario, load_params
     from aisle.learning.env import UavEnv
     from aisle.planning import PlanningConfig
     from aisle.slot import run_slot
@@ -53,6 +52,7 @@ except ImportError:                     # pragma: no cover - the older layout
         raw = load_params(PARAMS, overrides)
         sc = Scenario.from_dict(raw)
         return sc, LearningConfig.from_dict(raw, sc), PlanningConfig.from_dict(raw)
+
 
 from aisle.learning.expert import load_or_generate
 from aisle.schemes import run_scheme
@@ -65,7 +65,7 @@ def trajectory(sc, slots=60):
     """A greedy (traversal) trajectory from L0 with warm starts: its records."""
     env = UavEnv(sc, warm_start=True)
     env.reset()
-    env.step(env.expert_action())          # loads compiled code before anything is timed
+    env.step(env.expert_action())  # loads compiled code before anything is timed
     env.reset()
     env.cache.clear() if hasattr(env, "cache") else None
     times = []
@@ -113,7 +113,7 @@ def main() -> None:
                 os.environ["AISLE_SOLVER_MODE"] = mode
                 try:
                     s2 = sc.replace(p3_method=p3)
-                except Exception:                    # pragma: no cover - no such field before
+                except Exception:  # pragma: no cover - no such field before
                     continue
                 levers[f"run_slot_ms[p3={p3},p2={mode}]"] = ms(slot_times(s2, recs))
         os.environ.pop("AISLE_SOLVER_MODE", None)
@@ -137,9 +137,15 @@ def main() -> None:
             res["planned_200_total_ee"] = r.episode.total_ee
             res["planned_200_solver_failures"] = r.episode.solver_failures
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=HERE, capture_output=True, text=True).stdout
-    meta = {"machine": platform.platform(), "processor": platform.processor() or platform.machine(),
-            "cpus": os.cpu_count(), "python": platform.python_version(), "commit": commit.strip(),
-            "date": time.strftime("%Y-%m-%d %H:%M"), "load_before": os.getloadavg()[0]}
+    meta = {
+        "machine": platform.platform(),
+        "processor": platform.processor() or platform.machine(),
+        "cpus": os.cpu_count(),
+        "python": platform.python_version(),
+        "commit": commit.strip(),
+        "date": time.strftime("%Y-%m-%d %H:%M"),
+        "load_before": os.getloadavg()[0],
+    }
     out = Path(args.out)
     doc = json.loads(out.read_text()) if out.is_file() else {}
     doc[args.label] = {"meta": meta, "results": res}

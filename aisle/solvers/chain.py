@@ -17,7 +17,7 @@ import cvxpy as cp
 import numpy as np
 import scipy.sparse as sp
 
-from .compiled import CompiledConic, ParametricProblem, clarabel_status
+from .compiled import RETRY_STATUSES, CompiledConic, ParametricProblem, clarabel_settings, clarabel_status
 
 __all__ = ["Chain"]
 
@@ -92,6 +92,7 @@ class Chain(ParametricProblem):
         self.theta[dm["const_col"]] = 1.0
         self.start = np.zeros(lp_size)
         self.objective = float("nan")
+        self.retried = 0
 
     def set_start(self, value) -> None:
         """Copy 0's ``prev`` (the fixed start of the chain)."""
@@ -133,11 +134,15 @@ class Chain(ParametricProblem):
         p_mat = sp.csc_matrix(
             (p_vals[self.p_k, self.p_t], self.p_indices, self.p_indptr), shape=(self.n_global, self.n_global)
         )
-        solver = clarabel.DefaultSolver(p_mat, q, a_mat, b.T.ravel(), self.cones, dm["settings"])
         t0 = time.perf_counter()
-        sol = solver.solve()
-        self.solve_time_s = time.perf_counter() - t0
+        sol = clarabel.DefaultSolver(p_mat, q, a_mat, b.T.ravel(), self.cones, dm["settings"]).solve()
         status = clarabel_status(sol) or cp.SOLVER_ERROR
+        if status in RETRY_STATUSES:  # stalled: once more with equilibration (deterministic: fresh solver)
+            settings = clarabel_settings(equilibrate_enable=True)
+            sol = clarabel.DefaultSolver(p_mat, q, a_mat, b.T.ravel(), self.cones, settings).solve()
+            status = clarabel_status(sol) or cp.SOLVER_ERROR
+            self.retried += 1
+        self.solve_time_s = time.perf_counter() - t0
         if status != cp.OPTIMAL:
             return status
         x = np.asarray(sol.x, float)

@@ -112,17 +112,21 @@ def clarabel_status(sol) -> str | None:
     return CLARABEL_STATUS.get(str(sol.status).split(".")[-1])
 
 
-def clarabel_settings():
+def clarabel_settings(**overrides):
     """Clarabel settings for every subproblem (:data:`CLARABEL_OPTIONS`, presolve off so that the
-    data-update path stays open)."""
+    data-update path stays open), with ``overrides``."""
     import clarabel
 
     settings = clarabel.DefaultSettings()
     settings.verbose = False
     settings.presolve_enable = False
-    for name, value in CLARABEL_OPTIONS.items():
+    for name, value in {**CLARABEL_OPTIONS, **overrides}.items():
         setattr(settings, name, value)
     return settings
+
+
+#: Clarabel outcomes retried once with equilibration (:meth:`CompiledConic._retry_equilibrated`).
+RETRY_STATUSES = (cp.SOLVER_ERROR, cp.OPTIMAL_INACCURATE)
 
 
 @dataclasses.dataclass
@@ -141,6 +145,9 @@ class SolveStats:
         Wall time inside :func:`solve` (s), parameter mapping included.
     solver_s : float
         Time inside Clarabel's solve call (s); the rest of ``wall_s`` is parameter mapping.
+    retried : int
+        Solves that stalled and were solved again with Clarabel's equilibration on (counted in
+        ``solves`` once).
     """
 
     solves: int = 0
@@ -148,6 +155,7 @@ class SolveStats:
     statuses: collections.Counter = dataclasses.field(default_factory=collections.Counter)
     wall_s: float = 0.0
     solver_s: float = 0.0
+    retried: int = 0
 
     def merge(self, other: SolveStats) -> None:
         self.solves += other.solves
@@ -155,6 +163,7 @@ class SolveStats:
         self.statuses.update(other.statuses)
         self.wall_s += other.wall_s
         self.solver_s += other.solver_s
+        self.retried += other.retried
 
     def reject(self, why: str) -> None:
         self.rejected += 1
@@ -263,6 +272,7 @@ class CompiledConic(_CvxpyProblem):
         self._compiled = False
         self.fallback: str | None = None  # why the fast path is off, if it is
         self._solver = None
+        self.retried = 0  # solves retried with equilibration
 
     def _store(self, name, value):
         if self._compiled and self.fallback is None:
@@ -459,6 +469,8 @@ class CompiledConic(_CvxpyProblem):
         if status is None:  # a status string this module does not know
             self._fall_back("clarabel-status", f"clarabel status {str(sol.status)!r}")
             return self.solve_with_cvxpy()
+        if status in RETRY_STATUSES:
+            sol, status = self._retry_equilibrated(p_data, q, a_data, b)
         if status != cp.OPTIMAL:
             return status
         x = np.asarray(sol.x, float)
@@ -466,6 +478,21 @@ class CompiledConic(_CvxpyProblem):
             name: x[c : c + size].reshape(shape, order="F") for name, (c, size, shape) in self._var_cols.items()
         }
         return cp.OPTIMAL
+
+    def _retry_equilibrated(self, p_data, q, a_data, b):
+        """The same data once more, by a fresh solver with Clarabel's equilibration on (a solve that
+        stalls without it: data of a wide dynamic range, e.g. P3's penalty step at high SNR). A fresh
+        solver's equilibration depends on its data alone, so the retry keeps solves deterministic."""
+        import clarabel
+
+        settings = clarabel_settings(equilibrate_enable=True)
+        p_mat, a_mat = self._p_pattern.copy(), self._a_pattern.copy()
+        p_mat.data, a_mat.data = p_data, a_data
+        t0 = time.perf_counter()
+        sol = clarabel.DefaultSolver(p_mat, q, a_mat, b, self._cones, settings).solve()
+        self.solve_time_s += time.perf_counter() - t0
+        self.retried += 1
+        return sol, clarabel_status(sol) or cp.SOLVER_ERROR
 
 
 def _absmax(x) -> float:
@@ -499,12 +526,14 @@ def solve(problem: ParametricProblem, stats: SolveStats, mode: str | None = None
     mode = default_mode() if mode is None else mode
     stats.solves += 1
     t0 = time.perf_counter()
+    retried = getattr(problem, "retried", 0)
     try:
         status = call_solver(problem, mode)
     except Exception as exc:  # solver trouble never crashes a run
         status = f"exception:{type(exc).__name__}"
     stats.wall_s += time.perf_counter() - t0
     stats.solver_s += problem.solve_time_s
+    stats.retried += getattr(problem, "retried", 0) - retried
     if status != cp.OPTIMAL:
         stats.reject(status)
         return None
