@@ -2,7 +2,7 @@
 
 ``aisle params check [PATH]``
     Validate a params file.
-``aisle run --scheme NAME [--params PATH] [--set key=value ...] [--seed N] --out DIR [--resume] [--quiet]``
+``aisle run --scheme NAME [--params PATH] [--set key=value ...] [--seed N] --out DIR [--resume|--force] [--quiet]``
     Run one scheme (train it if it learns, then one evaluation episode; ``planned`` plans the whole
     trajectory) and write ``DIR/slots.csv``,
     ``DIR/training.csv`` and ``DIR/summary.json`` (schema: :mod:`aisle.results`).
@@ -45,6 +45,7 @@ def _build_parser() -> argparse.ArgumentParser:
     run.add_argument("--seed", type=int, default=0, help="seed of every random choice of the run (default 0)")
     run.add_argument("--out", required=True, help="output directory")
     run.add_argument("--resume", action="store_true", help="continue training from DIR/checkpoint.pt")
+    run.add_argument("--force", action="store_true", help="overwrite the result files of an earlier run in DIR")
 
     ex = sub.add_parser("experiments", help="the figure pipeline's stages (dvc.yaml runs these)")
     exsub = ex.add_subparsers(dest="action", required=True, parser_class=_Parser)
@@ -60,8 +61,8 @@ def _build_parser() -> argparse.ArgumentParser:
         if action == "runs":
             a.add_argument("--expert", required=True, help="the expert stage's directory")
     cmp_ = exsub.add_parser("compare", help="compare two run stores point by point (exit 1 beyond --rtol)")
-    cmp_.add_argument("a", help="a run store (results/<profile>/runs)")
-    cmp_.add_argument("b", help="another run store")
+    cmp_.add_argument("a", help="a run store (results/<profile>/runs), or a figures directory")
+    cmp_.add_argument("b", help="another run store, or figures directory")
     cmp_.add_argument("--rtol", type=float, default=1e-9, help="largest relative difference allowed (default 1e-9)")
     pl = exsub.add_parser("pipeline", help="write dvc.yaml and quick/dvc.yaml from aisle/experiments/pipeline.py")
     pl.add_argument("--check", action="store_true", help="exit 1 if the files differ from what would be written")
@@ -136,6 +137,12 @@ def _cmd_run(args) -> int:
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         return _fail(f"--out: {out} exists and is not a directory")
+    earlier = [n for n in ("summary.json", "slots.csv", "training.csv", "checkpoint.pt") if (out / n).exists()]
+    if earlier and not (args.force or args.resume):
+        return _fail(
+            f"--out: {out} holds an earlier run ({', '.join(earlier)}); pass --force to overwrite it "
+            f"or --resume to continue its training"
+        )
     spec = SCHEMES[args.scheme]
     train_key, eval_key = run_keys(configs, args.scheme, args.seed)
     if args.resume:
@@ -225,9 +232,13 @@ def _cmd_expert(args) -> int:
 def _cmd_compare(args) -> int:
     from .experiments.compare import compare_stores
 
-    for store in (args.a, args.b):
-        if not (Path(store) / "index.json").is_file():
-            return _fail(f"{store}: not a run store (no index.json)")
+    stores = [(Path(d) / "index.json").is_file() for d in (args.a, args.b)]
+    figures = [(Path(d) / "fig7_power.csv").is_file() for d in (args.a, args.b)]
+    if all(figures) and not all(stores):
+        return _compare_figures(args)
+    for store, ok in zip((args.a, args.b), stores, strict=True):
+        if not ok:
+            return _fail(f"{store}: neither a run store (no index.json) nor a figures directory")
     rows = compare_stores(args.a, args.b)
     worst = 0.0
     print("| figure | x | scheme | seed | total EE | slots | training |\n|---|---|---|---|---|---|---|")
@@ -243,6 +254,20 @@ def _cmd_compare(args) -> int:
         where = f"| {r['figure']} | {r['x']} | {r['scheme']} | {r['seed']} |"
         print(f"{where} {r['total_ee']:.1e} | {r['slots']:.1e} | {tr} |")
         worst = max(worst, r["slots"], r["training"] or 0.0)
+    print(f"largest relative difference {worst:.2e} (tolerance {args.rtol:g}) over {len(rows)} points")
+    return 0 if worst <= args.rtol else 1
+
+
+def _compare_figures(args) -> int:
+    from .experiments.compare import compare_figures
+
+    rows = compare_figures(args.a, args.b)
+    print("| figure | scheme | point | seed | total EE a | total EE b | relative difference |")
+    print("|---|---|---|---|---|---|---|")
+    for r in rows:
+        where = f"| {r['figure']} | {r['scheme']} | {r['point']} | {r['seed']} |"
+        print(f"{where} {r['a']:.6g} | {r['b']:.6g} | {r['rel']:.1e} |")
+    worst = max((r["rel"] for r in rows), default=0.0)
     print(f"largest relative difference {worst:.2e} (tolerance {args.rtol:g}) over {len(rows)} points")
     return 0 if worst <= args.rtol else 1
 

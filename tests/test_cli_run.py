@@ -80,6 +80,19 @@ def test_bad_input_leaves_an_earlier_result_alone(tmp_path, capsys, expert_dir):
     assert (out / "slots.csv").read_text() == "earlier\n" and sorted(p.name for p in out.iterdir()) == ["slots.csv"]
 
 
+def test_an_earlier_run_is_overwritten_only_with_force(tmp_path, capsys, expert_dir):
+    out = tmp_path / "out"
+    args = ["run", "--scheme", "hover", "--params", str(PARAMS), "--out", str(out), "--quiet", *_tiny_sets(expert_dir)]
+    assert main(args) == 0
+    before = (out / "summary.json").read_bytes()
+    capsys.readouterr()
+    assert main(args) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--force" in err[0] and "--out" in err[0]
+    assert (out / "summary.json").read_bytes() == before
+    assert main([*args, "--force"]) == 0 and (out / "slots.csv").is_file()
+
+
 def test_resume_refuses_a_checkpoint_of_other_parameters(tmp_path, capsys, expert_dir, monkeypatch):
     out = tmp_path / "out"
     assert (

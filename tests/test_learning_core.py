@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -324,13 +326,16 @@ def test_the_loss_variant_is_the_one_configured():
     assert a.update(rng)["loss"] == pytest.approx(float(want.detach()), rel=1e-5)
 
 
+@pytest.mark.parametrize("fused", [True, False])
 @pytest.mark.parametrize("steps", [1, 25])
-def test_adam_is_torchs_adam(steps):
+def test_adam_is_torchs_adam(steps, fused):
     """Oracle: torch.optim.Adam. The same network, the same gradients: the same parameters."""
     from aisle.learning.agents import Adam
 
     mine, ref = _net(3), _net(3)
     ours, theirs = Adam(mine.parameters(), lr=1e-2), torch.optim.Adam(ref.parameters(), lr=1e-2)
+    if not fused:
+        ours._fused = None  # the multi-tensor path
     rng = np.random.default_rng(4)
     for _ in range(steps):
         x = torch.from_numpy(rng.random((5, 3), dtype=np.float32))
@@ -344,6 +349,136 @@ def test_adam_is_torchs_adam(steps):
         not np.allclose(p.detach().numpy(), q.detach().numpy())
         for p, q in zip(mine.parameters(), _net(3).parameters(), strict=True)
     )  # it moved
+
+
+def _captured_gradients(agent, rng):
+    """The gradients an update hands the optimiser (computed by hand), and the batch it drew."""
+    seen = {}
+    real = agent._apply
+
+    def capture(grads, grad_clip=None):
+        seen["grads"] = [g.clone() for g in grads]
+        real(grads, grad_clip)
+
+    agent._apply = capture
+    agent.update(rng)
+    return seen["grads"]
+
+
+@pytest.mark.parametrize("loss, target", [("value", False), ("value_expert", False), ("value", True)])
+def test_iq_learn_gradients_are_autograds_of_iq_loss(loss, target):
+    """Oracle: autograd through :func:`iq_loss` on the same batch from the same weights."""
+    iq = IQConfig(
+        loss=loss,
+        temperature=0.1,
+        chi_c=0.5,
+        lr=1e-2,
+        target=target,
+        target_update=4,
+        learn_start=1,
+        online_capacity=50,
+    )
+    a = IQLearn(
+        1,
+        2,
+        _chain_expert(),
+        0.9,
+        8,
+        (8, 8),
+        iq,
+        online_capacity=50,
+        learn_start=1,
+        generator=torch.Generator().manual_seed(0),
+    )
+    for k in range(6):
+        a.observe(np.array([0.1 * k], np.float32), k % 2, 0.0, np.array([0.1 * k + 0.05], np.float32), float(k == 5))
+    net = copy.deepcopy(a.q)
+    tgt = copy.deepcopy(a.target) if target else None
+    batch_rng = np.random.default_rng(3)
+    parts = [a.expert.sample(batch_rng, 4), a.online.sample(batch_rng, 4)]
+    batch = {k: torch.cat([p[k] for p in parts]) for k in parts[0]}
+    is_expert = torch.tensor([True] * 4 + [False] * 4)
+    want, _ = iq_loss(net, tgt, batch, is_expert, 0.9, 0.1, 0.5, loss)
+    want.backward()
+    got = _captured_gradients(a, np.random.default_rng(3))
+    for g, p in zip(got, net.parameters(), strict=True):
+        np.testing.assert_allclose(g.numpy(), p.grad.numpy(), rtol=1e-4, atol=1e-6)
+
+
+@pytest.mark.parametrize("double", [False, True])
+def test_dqn_gradients_are_autograds_of_td_loss(double):
+    """Oracle: autograd through :func:`td_loss` on the same batch from the same weights."""
+    cfg = DQNConfig(
+        lr=1e-3,
+        eps_start=1.0,
+        eps_end=0.05,
+        eps_fraction=0.5,
+        target_update=1000,
+        learn_start=0,
+        grad_clip=10.0,
+        climb_mps=0.0,
+    )
+    agent = DQN(
+        1,
+        2,
+        _chain_expert(),
+        0.9,
+        16,
+        (8,),
+        cfg,
+        capacity=200,
+        double=double,
+        total_steps=100,
+        generator=torch.Generator().manual_seed(1),
+    )
+    with torch.no_grad():  # a target network unlike the online one
+        for p in agent.target.parameters():
+            p.mul_(-0.5)
+    net = copy.deepcopy(agent.q)
+    batch = agent.replay.sample(np.random.default_rng(5), 16)
+    want = td_loss(net, agent.target, batch, 0.9, double)
+    want.backward()
+    got = _captured_gradients(agent, np.random.default_rng(5))
+    for g, p in zip(got, net.parameters(), strict=True):
+        np.testing.assert_allclose(g.numpy(), p.grad.numpy(), rtol=1e-4, atol=1e-6)
+
+
+def test_gradient_clipping_is_torchs():
+    from aisle.learning.agents import Adam
+
+    cfg = DQNConfig(
+        lr=1e-3,
+        eps_start=1.0,
+        eps_end=0.05,
+        eps_fraction=0.5,
+        target_update=1000,
+        learn_start=0,
+        grad_clip=1e-3,
+        climb_mps=0.0,
+    )
+    agent = DQN(
+        1,
+        2,
+        _chain_expert(),
+        0.9,
+        16,
+        (8,),
+        cfg,
+        capacity=200,
+        double=False,
+        total_steps=100,
+        generator=torch.Generator().manual_seed(1),
+    )
+    ref = copy.deepcopy(agent.q)
+    grads = [torch.full_like(p, 2.0) for p in ref.parameters()]
+    for p, g in zip(ref.parameters(), grads, strict=True):
+        p.grad = g.clone()
+    torch.nn.utils.clip_grad_norm_(ref.parameters(), 1e-3)
+    opt = Adam(ref.parameters(), lr=1e-3)
+    opt.step()
+    agent._apply([g.clone() for g in grads], 1e-3)
+    for p, q in zip(agent.q.parameters(), ref.parameters(), strict=True):
+        np.testing.assert_allclose(p.detach().numpy(), q.detach().numpy(), rtol=1e-6)
 
 
 def test_greedy_episode_takes_the_argmax():

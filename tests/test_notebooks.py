@@ -206,6 +206,7 @@ def test_a_jupyterlab_save_leaves_the_source_as_it_is(path, tmp_path):
 
     config = load_jupytext_config(str(ROOT))
     nb = jupytext.read(path)
+    nb.metadata["kernelspec"] = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
     nb.metadata["language_info"] = {
         "name": "python",
         "version": "3.11.7",

@@ -84,3 +84,49 @@ def compare_stores(a: str | Path, b: str | Path) -> list[dict]:
             )
         rows.append(row)
     return rows
+
+
+#: Figure tables and the columns that identify a row in them (the total EE is compared).
+FIGURE_TABLES = {
+    "fig5_6_elements": ("scheme", "x_label", "seed"),
+    "fig7_power": ("scheme", "x_label", "seed"),
+    "fig8_slots": ("scheme", "x_label", "seed"),
+    "fig9_start": ("scheme", "x_label", "seed"),
+    "qos": ("scheme", "min_rate_bps_hz", "seed"),
+}
+
+
+def compare_figures(a: str | Path, b: str | Path) -> list[dict]:
+    """The total EE of every point two figure directories draw (the sweep figures' CSVs, and Fig.
+    4's evaluations), side by side: one row per figure, scheme and point, with both values and their
+    relative difference. For stores that are gone (a committed figure beside a new one)."""
+    import pandas as pd
+
+    a, b = Path(a), Path(b)
+    rows = []
+    tables = dict(FIGURE_TABLES, fig4_dataset_size=("scheme", "expert_pairs", "seed"))
+    for name, keys in tables.items():
+        if not ((a / f"{name}.csv").is_file() and (b / f"{name}.csv").is_file()):
+            continue
+        ta, tb = (pd.read_csv(d / f"{name}.csv") for d in (a, b))
+        if name == "fig4_dataset_size":
+            ta, tb = (t[t.kind == "point"] for t in (ta, tb))
+        merged = ta[[*keys, "total_ee"]].merge(
+            tb[[*keys, "total_ee"]], on=list(keys), how="outer", suffixes=("_a", "_b")
+        )
+        for r in merged.itertuples(index=False):
+            d = r._asdict()
+            va, vb = d["total_ee_a"], d["total_ee_b"]
+            rel = abs(va - vb) / max(abs(va), abs(vb), 1e-300) if np.isfinite(va) and np.isfinite(vb) else float("inf")
+            rows.append(
+                {
+                    "figure": name,
+                    "scheme": d["scheme"],
+                    "point": str(d[keys[1]]),
+                    "seed": d["seed"],
+                    "a": va,
+                    "b": vb,
+                    "rel": rel,
+                }
+            )
+    return rows

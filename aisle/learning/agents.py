@@ -124,10 +124,11 @@ def epsilon_at(step: int, total_steps: int, start: float, end: float, fraction: 
 
 class Adam:
     """Adam (Kingma and Ba 2015) as ``torch.optim.Adam`` computes it with its defaults (betas 0.9,
-    0.999, eps 1e-8, no weight decay), written with torch's multi-tensor ops: the same update
-    without the optimiser framework's per-step bookkeeping, which costs more than the whole
-    update of a 64-64 network (docs/benchmarks.md). ``tests/test_learning_core.py`` checks it
-    against ``torch.optim.Adam``.
+    0.999, eps 1e-8, no weight decay): torch's one-kernel Adam (the op ``fused=True`` runs) called
+    directly, or the same update in multi-tensor ops where that op is missing, without the
+    optimiser framework's per-step bookkeeping, which costs more than the whole update of a 64-64
+    network (docs/benchmarks.md). ``tests/test_learning_core.py`` checks it against
+    ``torch.optim.Adam``.
     """
 
     def __init__(self, params, lr: float, betas=(0.9, 0.999), eps: float = 1e-8):
@@ -136,6 +137,9 @@ class Adam:
         self.m = [torch.zeros_like(p) for p in self.params]
         self.v = [torch.zeros_like(p) for p in self.params]
         self.t = 0
+        self._fused = getattr(torch, "_fused_adam_", None)  # an internal op: else the multi-tensor path
+        self._steps = torch.zeros(())
+        self._step_list = [self._steps] * len(self.params)
 
     def zero_grad(self) -> None:
         for p in self.params:
@@ -145,6 +149,24 @@ class Adam:
     def step(self) -> None:
         self.t += 1
         grads = [p.grad for p in self.params]
+        if self._fused is not None:  # torch's one-kernel Adam (what fused=True runs)
+            self._steps.fill_(float(self.t))
+            self._fused(
+                self.params,
+                grads,
+                self.m,
+                self.v,
+                [],
+                self._step_list,
+                amsgrad=False,
+                lr=self.lr,
+                beta1=self.beta1,
+                beta2=self.beta2,
+                weight_decay=0.0,
+                eps=self.eps,
+                maximize=False,
+            )
+            return
         torch._foreach_lerp_(self.m, grads, 1.0 - self.beta1)
         torch._foreach_mul_(self.v, self.beta2)
         torch._foreach_addcmul_(self.v, grads, grads, value=1.0 - self.beta2)
@@ -186,6 +208,18 @@ class _QAgent:
 
     def greedy(self, obs: np.ndarray) -> int:
         return int(np.argmax(self.q_values(obs)))
+
+    def _apply(self, grads: list, grad_clip: float | None = None) -> None:
+        """One optimiser step with gradients computed by hand (in :meth:`parameters` order),
+        clipped as ``torch.nn.utils.clip_grad_norm_`` clips them."""
+        if grad_clip is not None:
+            total = torch.linalg.vector_norm(torch.stack([torch.linalg.vector_norm(g) for g in grads]))
+            coef = torch.clamp(grad_clip / (total + 1e-6), max=1.0)
+            torch._foreach_mul_(grads, coef)
+        for param, grad in zip(self.opt.params, grads, strict=True):
+            param.grad = grad
+        self.opt.step()
+        self.updates += 1
 
     def _step(self, loss: torch.Tensor, grad_clip: float | None = None) -> None:
         self.opt.zero_grad()
@@ -263,7 +297,11 @@ class IQLearn(_QAgent):
         """Sample from the soft policy softmax(Q/alpha)."""
         logits = self.q_values(obs) / self.alpha
         p = np.exp(logits - logits.max())
-        return int(rng.choice(self.n_actions, p=p / p.sum()))
+        # what rng.choice(n, p=p / p.sum()) does, one uniform draw against the cumulative sum,
+        # without its argument checks
+        cdf = np.cumsum(p / p.sum())
+        cdf /= cdf[-1]
+        return int(cdf.searchsorted(rng.random(), side="right"))
 
     def observe(self, obs, action, reward, next_obs, done) -> None:
         self.online.add(obs, action, reward, next_obs, done)
@@ -285,24 +323,36 @@ class IQLearn(_QAgent):
         nxt = np.concatenate([ex.next_obs[e], on.next_obs[o]])
         action = torch.from_numpy(np.concatenate([ex.action[e], on.action[o]]))
         done = torch.from_numpy(np.concatenate([ex.done[e], on.done[o]]))
-        if self.target is None:
-            q_all = self.q(torch.from_numpy(np.concatenate([obs, nxt])))
-            q, q_next = q_all[:b], q_all[b:]
-        else:
-            q = self.q(torch.from_numpy(obs))
-            with torch.no_grad():
-                q_next = self.target(torch.from_numpy(nxt))
-        alpha = self.alpha
-        y = (1.0 - done) * self.gamma * soft_value(q_next, alpha)
-        reward = q.gather(1, action[:, None]).squeeze(1) - y  # implicit reward r(s, a)
+        alpha, gamma, c = self.alpha, self.gamma, self.cfg.chi_c
         value_rows = ne if (offline or self.cfg.loss == "value_expert") else b
-        expert_r = reward[:ne]
-        loss = (
-            -expert_r.mean()
-            + (soft_value(q, alpha) - y)[:value_rows].mean()
-            + (expert_r**2).mean() / (4.0 * self.cfg.chi_c)
-        )
-        self._step(loss)
+        # one forward pass over states and next states, then d loss / d Q written out
+        if self.target is None:
+            q_all, inputs = self.q.forward_cached(torch.from_numpy(np.concatenate([obs, nxt])))
+        else:
+            q_all, inputs = self.q.forward_cached(torch.from_numpy(obs))
+            with torch.no_grad():
+                q_all = torch.cat([q_all, self.target(torch.from_numpy(nxt))])
+        # V = alpha logsumexp(Q / alpha) and its gradient, the soft policy softmax(Q / alpha)
+        top = q_all.amax(dim=1, keepdim=True)
+        e = torch.exp((q_all - top) / alpha)
+        total = e.sum(dim=1, keepdim=True)
+        p = e / total
+        v_all = (top + alpha * torch.log(total)).squeeze(1)
+        v, v_next = v_all[:b], v_all[b:]
+        keep = (1.0 - done) * gamma
+        y = keep * v_next
+        a = action[:, None]
+        reward = q_all[:b].gather(1, a).squeeze(1) - y  # implicit reward r(s, a)
+        er = reward[:ne]
+        loss = -er.mean() + (v - y)[:value_rows].mean() + (er * er).mean() / (4.0 * c)
+        d_r = torch.cat([(er / (2.0 * c) - 1.0) / ne, torch.zeros(b - ne)])  # d loss / d r
+        d_v = torch.cat([torch.full((value_rows,), 1.0 / value_rows), torch.zeros(b - value_rows)])  # d loss / d V(s)
+        dq_s = (d_v[:, None] * p[:b]).scatter_add_(1, a, d_r[:, None])
+        if self.target is None:
+            dq = torch.cat([dq_s, (-(d_r + d_v) * keep)[:, None] * p[b:]])  # through y into V(s')
+        else:
+            dq = dq_s
+        self._apply(self.q.backward(inputs, dq))
         self._sync_target(self.cfg.target_update)
         return {"loss": float(loss.detach())}
 
@@ -380,10 +430,26 @@ class DQN(_QAgent):
     def update(self, rng: np.random.Generator) -> dict:
         """One TD step (:func:`td_loss`) on a uniform batch of the replay."""
         batch = self.replay.sample(rng, self.batch)
-        loss = td_loss(self.q, self.target, batch, self.gamma, self.double)
-        self._step(loss, self.cfg.grad_clip)
+        n = len(batch["action"])
+        with torch.no_grad():
+            q_next_target = self.target(batch["next_obs"])
+        if self.double:  # the online network picks the action, the target network values it
+            q_both, inputs = self.q.forward_cached(torch.cat([batch["obs"], batch["next_obs"]]))
+            q_sa_all, pick = q_both[:n], q_both[n:].argmax(dim=1)
+            q_next = q_next_target[torch.arange(n), pick]
+            inputs = [x[:n] for x in inputs]
+        else:
+            q_sa_all, inputs = self.q.forward_cached(batch["obs"])
+            q_next = q_next_target.max(dim=1).values
+        target = batch["reward"] + self.gamma * (1.0 - batch["done"]) * q_next
+        rows = torch.arange(n)
+        delta = q_sa_all[rows, batch["action"]] - target
+        loss = torch.where(delta.abs() < 1.0, 0.5 * delta * delta, delta.abs() - 0.5).mean()  # Huber, as smooth_l1
+        dq = torch.zeros_like(q_sa_all)
+        dq[rows, batch["action"]] = delta.clamp(-1.0, 1.0) / n
+        self._apply(self.q.backward(inputs, dq), self.cfg.grad_clip)
         self._sync_target(self.cfg.target_update)
-        return {"loss": float(loss.detach())}
+        return {"loss": float(loss)}
 
     def state_dict(self) -> dict:
         return {**super().state_dict(), "replay": self.replay.state_dict(), "steps": self.steps}

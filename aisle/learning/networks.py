@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 import torch
+import torch.nn.functional as F
 from torch import nn
 
 __all__ = ["QNetwork"]
@@ -44,6 +45,44 @@ class QNetwork(nn.Module):
                     layer.weight.uniform_(-bound, bound, generator=generator)
                     layer.bias.uniform_(-bound, bound, generator=generator)
 
+        self._linear = [m for m in self.net if isinstance(m, nn.Linear)]
+
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
-        """Q values, shape (batch, n_actions), of states of shape (batch, obs_dim)."""
-        return self.net(obs)
+        """Q values, shape (batch, n_actions), of states of shape (batch, obs_dim): the layers of
+        ``net`` applied as functions (the same arithmetic as ``self.net(obs)`` without the module
+        calls' overhead, which on this small network costs as much as the layers)."""
+        x = obs
+        last = len(self._linear) - 1
+        for k, layer in enumerate(self._linear):
+            x = F.linear(x, layer.weight, layer.bias)
+            if k < last:
+                x = F.elu(x)
+        return x
+
+    @torch.no_grad()
+    def forward_cached(self, obs: torch.Tensor) -> tuple[torch.Tensor, list]:
+        """Q values (as :meth:`forward`, without autograd) and each layer's input, for
+        :meth:`backward`."""
+        inputs, x = [], obs
+        last = len(self._linear) - 1
+        for k, layer in enumerate(self._linear):
+            inputs.append(x)
+            x = torch.addmm(layer.bias, x, layer.weight.t())
+            if k < last:
+                x = F.elu(x)
+        return x, inputs
+
+    @torch.no_grad()
+    def backward(self, inputs: list, dq: torch.Tensor) -> list[torch.Tensor]:
+        """The gradient of a loss with respect to every parameter, in :meth:`parameters` order,
+        given d loss / d Q (batch, n_actions) and the layer inputs of :meth:`forward_cached`:
+        backpropagation written out (ELU' = min(1, its output + 1))."""
+        grads = []
+        delta = dq
+        for k in range(len(self._linear) - 1, -1, -1):
+            layer, x = self._linear[k], inputs[k]
+            grads.append(delta.sum(0))  # bias
+            grads.append(delta.t() @ x)  # weight
+            if k > 0:
+                delta = (delta @ layer.weight) * (x + 1.0).clamp_(max=1.0)  # x = ELU of the layer below
+        return grads[::-1]
