@@ -19,6 +19,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -52,6 +53,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -94,6 +96,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/identity.py
@@ -153,6 +156,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/compare.py
     - aisle/experiments/executor.py
@@ -216,6 +220,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/compare.py
     - aisle/experiments/executor.py
@@ -284,6 +289,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
@@ -333,6 +339,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
@@ -381,6 +388,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
@@ -427,6 +435,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
@@ -473,6 +482,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
@@ -517,6 +527,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
@@ -563,6 +574,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
@@ -603,6 +615,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
     - figures/fig4_dataset_size.csv

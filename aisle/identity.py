@@ -2,6 +2,7 @@
 
 Every cached result is stored under a key that hashes everything its numbers depend on:
 
+- the process's solver mode (:func:`aisle.config.solver_mode`), in every key;
 - :func:`code_version`: the source of the modules that compute it, transitively (:mod:`aisle.sources`),
   hashed by their syntax tree with docstrings dropped (comments never reach the tree), so an edit
   of a comment or a docstring recomputes nothing and an edit of code or of a constant recomputes
@@ -28,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import LearningConfig, PlanningConfig, Scenario
+from .config import LearningConfig, PlanningConfig, Scenario, solver_mode
 from .sources import ROOT, dependency_files, source_text
 
 __all__ = [
@@ -117,8 +118,9 @@ def _file_digest(path: str, mtime_ns: int, size: int) -> str:
 
 def runs_code() -> str:
     """The code part of every training and evaluation key: :data:`RUN_MODULES`' code and the store
-    format."""
-    return f"{code_version(RUN_MODULES)}-{STORE_FORMAT}"
+    format and the process's solver mode (the modes agree to the solvers' tolerances, not to the
+    last digit)."""
+    return f"{code_version(RUN_MODULES)}-{STORE_FORMAT}-{solver_mode()}"
 
 
 def scenario_inputs(scenario: Scenario, ignore=()) -> dict:
@@ -144,6 +146,7 @@ def expert_inputs(train_scenario: Scenario, expert_seed: int, warm_start: bool =
         "warm_start": bool(warm_start),
         "format": EXPERT_FORMAT,
         "code": code_version(["aisle.learning.expert"]),
+        "solver_mode": solver_mode(),
     }
 
 

@@ -17,7 +17,7 @@
 #
 # The paper's "upper bound" runs the traversal from L0: in every slot, every association with P2
 # (the slot's position, Dinkelbach + SCA) and P3 (order and powers), the best kept. Each slot sees only
-# its own reachable ball of τV_max = 20 m. The scheme `planned` (`aisle/planning.py`) optimises all T
+# its own reachable ball of τV_max = 20 m. The scheme `planned` (`aisle/planning/`) optimises all T
 # positions at once, alternating a convex restriction of the whole trajectory (the per-slot P2
 # restriction coupled by C4, the sum of ratios by the quadratic transform) with the best association
 # and P3 per slot, from the greedy run and from a fly-to-the-user-and-circle plan for each user.

@@ -15,6 +15,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/compare.py
     - aisle/experiments/executor.py
@@ -79,6 +80,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/compare.py
     - aisle/experiments/executor.py
@@ -148,6 +150,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
@@ -198,6 +201,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
@@ -247,6 +251,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
@@ -294,6 +299,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
@@ -341,6 +347,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
@@ -386,6 +393,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
@@ -433,6 +441,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/learning/__init__.py
@@ -474,6 +483,7 @@ stages:
     - aisle/config/planning.py
     - aisle/config/scenario.py
     - aisle/config/schemes.py
+    - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
     - figures/quick/fig4_dataset_size.csv

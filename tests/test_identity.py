@@ -73,6 +73,28 @@ def test_expert_key_follows_what_the_data_depend_on(scenario):
     assert expert_key(scenario.replace(r_min_bps_hz=2.0), 0) == base  # a metric, not the data
 
 
+def test_the_solver_mode_is_part_of_every_key(tiny, monkeypatch):
+    """The modes agree to the solvers' tolerances, not to the last digit (tests/test_solvers.py):
+    a run made in one mode is not a cached result of another."""
+    from aisle.identity import runs_code
+
+    _, scenario, lcfg = tiny
+    keys = {}
+    for mode in ("fast", "compiled", "cvxpy"):
+        monkeypatch.setenv("AISLE_SOLVER_MODE", mode)
+        code = runs_code()
+        keys[mode] = (
+            code,
+            expert_key(scenario, 0),
+            training_key("aisle", 0, scenario, lcfg, code),
+            evaluation_key("random", 0, scenario, lcfg, code),
+        )
+    for a, b in (("fast", "compiled"), ("fast", "cvxpy"), ("compiled", "cvxpy")):
+        assert all(x != y for x, y in zip(keys[a], keys[b], strict=True))
+    monkeypatch.setenv("AISLE_SOLVER_MODE", "fast")
+    assert runs_code() == keys["fast"][0]  # and a mode's keys are stable
+
+
 def test_relative_difference_measures_each_column_by_its_scale():
     a = np.array([[1.0, 1e-8, 0.0], [2.0, 2e-8, 5.0]])
     b = a.copy()

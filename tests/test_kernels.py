@@ -84,3 +84,55 @@ def test_a_rate_floor_makes_optimal_use_the_penalty_sca(scenario):
     sca = solve_p3(scenario, g, "penalty_sca", min_rate=0.05)
     np.testing.assert_array_equal(opt.powers_w, sca.powers_w)
     assert opt.min_rate_met and np.all(opt.rates_bps_hz >= 0.05 - 1e-7)
+
+
+#: Scenario variants where the kernels' copies of the model's formulas could part from it: the
+#: other energy model, the two links' path-loss exponents unequal and off their defaults, other
+#: rotor constants and speed floor.
+VARIANTS = {
+    "paper": {},
+    "exact": {"energy_model": "exact"},
+    "exponents": {"pathloss_exp_ug": 3.1, "pathloss_exp_rg": 2.4},
+    "rotor": {"p0_w": 120.0, "pi_w": 60.0, "u_tip_mps": 150.0, "v0_mps": 3.5, "v_min_mps": 6.0},
+}
+
+
+@pytest.mark.parametrize("variant", sorted(VARIANTS))
+def test_the_kernels_formulas_are_the_models(scenario, variant):
+    """Oracle: the model layer (eq. (15) energy, eqs. (12)-(16) slot EE) and the reference path's
+    starting candidates. The P2 kernel carries its own copies of them; at random states and speeds
+    (below, at and above V_min) each copy gives the model's numbers."""
+    from aisle.model.channel import gain_coefficients
+    from aisle.model.energy import flight_power, transmit_power
+    from aisle.model.noma import later_power
+    from aisle.slot.kernels import P, _candidates, _true_ee, flight_power_kernel
+    from aisle.slot.position import _initial_points, _kernel_base
+
+    s = scenario.replace(**VARIANTS[variant])
+    prm = _kernel_base(s).copy()
+    rng = np.random.default_rng(sorted(VARIANTS).index(variant))
+    speeds = np.r_[0.0, 0.5 * s.v_min_mps, s.v_min_mps, rng.uniform(0, s.v_max_mps, 20)]
+    for speed in speeds:
+        vel = speed * np.array([np.cos(a := rng.uniform(0, 2 * np.pi)), np.sin(a)])
+        assert flight_power_kernel(vel[0], vel[1], prm) == pytest.approx(float(flight_power(s, vel)), rel=1e-12)
+    for _ in range(10):
+        uav, vel, assoc, powers, order = random_p2_state(s, rng)
+        coef = gain_coefficients(s, assoc)
+        prm[P.P_COMM] = float(transmit_power(s, powers))
+        pos = uav + rng.uniform(-1, 1, 3) * s.max_step_m / np.sqrt(3)
+        ee, sr, pf = _true_ee(
+            pos, uav, s.users_xyz, np.ascontiguousarray(s.irs_xyz[assoc]), coef.a, coef.b, coef.d, powers,
+            later_power(powers, order), prm,
+        )  # fmt: skip
+        want = slot_ee(s, uav, pos, assoc, powers, order)
+        np.testing.assert_allclose([ee, sr, pf], [float(w) for w in want], rtol=1e-12)
+        for pv in (None, vel, np.zeros(2)):
+            for warm in (None, pos):
+                got = _candidates(
+                    uav, np.zeros(2) if pv is None else pv, pv is not None,
+                    np.zeros(3) if warm is None else warm, warm is not None, prm,
+                )  # fmt: skip
+                ref = _initial_points(s, uav, pv)
+                if warm is not None:
+                    ref = np.vstack([warm[None, :], ref])
+                np.testing.assert_allclose(got, ref, rtol=0, atol=1e-9)

@@ -334,7 +334,9 @@ def test_adam_is_torchs_adam(steps, fused):
 
     mine, ref = _net(3), _net(3)
     ours, theirs = Adam(mine.parameters(), lr=1e-2), torch.optim.Adam(ref.parameters(), lr=1e-2)
-    if not fused:
+    if fused:
+        assert ours._fused is not None  # torch 2.13 runs the one-kernel Adam on the CPU
+    else:
         ours._fused = None  # the multi-tensor path
     rng = np.random.default_rng(4)
     for _ in range(steps):

@@ -29,7 +29,7 @@ def test_fast_path_equals_cvxpy(scenario):
         order = order_by_gain(gains)
         powers = np.full(3, scenario.p_max_w / 3)
         out = {}
-        for mode in ("fast", "cvxpy"):
+        for mode in ("fast", "compiled", "cvxpy"):
             one = solve_p2(scenario, uav, None, assoc, powers, order, max_iter=1, solver_mode=mode)  # one subproblem
             p2 = solve_p2(scenario, uav, None, assoc, powers, order, solver_mode=mode)
             p3 = solve_p3(scenario, gains, "penalty_sca", solver_mode=mode)
@@ -37,11 +37,12 @@ def test_fast_path_equals_cvxpy(scenario):
             out[mode] = (one.position, p2.ee, p3.powers_w, fo.powers_w, one.ee)
         # the subproblem's optimum is flat, to the solver's tolerance, along some directions:
         # positions agree to a centimetre, objective values to 1e-5
-        np.testing.assert_allclose(out["fast"][0], out["cvxpy"][0], atol=1e-2)  # metres
-        assert out["fast"][4] == pytest.approx(out["cvxpy"][4], rel=1e-5)
-        assert out["fast"][1] == pytest.approx(out["cvxpy"][1], rel=1e-6)
-        np.testing.assert_allclose(out["fast"][2], out["cvxpy"][2], atol=1e-5 * scenario.p_max_w)
-        np.testing.assert_allclose(out["fast"][3], out["cvxpy"][3], atol=1e-5 * scenario.p_max_w)
+        for mode in ("fast", "compiled"):
+            np.testing.assert_allclose(out[mode][0], out["cvxpy"][0], atol=1e-2)  # metres
+            assert out[mode][4] == pytest.approx(out["cvxpy"][4], rel=1e-5)
+            assert out[mode][1] == pytest.approx(out["cvxpy"][1], rel=1e-6)
+            np.testing.assert_allclose(out[mode][2], out["cvxpy"][2], atol=1e-5 * scenario.p_max_w)
+            np.testing.assert_allclose(out[mode][3], out["cvxpy"][3], atol=1e-5 * scenario.p_max_w)
 
 
 def _compiled_problems(scenario):
@@ -269,7 +270,7 @@ def test_a_solve_depends_on_its_data_alone(scenario):
     """The same slot gives the same bits before and after other solves in the process (Clarabel's
     update path kept the first data's equilibration, which made runs depend on their history)."""
     uav, pv, assoc = np.array([201.0, 376.0, 60.0]), np.array([3.0, 4.0]), np.array([0, 1, 0])
-    first = run_slot(scenario, uav, pv, assoc)
+    first = run_slot(scenario, uav, pv, assoc, "penalty_sca", solver_mode="compiled")  # P2 and P3 in Clarabel
     rng = np.random.default_rng(0)
     for _ in range(10):
         run_slot(
@@ -277,8 +278,10 @@ def test_a_solve_depends_on_its_data_alone(scenario):
             np.array([*rng.uniform(0, 500, 2), rng.uniform(50, 150)]),
             rng.uniform(-10, 10, 2),
             rng.integers(0, 2, 3),
+            "penalty_sca",
+            solver_mode="compiled",
         )
-    again = run_slot(scenario, uav, pv, assoc)
+    again = run_slot(scenario, uav, pv, assoc, "penalty_sca", solver_mode="compiled")
     np.testing.assert_array_equal(first.position, again.position)
     np.testing.assert_array_equal(first.powers_w, again.powers_w)
     assert first.ee == again.ee

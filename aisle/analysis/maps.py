@@ -42,7 +42,7 @@ class AltitudeMap:
         For that association, the users' mean share of |Q_i|^2 owed to the IRS (the reflected
         and cross terms of eq. 12), in [0, 1].
     best : int ndarray, shape (G, G)
-        Row of :func:`aisle.association.all_associations` that wins.
+        Row of :func:`aisle.model.associations.all_associations` that wins.
     """
 
     positions: np.ndarray

@@ -122,10 +122,10 @@ def slot_solvers_figure(traces: dict, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
 
     Parameters
     ----------
-    traces : dict model -> output of :func:`aisle.studies.p2_trace`
+    traces : dict model -> output of :func:`aisle.analysis.studies.p2_trace`
     p3_run, p3_exact : P3Result
-    sweep : DataFrame from :func:`aisle.studies.min_rate_sweep`
-    p2_gaps, p3_gaps : DataFrames from :func:`aisle.studies.p2_gap_study` / ``p3_gap_study``
+    sweep : DataFrame from :func:`aisle.analysis.studies.min_rate_sweep`
+    p2_gaps, p3_gaps : DataFrames from :func:`aisle.analysis.studies.p2_gap_study` / ``p3_gap_study``
     """
     import matplotlib.pyplot as plt
 

@@ -5,7 +5,8 @@
 - :mod:`~aisle.config.loading`: the YAML reader and dotted-key overrides;
 - :mod:`~aisle.config.scenario`: :class:`Scenario`, the system model's values in SI units;
 - :mod:`~aisle.config.learning`, :mod:`~aisle.config.planning`: the learning and planning sections;
-- :mod:`~aisle.config.schemes`: the schemes compared, as declarations.
+- :mod:`~aisle.config.schemes`: the schemes compared, as declarations;
+- :mod:`~aisle.config.solver`: the solver mode of a process.
 
 :func:`load_configs` reads a file (or a tree) once into all of them. Imports nothing else of the
 package: every other layer may import it.
@@ -24,6 +25,7 @@ from .loading import SECTIONS, apply_overrides, load_params, parse_override, yam
 from .planning import PlanningConfig
 from .scenario import Scenario, db_to_linear, dbm_to_w, w_to_dbm
 from .schemes import SCHEMES, SchemeSpec
+from .solver import MODES, solver_mode
 
 __all__ = [
     "ParamError",
@@ -31,6 +33,8 @@ __all__ = [
     "Scenario",
     "SCHEMES",
     "SchemeSpec",
+    "MODES",
+    "solver_mode",
     "LearningConfig",
     "IQConfig",
     "DQNConfig",

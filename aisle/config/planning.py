@@ -13,7 +13,7 @@ __all__ = ["PlanningConfig"]
 
 @dataclasses.dataclass(frozen=True)
 class PlanningConfig(Section):
-    """``planning:`` in params.yaml (see :func:`aisle.planning.plan_trajectory` for each value).
+    """``planning:`` in params.yaml (see :func:`aisle.planning.planner.plan_trajectory` for each value).
 
     Attributes
     ----------

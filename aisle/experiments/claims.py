@@ -267,7 +267,7 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             "4-9, trajectories",
             "an upper bound",
             f"planned {tj['planned']['total_ee']:.3g} = {ratio:.2f} × upper bound {tj['upper_bound']['total_ee']:.3g}",
-            "The paper's upper bound is the per-slot greedy optimum: planning all slots at once (aisle/planning.py) "
+            "The paper's upper bound is the per-slot greedy optimum: planning all slots at once (aisle/planning/) "
             "flies past the IRS that holds it and serves the user from above."
             if ratio > 1
             else "The trajectory-level plan does not beat the per-slot greedy run here.",

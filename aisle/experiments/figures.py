@@ -1,7 +1,7 @@
 """The numbers behind each figure, read from the run store (:mod:`aisle.experiments.runner`).
 
 Every function returns tidy pandas DataFrames (what the figure plots, written as its CSV) and a
-dict of headline numbers (its metrics JSON). Notebooks call these and :mod:`aisle.plots`; they hold
+dict of headline numbers (its metrics JSON). Notebooks call these and :mod:`aisle.analysis.plots`; they hold
 no model code.
 """
 

@@ -24,6 +24,7 @@ and grows (docs/model.md, schemes).
 from __future__ import annotations
 
 import copy
+import functools
 import math
 from collections.abc import Mapping
 
@@ -122,6 +123,36 @@ def epsilon_at(step: int, total_steps: int, start: float, end: float, fraction: 
     return float(start + (end - start) * min(1.0, step / horizon))
 
 
+@functools.cache
+def _fused_adam():
+    """torch's one-kernel Adam if this torch runs it on the CPU (2.4 and later), else None: an
+    internal op, so it is tried once on a one-element tensor and not used if the call fails."""
+    op = getattr(torch, "_fused_adam_", None)
+    if op is None:
+        return None
+    p, g, m, v, step = (torch.zeros(1) for _ in range(5))
+    g += 1.0
+    try:
+        op(
+            [p],
+            [g],
+            [m],
+            [v],
+            [],
+            [step + 1],
+            amsgrad=False,
+            lr=0.1,
+            beta1=0.9,
+            beta2=0.999,
+            weight_decay=0.0,
+            eps=1e-8,
+            maximize=False,
+        )
+    except Exception:  # an older torch, or another signature
+        return None
+    return op if abs(float(p) + 0.1) < 1e-6 else None  # Adam's first step moves by lr
+
+
 class Adam:
     """Adam (Kingma and Ba 2015) as ``torch.optim.Adam`` computes it with its defaults (betas 0.9,
     0.999, eps 1e-8, no weight decay): torch's one-kernel Adam (the op ``fused=True`` runs) called
@@ -137,7 +168,7 @@ class Adam:
         self.m = [torch.zeros_like(p) for p in self.params]
         self.v = [torch.zeros_like(p) for p in self.params]
         self.t = 0
-        self._fused = getattr(torch, "_fused_adam_", None)  # an internal op: else the multi-tensor path
+        self._fused = _fused_adam()  # an internal op: else the multi-tensor path
         self._steps = torch.zeros(())
         self._step_list = [self._steps] * len(self.params)
 
@@ -218,14 +249,6 @@ class _QAgent:
             torch._foreach_mul_(grads, coef)
         for param, grad in zip(self.opt.params, grads, strict=True):
             param.grad = grad
-        self.opt.step()
-        self.updates += 1
-
-    def _step(self, loss: torch.Tensor, grad_clip: float | None = None) -> None:
-        self.opt.zero_grad()
-        loss.backward()
-        if grad_clip is not None:
-            torch.nn.utils.clip_grad_norm_(self.q.parameters(), grad_clip)
         self.opt.step()
         self.updates += 1
 

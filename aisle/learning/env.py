@@ -7,16 +7,16 @@ Two kinds of motion share one class:
 
 - ``moves=None`` (AISLE, FSD, random, the upper bound): an action is an association allowed by
   C1-C3; the slot's position comes from P2 and its order and powers from P3
-  (:func:`aisle.slot.run_slot`). The reward is the slot EE after P2 and P3.
+  (:func:`aisle.slot.run.run_slot`). The reward is the slot EE after P2 and P3.
 - ``moves`` an array of displacements (TDQ, TPS, hover): an action is a pair (association, move),
   index ``assoc * M + move``; the position is the move (clipped to the area and to C6), P3 alone
-  runs there (:func:`aisle.slot.run_fixed_slot`).
+  runs there (:func:`aisle.slot.run.run_fixed_slot`).
 
 Rewards are scaled (``reward_scale``) so that Q values are O(1): the slot EE is ~1e-3 bit/J/Hz
 here. Without ``time_feature`` the state holds no time, so the end of an episode is a truncation
 (``truncated=True``; agents bootstrap through it); with it, a termination.
 
-Every slot's :class:`~aisle.slot.SlotRecord` is kept in :attr:`UavEnv.records`. The slot solvers
+Every slot's :class:`~aisle.slot.run.SlotRecord` is kept in :attr:`UavEnv.records`. The slot solvers
 are deterministic functions of (L[t], last velocity, action), so their records are memoised: an
 episode that repeats an earlier one costs no solves, and the numbers are the same either way.
 """
@@ -177,7 +177,7 @@ class UavEnv(gym.Env):
     def step(self, action):
         """Run the slot for ``action``; returns obs, reward, terminated, truncated, info.
 
-        ``info["record"]`` is the slot's :class:`~aisle.slot.SlotRecord`.
+        ``info["record"]`` is the slot's :class:`~aisle.slot.run.SlotRecord`.
         """
         if not self.action_space.contains(action):
             raise ValueError(f"action: must be an integer in [0, {self.action_space.n}) (got {action!r})")
@@ -301,7 +301,7 @@ class UavEnv(gym.Env):
 
     def expert_action(self) -> int:
         """The traversal's choice: the action of highest slot EE among those meeting the rate floor
-        (:func:`aisle.association.best_index`; ties: the lowest index)."""
+        (:func:`aisle.model.associations.best_index`; ties: the lowest index)."""
         recs = self.all_records()
         return best_index([r.ee for r in recs], [r.min_rate_met for r in recs])
 

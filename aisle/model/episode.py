@@ -89,7 +89,7 @@ class Episode:
 
     @classmethod
     def from_records(cls, start_xyz: np.ndarray, records: Sequence) -> Episode:
-        """From the :class:`~aisle.slot.SlotRecord` of each slot."""
+        """From the :class:`~aisle.slot.run.SlotRecord` of each slot."""
         return cls(
             positions=np.vstack([np.asarray(start_xyz, float)[None]] + [r.position[None] for r in records]),
             assoc=np.array([r.assoc for r in records], dtype=int),

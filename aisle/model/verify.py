@@ -91,7 +91,7 @@ def verify(
     assoc : ndarray, shape (T, N) int, or (T, S, N) alpha in {0, 1}
         IRS index of each user per slot, or the paper's alpha.
     decoding : ndarray, shape (T, N) int, or (T, N, N)
-        Decoding orders (see :mod:`aisle.noma`), or the paper's w with w[j, i] = 1 when j's
+        Decoding orders (see :mod:`aisle.model.noma`), or the paper's w with w[j, i] = 1 when j's
         signal stays at i.
     powers_w : ndarray, shape (T, N)
         Transmit powers (W).

@@ -434,6 +434,8 @@ def chain_step(plan, x0, users, irs, kB, fG, fR, slope, interf, c0, y2, wq, wc, 
         F = 0.0
         for _inner in range(80):
             phi, F = _phi(z, x0, tt, users, irs, kB, fG, fR, slope, interf, c0, y2, wq, wc, wi, spd, sc, g, D, C, True)
+            if not math.isfinite(phi):  # a start outside the barrier's domain (rounding at a boundary)
+                return NO_INTERIOR
             if not _block_solve(D, C, g, dz):
                 return BAD_STEP
             dec = 0.0

@@ -12,11 +12,14 @@ trajectory. It alternates
     2018): maximise sum_t 2 y_t sqrt(R_t) - y_t^2 P_t with y_t = sqrt(R_t) / P_t at the current
     point. For fixed y the surrogate is concave, it lower-bounds sum_t R_t / P_t everywhere and
     equals it at the current point, so each step raises the true total; a step is kept only if the
-    true total EE (recomputed from the model) rises, else it is rejected and counted. The one-slot
-    block is compiled once and :class:`aisle.solvers.chain.Chain` chains T copies into one Clarabel
-    problem, in memory linear in T.
+    true total EE (recomputed from the model) rises, else it is rejected and counted. By default
+    (``solver_mode="fast"``) :class:`aisle.planning.kernels.ChainKernel` solves the chained
+    restriction by a compiled block-tridiagonal barrier method; otherwise the one-slot block is
+    compiled once and :class:`aisle.solvers.chain.Chain` chains T copies into one Clarabel problem,
+    in memory linear in T.
 (b) **per slot, the best association and P3** at the new positions (:func:`association_step`;
-    penalty SCA, warm-started from the slot's current solution when the association is unchanged).
+    ``noma.p3_method``: the closed form without a rate floor, else the penalty SCA, warm-started
+    from the slot's current solution when the association is unchanged).
     Associations are tried in the order of their capacity bound log2(1 + max_i gamma_i), an upper
     bound of any power split's sum rate, and those whose bound cannot beat the best found are
     skipped.
@@ -176,8 +179,8 @@ def position_step(
 # (b) per slot: the best association, order and powers at fixed positions
 # ------------------------------------------------------------------------------------------
 def association_step(scenario: Scenario, plan: Episode, stats: SolveStats, solver_mode: str | None = None) -> Episode:
-    """Each slot's best (association, order, powers) by sum rate at its position (P3, penalty SCA);
-    the plan itself if that does not raise the total EE."""
+    """Each slot's best (association, order, powers) by sum rate at its position (P3 by
+    ``noma.p3_method``); the plan itself if that does not raise the total EE."""
     assocs = all_associations(scenario)
     pos = plan.positions[1:]
     gains_all = composite_gain(scenario, pos[:, None, :], assocs[None, :, :])  # (T, K, N)

@@ -338,6 +338,8 @@ def _restriction_step(xc, xp, users, irs_u, kB, fG, fR, slope, w, lin, prm, z):
         centred = False
         for _inner in range(60):
             phi, F = _barrier(z, t, xp, users, irs_u, kB, fG, fR, slope, w, lin, prm, True, g, H)
+            if not math.isfinite(phi):  # a start outside the barrier's domain (rounding at a boundary)
+                return NO_INTERIOR
             if not _solve4(H, g, d):
                 return BAD_STEP
             dec = 0.0

@@ -21,7 +21,9 @@ chains over T slots for the trajectory-level planner), and with either objective
 (:mod:`aisle.planning`). :func:`tangent_values` and :func:`speed_values` compute the restriction's
 expansion data, vectorised over slots, for both. Every number is a Parameter (lengths in units of
 100 m, gains in SNR at full power, power in units of P0 + Pi); each problem is compiled once per
-(N, energy model) and re-solved by Clarabel.
+(N, energy model) and re-solved by Clarabel. By default (``solver_mode="fast"``) :func:`solve_p2`
+runs the same algorithm compiled to machine code instead (:mod:`aisle.slot.kernels`, each step by
+a barrier method); the cvxpy problem stays its reference.
 """
 
 from __future__ import annotations
@@ -441,7 +443,7 @@ def solve_p2(
             w_ind=varpi * c_ind,
             **speed_values(scenario, (L[:2] - uav[:2]) / scenario.slot_s),
         )
-        sol = solve(problem, stats, "compiled" if mode == "fast" else mode)
+        sol = solve(problem, stats, mode)
         if sol is None:
             break
         L_new = _project(scenario, uav, sol["L"] * ell)

@@ -55,7 +55,7 @@ class P3Result:
     powers_w : ndarray, shape (N,)
         Transmit powers p_i (W); they sum to p_max and do not increase along ``order`` (C9-C11).
     order : int ndarray, shape (N,)
-        Decoding order (see :mod:`aisle.noma`).
+        Decoding order (see :mod:`aisle.model.noma`).
     rates_bps_hz : ndarray, shape (N,)
         Rates of eq. (13) (bit/s/Hz).
     sum_rate : float
@@ -390,9 +390,9 @@ def solve_p3(
         Starting point of ``penalty_sca`` (default: the paper's, ascending gains, equal powers).
     zetas : tuple of float
         Penalty levels of ``penalty_sca``. From a binary warm start, the last level alone keeps w
-        binary and re-optimises the powers (what :func:`aisle.slot.run_slot` does after its
+        binary and re-optimises the powers (what :func:`aisle.slot.run.run_slot` does after its
         first round).
-    solver_mode : {"fast", "cvxpy", "rebuild"}, optional
+    solver_mode : {"fast", "compiled", "cvxpy", "rebuild"}, optional
         How each convex step is solved (:func:`aisle.solvers.compiled.solve`).
 
     Returns

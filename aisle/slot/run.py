@@ -117,7 +117,7 @@ def run_slot(
         e.g. the last slot's solution); P3 then runs its last penalty level only (w is binary).
         ``learning.warm_start`` (on by default) makes every scheme pass it after an episode's
         first slot; benchmarks/bench_warmstart.py measures what it changes.
-    solver_mode : {"fast", "cvxpy", "rebuild"}, optional
+    solver_mode : {"fast", "compiled", "cvxpy", "rebuild"}, optional
         How every convex step is solved (:func:`aisle.solvers.compiled.solve`).
 
     Returns
@@ -230,7 +230,7 @@ def run_fixed_slot(
         The order to keep with ``p3_method="fixed_order"``.
     start : (order, powers_w), optional
         Warm start of the penalty SCA (its last level only), as in :func:`run_slot`.
-    solver_mode : {"fast", "cvxpy", "rebuild"}, optional
+    solver_mode : {"fast", "compiled", "cvxpy", "rebuild"}, optional
 
     Returns
     -------

@@ -32,7 +32,6 @@ from __future__ import annotations
 
 import collections
 import dataclasses
-import os
 import time
 import warnings
 from collections.abc import Mapping
@@ -40,6 +39,8 @@ from collections.abc import Mapping
 import cvxpy as cp
 import numpy as np
 import scipy.sparse as sp
+
+from ..config.solver import MODES, solver_mode
 
 __all__ = [
     "SolveStats",
@@ -60,7 +61,6 @@ __all__ = [
 #: The ways a convex step can be solved (see the module docstring). ``fast`` is the fastest path a
 #: problem has: for P2 its compiled kernel (:mod:`aisle.slot.kernels`), for every other problem
 #: ``compiled``.
-MODES = ("fast", "compiled", "cvxpy", "rebuild")
 
 #: Clarabel tolerances for every subproblem, every path. 1e-7 instead of the default 1e-8 saves
 #: about two interior-point iterations in twenty; the SCA loops accept a step only if the true
@@ -93,11 +93,8 @@ WARNED: set = set()
 
 
 def default_mode() -> str:
-    """The mode of this process: ``$AISLE_SOLVER_MODE`` if set, else ``"fast"``."""
-    mode = os.environ.get("AISLE_SOLVER_MODE", "fast")
-    if mode not in MODES:
-        raise ValueError(f"AISLE_SOLVER_MODE: unknown solver mode {mode!r}; choose one of {list(MODES)}")
-    return mode
+    """The mode of this process (:func:`aisle.config.solver_mode`)."""
+    return solver_mode()
 
 
 def _warn_once(reason: str, message: str) -> None:
@@ -516,8 +513,8 @@ def solve(problem: ParametricProblem, stats: SolveStats, mode: str | None = None
     problem : ParametricProblem
     stats : SolveStats
         Updated in place.
-    mode : {"fast", "cvxpy", "rebuild"}, optional
-        Default: :func:`default_mode`.
+    mode : {"fast", "compiled", "cvxpy", "rebuild"}, optional
+        Default: :func:`default_mode`; ``"fast"`` is ``"compiled"`` here.
 
     Returns
     -------
