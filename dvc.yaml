@@ -33,7 +33,6 @@ stages:
     outs:
     - figures/scenario.png:
         cache: false
-    - results/paper/notebooks/scenario.ipynb
   slot_solvers:
     cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/slot_solvers.py -o results/paper/notebooks/slot_solvers.src.ipynb
       && papermill results/paper/notebooks/slot_solvers.src.ipynb results/paper/notebooks/slot_solvers.ipynb -k python3 --cwd
@@ -78,7 +77,6 @@ stages:
         cache: false
     - figures/slot_solvers.csv:
         cache: false
-    - results/paper/notebooks/slot_solvers.ipynb
   planning:
     cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/planning.py -o results/paper/notebooks/planning.src.ipynb
       && papermill results/paper/notebooks/planning.src.ipynb results/paper/notebooks/planning.ipynb -k python3 --cwd notebooks
@@ -99,6 +97,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/files.py
     - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
@@ -143,7 +142,6 @@ stages:
         cache: false
     - figures/planning.csv:
         cache: false
-    - results/paper/notebooks/planning.ipynb
   expert:
     cmd: aisle experiments expert --profile paper --out results/paper/expert --quiet
     deps:
@@ -163,6 +161,7 @@ stages:
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
     - aisle/experiments/runner.py
+    - aisle/files.py
     - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
@@ -227,6 +226,7 @@ stages:
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
     - aisle/experiments/runner.py
+    - aisle/files.py
     - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
@@ -293,6 +293,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
+    - aisle/files.py
     - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -317,7 +318,6 @@ stages:
         cache: false
     - figures/fig4_dataset_size_plot.csv:
         cache: false
-    - results/paper/notebooks/fig4_dataset_size.ipynb
     metrics:
     - figures/fig4_dataset_size.json:
         cache: false
@@ -342,6 +342,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
     - aisle/model/__init__.py
@@ -366,7 +367,6 @@ stages:
         cache: false
     - figures/fig5_6_elements_throughput_plot.csv:
         cache: false
-    - results/paper/notebooks/fig5_6_elements.ipynb
     metrics:
     - figures/fig5_6_elements.json:
         cache: false
@@ -391,6 +391,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
     - aisle/model/__init__.py
@@ -413,7 +414,6 @@ stages:
         cache: false
     - figures/fig7_power_plot.csv:
         cache: false
-    - results/paper/notebooks/fig7_power.ipynb
     metrics:
     - figures/fig7_power.json:
         cache: false
@@ -438,6 +438,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
     - aisle/model/__init__.py
@@ -460,7 +461,6 @@ stages:
         cache: false
     - figures/fig8_slots_plot.csv:
         cache: false
-    - results/paper/notebooks/fig8_slots.ipynb
     metrics:
     - figures/fig8_slots.json:
         cache: false
@@ -485,6 +485,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
     - aisle/model/__init__.py
@@ -505,7 +506,6 @@ stages:
         cache: false
     - figures/fig9_start.csv:
         cache: false
-    - results/paper/notebooks/fig9_start.ipynb
     metrics:
     - figures/fig9_start.json:
         cache: false
@@ -531,6 +531,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
+    - aisle/files.py
     - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -553,7 +554,6 @@ stages:
         cache: false
     - figures/trajectories.csv:
         cache: false
-    - results/paper/notebooks/trajectories.ipynb
     metrics:
     - figures/trajectories.json:
         cache: false
@@ -577,6 +577,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
     - aisle/model/__init__.py
@@ -597,7 +598,6 @@ stages:
         cache: false
     - figures/qos.csv:
         cache: false
-    - results/paper/notebooks/qos.ipynb
     metrics:
     - figures/qos.json:
         cache: false
@@ -639,7 +639,6 @@ stages:
         cache: false
     - figures/claims.json:
         cache: false
-    - results/paper/notebooks/claims.ipynb
 plots:
 - figures/fig4_dataset_size_plot.csv:
     x: episode

@@ -5,7 +5,8 @@
 ``aisle run --scheme NAME [--params PATH] [--set key=value ...] [--seed N] --out DIR [--resume|--force] [--quiet]``
     Run one scheme (train it if it learns, then one evaluation episode; ``planned`` plans the whole
     trajectory) and write ``DIR/slots.csv``,
-    ``DIR/training.csv`` and ``DIR/summary.json`` (schema: :mod:`aisle.results`).
+    ``DIR/training.csv`` and ``DIR/summary.json`` (schema: :mod:`aisle.results`; its wall times in
+    ``DIR/summary.timing.json``).
 ``aisle expert [--params PATH] [--set key=value ...] [--pairs N] [--quiet]``
     Make (or extend) the expert file of a scenario so that it holds N pairs (default: the largest
     of ``learning.expert_sizes``) and print its path.
@@ -154,7 +155,9 @@ def _cmd_run(args) -> int:
             return _fail(f"--resume: {err}")
     # input is good: from here on, files are written
     out.mkdir(parents=True, exist_ok=True)
-    for name in ("slots.csv", "summary.json") + (() if args.resume else ("training.csv", "checkpoint.pt")):
+    for name in ("slots.csv", "summary.json", "summary.timing.json") + (
+        () if args.resume else ("training.csv", "checkpoint.pt")
+    ):
         (out / name).unlink(missing_ok=True)
     try:
         result = run_scheme(
@@ -179,13 +182,14 @@ def _cmd_run(args) -> int:
 
 def _write_run(out: Path, args, configs, result, train_key, eval_key) -> None:
     from . import __version__
+    from .files import write_record, write_text
     from .learning.log import LOG_COLUMNS
-    from .results import run_summary, write_json, write_slots_csv, write_text
+    from .results import run_summary, write_slots_csv
 
     if not result.log:
         write_text(out / "training.csv", ",".join(LOG_COLUMNS) + "\n")
     write_slots_csv(out / "slots.csv", configs.scenario, result.episode)
-    write_json(
+    write_record(
         out / "summary.json",
         run_summary(
             configs.scenario,

@@ -17,22 +17,33 @@ same float64 numbers.
 
 ``training.csv``: one line per training episode (:data:`aisle.learning.loop.LOG_COLUMNS`); the
 header alone for untrained schemes. ``summary.json``: the headline numbers and the parameters.
+
+Wall-clock times are not results: :func:`aisle.files.write_record` keeps them out of
+``summary.json``, in ``summary.timing.json`` beside it, so a rerun writes the same bytes.
 """
 
 from __future__ import annotations
 
 import csv
-import json
-import os
 from pathlib import Path
 
 import numpy as np
 
 from .config import Scenario
+from .files import read_record, write_json, write_record, write_text
 from .learning.log import time_to_converge
 from .model.episode import Episode
 
-__all__ = ["slot_columns", "write_slots_csv", "read_slots_csv", "run_summary", "write_json", "write_text"]
+__all__ = [
+    "slot_columns",
+    "write_slots_csv",
+    "read_slots_csv",
+    "run_summary",
+    "write_json",
+    "write_text",
+    "write_record",
+    "read_record",
+]
 
 
 def slot_columns(n_users: int) -> list[str]:
@@ -135,25 +146,3 @@ def run_summary(
         "planning": planning or {},
         **extra,
     }
-
-
-def write_text(path: str | Path, text: str) -> None:
-    """Write a file atomically (temporary file renamed into place)."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
-
-
-def write_json(path: str | Path, obj) -> None:
-    write_text(path, json.dumps(obj, indent=2, sort_keys=True, default=_json_default) + "\n")
-
-
-def _json_default(o):
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, (np.integer,)):
-        return int(o)
-    if isinstance(o, (np.floating,)):
-        return float(o)
-    raise TypeError(f"not JSON serialisable: {type(o).__name__}")

@@ -87,7 +87,8 @@ class Trained:
     hidden : tuple of int
     log : list of dict
         One line per training episode.
-    train_wall_s : float
+    train_wall_s : float or None
+        None when read back from a store without its timing files.
     expert : dict
         The expert data used (path, pairs, key, generation time).
     training_solver_failures : int
@@ -100,7 +101,7 @@ class Trained:
     n_actions: int
     hidden: tuple
     log: list
-    train_wall_s: float
+    train_wall_s: float | None
     expert: dict
     training_solver_failures: int
 

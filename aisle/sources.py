@@ -36,7 +36,7 @@ _PKG = "aisle"
 #: always). docs/architecture.md says what each holds; ``tests/test_layers.py`` checks every import.
 LAYERS = {
     "config": ((f"{_PKG}", f"{_PKG}.config"), ()),
-    "identity": ((f"{_PKG}.sources", f"{_PKG}.identity"), ("config",)),
+    "identity": ((f"{_PKG}.sources", f"{_PKG}.identity", f"{_PKG}.files"), ("config",)),
     "model": ((f"{_PKG}.model",), ("config",)),
     "solvers": ((f"{_PKG}.solvers",), ("config",)),
     "slot": ((f"{_PKG}.slot",), ("config", "model", "solvers")),

@@ -21,9 +21,9 @@
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
-# uses the paper profile's results and writes nothing (it shows its figure).
+# shows the claims of `profile`'s committed figures (figures/ or figures/quick/) and writes nothing.
 params_path = "../params.yaml"
-profile = "paper"
+profile = "paper"            # whose figures: "paper" or "quick"
 out_dir = None               # where to write claims.md/.csv/.json; None: write nothing
 
 # %%

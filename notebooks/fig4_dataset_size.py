@@ -19,15 +19,17 @@
 # `figures.fig4_dataset_size` (the first pairs of one expert set: `aisle/learning/expert.py`). Panels
 # (a)-(e): the total EE of each training episode (the behaviour policy's: IQ-Learn's soft policy,
 # DQN's epsilon-greedy), the paper's upper bound (the traversal from L0, the per-slot greedy optimum)
-# as a dashed line. Last panel: the wall time until the first episode after which every episode stays
-# within 1 % of the mean of the last five; a hollow marker is a scheme that never settled by that
-# definition, drawn at its whole training time.
+# as a dashed line. Last panel: the first episode after which every episode stays within 1 % of the
+# mean of the last five; a hollow marker is a scheme that never settled by that definition, drawn at
+# its whole training. The paper's panel (f) is wall time; episodes are what a rerun reproduces (the
+# wall times are measurements of the machine: docs/benchmarks.md).
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
-# uses the paper profile's results and writes nothing (it shows its figure).
+# shows the results of `profile` and writes nothing. Without that profile's results (a fresh clone
+# has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
-profile = "paper"
+profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
@@ -49,8 +51,8 @@ metrics = {"upper_bound_total_ee": float(ub), "by_size": {}}
 for (scheme, size), g in points[points.expert_pairs.notna()].groupby(["scheme", "expert_pairs"]):
     metrics["by_size"].setdefault(scheme, {})[str(int(size))] = {
         "total_ee": float(g.total_ee.mean()), "gap_to_upper_bound_pct": float(100 * (ub - g.total_ee.mean()) / ub),
-        "converge_wall_s": None if g.converge_wall_s.isna().all() else float(g.converge_wall_s.mean()),
-        "train_wall_s": float(g.train_wall_s.mean())}
+        "converge_episode": None if g.converge_episode.isna().all() else float(g.converge_episode.mean()),
+        "training_episodes": int(g.training_episodes.max())}
 table = curves.assign(kind="curve").merge(points.assign(kind="point"), how="outer")
 curves_wide = F.wide(curves.assign(series=curves.scheme + "_" + curves.expert_pairs.astype(int).astype(str)),
                      "episode", "total_ee", "series")

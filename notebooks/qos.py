@@ -26,9 +26,10 @@
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
-# uses the paper profile's results and writes nothing (it shows its figure).
+# shows the results of `profile` and writes nothing. Without that profile's results (a fresh clone
+# has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
-profile = "paper"
+profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 

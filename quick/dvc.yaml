@@ -22,6 +22,7 @@ stages:
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
     - aisle/experiments/runner.py
+    - aisle/files.py
     - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
@@ -87,6 +88,7 @@ stages:
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
     - aisle/experiments/runner.py
+    - aisle/files.py
     - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/agents.py
@@ -154,6 +156,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
+    - aisle/files.py
     - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -178,7 +181,6 @@ stages:
         cache: false
     - figures/quick/fig4_dataset_size_plot.csv:
         cache: false
-    - results/quick/notebooks/fig4_dataset_size.ipynb
     metrics:
     - figures/quick/fig4_dataset_size.json:
         cache: false
@@ -204,6 +206,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
     - aisle/model/__init__.py
@@ -228,7 +231,6 @@ stages:
         cache: false
     - figures/quick/fig5_6_elements_throughput_plot.csv:
         cache: false
-    - results/quick/notebooks/fig5_6_elements.ipynb
     metrics:
     - figures/quick/fig5_6_elements.json:
         cache: false
@@ -254,6 +256,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
     - aisle/model/__init__.py
@@ -276,7 +279,6 @@ stages:
         cache: false
     - figures/quick/fig7_power_plot.csv:
         cache: false
-    - results/quick/notebooks/fig7_power.ipynb
     metrics:
     - figures/quick/fig7_power.json:
         cache: false
@@ -302,6 +304,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
     - aisle/model/__init__.py
@@ -324,7 +327,6 @@ stages:
         cache: false
     - figures/quick/fig8_slots_plot.csv:
         cache: false
-    - results/quick/notebooks/fig8_slots.ipynb
     metrics:
     - figures/quick/fig8_slots.json:
         cache: false
@@ -350,6 +352,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
     - aisle/model/__init__.py
@@ -370,7 +373,6 @@ stages:
         cache: false
     - figures/quick/fig9_start.csv:
         cache: false
-    - results/quick/notebooks/fig9_start.ipynb
     metrics:
     - figures/quick/fig9_start.json:
         cache: false
@@ -397,6 +399,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/points.py
+    - aisle/files.py
     - aisle/identity.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -419,7 +422,6 @@ stages:
         cache: false
     - figures/quick/trajectories.csv:
         cache: false
-    - results/quick/notebooks/trajectories.ipynb
     metrics:
     - figures/quick/trajectories.json:
         cache: false
@@ -444,6 +446,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
     - aisle/model/__init__.py
@@ -464,7 +467,6 @@ stages:
         cache: false
     - figures/quick/qos.csv:
         cache: false
-    - results/quick/notebooks/qos.ipynb
     metrics:
     - figures/quick/qos.json:
         cache: false
@@ -507,7 +509,6 @@ stages:
         cache: false
     - figures/quick/claims.json:
         cache: false
-    - results/quick/notebooks/claims.ipynb
     wdir: ..
 plots:
 - ../figures/quick/fig4_dataset_size_plot.csv:

@@ -130,7 +130,7 @@ def test_a_second_run_computes_nothing_and_a_new_point_only_itself(tiny_run, tmp
 @pytest.mark.slow
 def test_dask_cluster_gives_the_serial_numbers(tmp_path):
     """A small sweep (Fig. 7's two powers, every scheme) on a distributed.LocalCluster of two
-    worker processes equals the serial run, file for file (wall times aside)."""
+    worker processes equals the serial run, byte for byte (wall times aside)."""
     from distributed import LocalCluster
 
     params = tiny_params(tmp_path / "params.yaml")
@@ -147,18 +147,20 @@ def test_dask_cluster_gives_the_serial_numbers(tmp_path):
             params, "quick", tmp_path / "expert", tmp_path / "dask", scheduler=cluster.scheduler_address
         )
     assert serial["evaluations"] == dask["evaluations"] > 0 and serial["trainings"] == dask["trainings"] > 0
-    for sub in ("eval", "train"):
-        keys_s = sorted(p.name for p in (tmp_path / "serial" / sub).iterdir())
-        assert keys_s == sorted(p.name for p in (tmp_path / "dask" / sub).iterdir())
-    for key in (tmp_path / "serial" / "eval").iterdir():
-        assert (key / "slots.csv").read_bytes() == (tmp_path / "dask" / "eval" / key.name / "slots.csv").read_bytes()
-    for key in (tmp_path / "serial" / "train").iterdir():
-        a = [line.split(",")[:3] + line.split(",")[4:] for line in (key / "training.csv").read_text().splitlines()]
-        b = [
-            line.split(",")[:3] + line.split(",")[4:]
-            for line in (tmp_path / "dask" / "train" / key.name / "training.csv").read_text().splitlines()
-        ]
-        assert a == b  # every column but wall_s
+    # the two stores hold the same files with the same bytes, but the wall times beside them
+    serial_files, dask_files = _result_files(tmp_path / "serial"), _result_files(tmp_path / "dask")
+    assert sorted(serial_files) == sorted(dask_files) and any(n.endswith("q.pt") for n in serial_files)
+    assert all(serial_files[n] == dask_files[n] for n in serial_files)
+    assert any(p.name.endswith(".timing.json") for p in (tmp_path / "dask").rglob("*"))
+
+
+def _result_files(root: Path) -> dict:
+    """Every file under ``root`` but the timing files (aisle/files.py), by relative path: its bytes."""
+    return {
+        str(p.relative_to(root)): p.read_bytes()
+        for p in sorted(root.rglob("*"))
+        if p.is_file() and not p.name.endswith(".timing.json")
+    }
 
 
 def test_pipeline_files_are_what_the_description_writes():

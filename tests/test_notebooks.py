@@ -222,3 +222,25 @@ def test_a_jupyterlab_save_leaves_the_source_as_it_is(path, tmp_path):
     paired = tmp_path / path.with_suffix(".ipynb").name
     jupytext.write(nb, paired, fmt="ipynb", config=config)
     assert "run by hand" in paired.read_text()  # the outputs live in the .ipynb only
+
+
+def test_a_notebook_by_hand_reads_the_store_there_is(tmp_path, capsys):
+    """On a clone without the paper store a figure notebook run by hand shows the quick one and
+    says so; with no store at all it stops with one line naming the command that makes one; the
+    pipeline's explicit store is used as given."""
+    from aisle.experiments.figures import runs_path
+
+    params = tmp_path / "params.yaml"
+    with pytest.raises(FileNotFoundError, match=r"no run store at .*paper/runs: run `make repro` first"):
+        runs_path(params, "paper")
+    quick = tmp_path / "results" / "quick" / "runs"
+    quick.mkdir(parents=True)
+    (quick / "index.json").write_text("{}")
+    assert runs_path(params, "paper") == quick
+    assert "showing the quick profile's instead" in capsys.readouterr().out
+    assert runs_path(params, "quick") == quick and capsys.readouterr().out == ""
+    paper = tmp_path / "results" / "paper" / "runs"
+    paper.mkdir(parents=True)
+    (paper / "index.json").write_text("{}")
+    assert runs_path(params, "paper") == paper
+    assert runs_path(params, "paper", tmp_path / "elsewhere") == tmp_path / "elsewhere"

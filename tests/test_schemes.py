@@ -79,14 +79,17 @@ def test_files_follow_the_schema(runs, name, tiny):
         "seed",
         "total_ee",
         "avg_effective_throughput",
-        "train_wall_s",
-        "converge_wall_s",
+        "converge_episode",
         "solver_failures",
         "constraint_violations",
         "params",
     ):
         assert key in summary
     assert summary["scheme"] == name and summary["seed"] == 0
+    # wall times are not results: they are beside the summary, not in it
+    timing = json.loads((out / "summary.timing.json").read_text())
+    assert not any(k.endswith("wall_s") for k in json.dumps(summary).split('"'))
+    assert timing["eval_wall_s"] > 0 and (timing["train_wall_s"] > 0) == schemes.SCHEMES[name].trained
     assert summary["params"]["scenario"]["slots"] == TINY["scenario.slots"]
     log = log_rows(out / "training.csv")
     assert list(log[0].keys()) == list(LOG_COLUMNS) if log else True
@@ -173,7 +176,6 @@ def test_trained_schemes_read_the_expert_set_of_their_scenario(runs, tiny):
         stored = ExpertData.load(summary["expert"]["path"])
         np.testing.assert_array_equal(stored.pos[: sc.slots], first.pos)
         np.testing.assert_array_equal(stored.action[: sc.slots], first.action)
-        assert summary["train_wall_s"] > 0
 
 
 def _without_wall(path):
@@ -185,6 +187,7 @@ def _without_wall(path):
 def test_same_seed_same_files(runs, name, expert_dir, tmp_path):
     assert run_cli(tmp_path / "again", name, expert_dir) == 0
     assert (tmp_path / "again" / "slots.csv").read_bytes() == (runs / name / "slots.csv").read_bytes()
+    assert (tmp_path / "again" / "summary.json").read_bytes() == (runs / name / "summary.json").read_bytes()
     assert _without_wall(tmp_path / "again" / "training.csv") == _without_wall(runs / name / "training.csv")
 
 

@@ -291,8 +291,10 @@ def _style(scheme):
 
 def fig4_figure(curves, points, line: str = "upper_bound"):
     """Fig. 4: (a-e) total EE per training episode at each dataset size, the line scheme's total EE
-    as a horizontal line; (f) time to converge against the dataset size (hollow: not converged by
-    the definition, plotted at the whole training time)."""
+    as a horizontal line; (f) the training episodes until it settled (:func:`aisle.learning.log.time_to_converge`)
+    against the dataset size (hollow: never settled, drawn at the whole training). The paper's
+    panel is wall time; ours counts episodes, which a rerun reproduces (docs/benchmarks.md has the
+    wall times)."""
     import matplotlib.pyplot as plt
 
     sizes = sorted(curves.expert_pairs.unique())
@@ -315,25 +317,30 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
             ax.legend(fontsize=7)
     ax = axes[len(sizes)]
     for scheme, g in points[points.expert_pairs.notna()].groupby("scheme", sort=False):
-        g = g.groupby("expert_pairs").agg(conv=("converge_wall_s", "mean"), train=("train_wall_s", "mean"))
+        g = g.astype({"converge_episode": float}).groupby("expert_pairs")
+        g = g.agg(conv=("converge_episode", "mean"), episodes=("training_episodes", "mean"))
         st = _style(scheme)
         conv = g.conv.to_numpy(float)
-        ax.plot(
-            g.index, np.where(np.isnan(conv), np.nan, conv), color=st["color"], marker=st["marker"], label=st["label"]
-        )
+        ax.plot(g.index, conv, color=st["color"], marker=st["marker"], label=st["label"])
         miss = np.isnan(conv)
-        if miss.any():
+        if miss.any():  # never settled: drawn hollow at the whole training
             ax.plot(
                 g.index[miss],
-                g.train.to_numpy(float)[miss],
+                g.episodes.to_numpy(float)[miss],
                 ls="none",
                 marker=st["marker"],
                 mfc="none",
                 color=st["color"],
             )
+    ax.plot([], [], ls="none", marker="o", mfc="none", color="0.4", label="never settled (all episodes)")
     ax.set(
-        title=f"({chr(97 + len(sizes))}) time to converge", xlabel="expert dataset size (pairs)", ylabel="wall time (s)"
+        title=f"({chr(97 + len(sizes))}) episodes to converge",
+        xlabel="expert dataset size (pairs)",
+        ylabel="training episodes",
     )
+    from matplotlib.ticker import MaxNLocator
+
+    ax.yaxis.set_major_locator(MaxNLocator(integer=True))
     ax.legend(fontsize=7)
     for ax in axes[n:]:
         ax.set_visible(False)

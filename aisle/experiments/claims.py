@@ -65,7 +65,7 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
         rows.append({"claim": claim, "figure": figure, "paper": paper, "ours": ours, "note": note})
 
     f4 = json.loads((d / "fig4_dataset_size.json").read_text())
-    conv = {s: {int(k): v.get("converge_wall_s") for k, v in by.items()} for s, by in f4["by_size"].items()}
+    conv = {s: {int(k): v.get("converge_episode") for k, v in by.items()} for s, by in f4["by_size"].items()}
     unsettled = [_NAMES[s] for s in ("tdq", "tps") if s in conv and all(v is None for v in conv[s].values())]
     # ordering over Figs. 5-8
     sweeps = {f: _sweep(d, f) for f in ("fig5_6_elements", "fig7_power", "fig8_slots")}
@@ -109,27 +109,20 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             "Same size of gap: AISLE learns the traversal's associations, and with the expert's associations the "
             "episode is the upper bound's; the remaining gap is slots where the greedy policy picks another one.",
         )
-    # convergence time
+    # convergence (in episodes: wall times are the machine's, docs/benchmarks.md)
     a = conv.get("aisle", {})
     if a:
         lo, hi = min(a), max(a)
-        fmt = lambda v: "not converged" if v is None else f"{v:.0f} s"  # noqa: E731
-        curve = pd.read_csv(d / "fig4_dataset_size.csv")
-        curve = curve[(curve.kind == "curve") & (curve.scheme == "aisle") & (curve.expert_pairs == lo)]
-        train_s = f4["by_size"]["aisle"][str(lo)].get("train_wall_s")
-        how = (
-            f"Training here takes {train_s:.0f} s for {int(curve.episode.max()) + 1} episodes at {lo} pairs "
-            "(convex subproblems compiled once and warm-started, repeated slots memoised; docs/benchmarks.md), "
-            "against the paper's hours; "
-            if len(curve) and train_s is not None
-            else ""
-        )
+        episodes = f4["by_size"]["aisle"][str(lo)].get("training_episodes")
+        fmt = lambda v: "not settled" if v is None else f"episode {v:.0f}"  # noqa: E731
         add(
             "AISLE converges in 12,619 s at 2000 pairs, 11,658 s at 6000",
             "4(f)",
             "12,619 s → 11,658 s",
-            f"{fmt(a[lo])} at {lo} → {fmt(a[hi])} at {hi}",
-            how + "when it counts as converged depends on when the soft policy stops straying from the expert "
+            f"{fmt(a[lo])} at {lo} → {fmt(a[hi])} at {hi}" + (f" (of {episodes})" if episodes is not None else ""),
+            "Counted in training episodes, which a rerun reproduces; how long an episode takes here is in "
+            "docs/benchmarks.md (seconds, against the paper's hours: subproblems compiled and warm-started). "
+            "When it counts as converged depends on when the soft policy stops straying from the expert "
             "(the spikes of Fig. 4), and learning starts only once the online replay holds as many transitions as "
             "the expert set.",
         )
@@ -139,10 +132,10 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             "FSD converges faster than AISLE (Fig. 4(f))",
             "4(f)",
             "at every size",
-            f"at {len(faster)} of {len(a)} sizes"
+            f"in fewer episodes at {len(faster)} of {len(a)} sizes"
             + (f" ({', '.join(str(k) for k in sorted(faster))} pairs)" if faster else ""),
-            "FSD's P3 keeps one order and only optimises powers, so its slots are cheaper; whether it also settles "
-            "in fewer episodes depends on when its soft policy stops straying.",
+            "FSD's P3 keeps one order and only optimises powers, so each of its slots is also cheaper to "
+            "compute; whether it settles in fewer episodes depends on when its soft policy stops straying.",
         )
     # elements
     f5 = sweeps["fig5_6_elements"]

@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 
 from ..analysis import plots
+from ..files import read_record
 from ..model.episode import Episode
 from ..results import read_slots_csv
 
@@ -44,19 +45,44 @@ X_LABEL = {
 }
 
 
+#: What makes each profile's run store (the command a notebook names when it finds none).
+MAKE_STORE = {"quick": "make quick", "paper": "make repro"}
+
+
 def runs_path(params_path: str | Path, profile: str, runs_dir: str | Path | None = None) -> Path:
-    """The run store a notebook reads: ``runs_dir`` if given, else ``results/<profile>/runs`` beside
-    the params file."""
-    return Path(runs_dir) if runs_dir else Path(params_path).parent / "results" / profile / "runs"
+    """The run store a notebook reads: ``runs_dir`` if given (the pipeline gives it), else
+    ``results/<profile>/runs`` beside the params file. Run by hand on a clone that lacks that
+    store, a notebook reads the other profile's if it exists, saying so in its output; with
+    neither, FileNotFoundError names the command that makes one."""
+    if runs_dir:
+        return Path(runs_dir)
+    results = Path(params_path).parent / "results"
+    want = results / profile / "runs"
+    if (want / "index.json").is_file():
+        return want
+    for other in MAKE_STORE:
+        alt = results / other / "runs"
+        if other != profile and (alt / "index.json").is_file():
+            print(
+                f"NOTE: no {profile} results here ({want}); showing the {other} profile's instead "
+                f"(`{MAKE_STORE.get(profile, 'dvc repro')}` makes the {profile} ones)"
+            )
+            return alt
+    raise FileNotFoundError(
+        f"no run store at {want}: run `{MAKE_STORE.get(profile, 'dvc repro')}` first "
+        f"(or `make quick`, minutes, and set profile = 'quick')"
+    )
 
 
 def load_index(runs_dir: str | Path) -> pd.DataFrame:
-    """Every point with its evaluation's summary numbers (one row per point)."""
+    """Every point with its evaluation's summary numbers (one row per point). The wall times
+    (``train_wall_s``, ``converge_wall_s``) are NaN where the store has none (restored from the
+    DVC cache); no figure output carries them (a rerun must write the same bytes)."""
     runs_dir = Path(runs_dir)
     index = json.loads((runs_dir / "index.json").read_text())
     rows = []
     for p in index["points"]:
-        s = json.loads((runs_dir / "eval" / p["eval_key"] / "summary.json").read_text())
+        s = read_record(runs_dir / "eval" / p["eval_key"] / "summary.json")
         rows.append(
             {
                 "figure": p["figure"],
@@ -67,9 +93,10 @@ def load_index(runs_dir: str | Path) -> pd.DataFrame:
                 "train_key": p["train_key"],
                 "total_ee": s["total_ee"],
                 "avg_effective_throughput": s["avg_effective_throughput"],
-                "train_wall_s": s["train_wall_s"],
-                "converge_wall_s": s["converge_wall_s"],
+                "train_wall_s": s.get("train_wall_s"),
+                "converge_wall_s": s.get("converge_wall_s"),
                 "converge_episode": s["converge_episode"],
+                "training_episodes": s["training_episodes"],
                 "solver_failures": s["solver_failures"],
                 "constraint_violations": s["constraint_violations"],
                 "slots": s["slots"],
@@ -96,8 +123,7 @@ def sweep_data(runs_dir: str | Path, figure: str) -> pd.DataFrame:
         "total_ee",
         "avg_effective_throughput",
         "slots",
-        "train_wall_s",
-        "converge_wall_s",
+        "converge_episode",
         "solver_failures",
         "constraint_violations",
     ]
@@ -105,16 +131,17 @@ def sweep_data(runs_dir: str | Path, figure: str) -> pd.DataFrame:
 
 
 def fig4_data(runs_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Fig. 4: every trained scheme's training curve at every dataset size, and its time to
-    converge; the line scheme's (the upper bound's) total EE.
+    """Fig. 4: every trained scheme's training curve at every dataset size, and the episode after
+    which it settled; the line scheme's (the upper bound's) total EE. No wall times: they differ
+    on every run (docs/benchmarks.md has them).
 
     Returns
     -------
     curves : DataFrame
-        scheme, expert_pairs, seed, episode, total_ee, wall_s.
+        scheme, expert_pairs, seed, episode, total_ee.
     points : DataFrame
         One row per point: scheme, expert_pairs (None for the line), seed, total_ee (greedy
-        evaluation), converge_wall_s, converge_episode, train_wall_s.
+        evaluation), converge_episode (None: never settled), training_episodes.
     """
     runs_dir = Path(runs_dir)
     df = load_index(runs_dir)
@@ -130,11 +157,10 @@ def fig4_data(runs_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
                         "seed": r.seed,
                         "episode": int(row["episode"]),
                         "total_ee": float(row["total_ee"]),
-                        "wall_s": float(row["wall_s"]),
                     }
                 )
     points = df.rename(columns={"x": "expert_pairs"})[
-        ["scheme", "expert_pairs", "seed", "total_ee", "converge_wall_s", "converge_episode", "train_wall_s"]
+        ["scheme", "expert_pairs", "seed", "total_ee", "converge_episode", "training_episodes"]
     ]
     return pd.DataFrame(curves), points.reset_index(drop=True)
 

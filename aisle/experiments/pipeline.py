@@ -9,6 +9,11 @@ Every stage's code deps are the files its commands import, transitively
 ``expert`` -> ``runs`` -> one stage per figure notebook -> ``claims``. A figure notebook reads
 only the run store, so changing a plot reruns no training; the run store is a ``persist`` output
 keyed by every input of each run (:mod:`aisle.experiments.runner`).
+
+Every output a stage declares is byte for byte the same on a rerun (wall times live beside the
+run store's files, out of its hash: :mod:`aisle.files`), so a reproduction leaves git clean. The
+executed notebooks (``results/<profile>/notebooks/``) are kept as the run's log but are not
+outputs: papermill writes each cell's start and end time into them.
 """
 
 from __future__ import annotations
@@ -94,7 +99,6 @@ def _figure_stages(profile: str) -> dict:
     for name in FIGURE_NOTEBOOKS:
         outs = [{f"{fig_dir}/{name}.{ext}": {"cache": False}} for ext in ("png", "pdf", "csv")]
         outs += [{f"{fig_dir}/{csv}": {"cache": False}} for csv in _PLOTS if csv.startswith(name + "_")]
-        outs.append(f"{res}/notebooks/{name}.ipynb")
         stages[name] = {
             "cmd": _notebook_cmd(
                 name,
@@ -121,7 +125,6 @@ def _figure_stages(profile: str) -> dict:
             {f"{fig_dir}/claims.md": {"cache": False}},
             {f"{fig_dir}/claims.csv": {"cache": False}},
             {f"{fig_dir}/claims.json": {"cache": False}},
-            f"{res}/notebooks/claims.ipynb",
         ],
     }
     return stages
@@ -129,7 +132,6 @@ def _figure_stages(profile: str) -> dict:
 
 def _exploration_stages() -> dict:
     """The scenario, solver and planning notebooks (paper profile only)."""
-    nb = "results/paper/notebooks"
     return {
         "scenario": {
             "cmd": _notebook_cmd(
@@ -144,7 +146,7 @@ def _exploration_stages() -> dict:
             ),
             "deps": _notebook_deps("scenario"),
             "params": ["scenario", "channel", "energy", "notebooks.scenario"],
-            "outs": [{"figures/scenario.png": {"cache": False}}, f"{nb}/scenario.ipynb"],
+            "outs": [{"figures/scenario.png": {"cache": False}}],
         },
         "slot_solvers": {
             "cmd": _notebook_cmd(
@@ -164,7 +166,6 @@ def _exploration_stages() -> dict:
             "outs": [
                 {"figures/slot_solvers.png": {"cache": False}},
                 {"figures/slot_solvers.csv": {"cache": False}},
-                f"{nb}/slot_solvers.ipynb",
             ],
         },
         "planning": {
@@ -182,7 +183,6 @@ def _exploration_stages() -> dict:
             "outs": [
                 {"figures/planning.png": {"cache": False}},
                 {"figures/planning.csv": {"cache": False}},
-                f"{nb}/planning.ipynb",
             ],
         },
     }

@@ -12,6 +12,8 @@ trainings first (one per training key), then evaluations (one per evaluation key
 
 - ``train/<key>/``: ``q.pt`` (the Q-network), ``training.csv``, ``trained.json``;
 - ``eval/<key>/``: ``slots.csv`` and ``summary.json`` (the schema of ``aisle run``);
+- beside a file, its wall-clock times (``summary.timing.json``: :func:`aisle.results.write_record`),
+  which DVC does not hash: a rerun writes every other file byte for byte the same;
 - ``index.json``: every point with its keys.
 
 The keys hash every number a run depends on and the source of the modules that compute it, so
@@ -22,18 +24,19 @@ no point refers to are removed.
 
 from __future__ import annotations
 
+import csv
 import io
-import json
 import shutil
 import time
 from pathlib import Path
 
 import torch
 
+from ..files import is_timing, read_record, read_timings, write_json, write_record, write_text, write_timings
 from ..identity import expert_key, runs_code
 from ..learning.expert import load_or_generate
 from ..learning.log import LOG_COLUMNS, format_row, time_to_converge
-from ..results import run_summary, write_json, write_slots_csv, write_text
+from ..results import run_summary, write_slots_csv
 from ..schemes import SCHEMES, Trained, evaluate_scheme, train_scheme
 from .executor import parallel_map, scheduler_address
 from .points import all_points, keys, load, resolve
@@ -72,10 +75,12 @@ class Store:
         buf = io.BytesIO()
         torch.save(tr.q_state, buf)
         (d / "q.pt").write_bytes(buf.getvalue())
-        lines = [",".join(LOG_COLUMNS)] + [format_row(row[c] for c in LOG_COLUMNS) for row in tr.log]
+        columns = [c for c in LOG_COLUMNS if not is_timing(c)]
+        lines = [",".join(columns)] + [format_row(row[c] for c in columns) for row in tr.log]
         write_text(d / "training.csv", "\n".join(lines) + "\n")
+        write_timings(d / "training.csv", {c: [row[c] for row in tr.log] for c in LOG_COLUMNS if is_timing(c)})
         conv_ep, conv_wall = time_to_converge(tr.log)
-        write_json(
+        write_record(
             d / "trained.json",
             {
                 "scheme": tr.scheme,
@@ -94,10 +99,8 @@ class Store:
 
     def load_trained(self, key: str) -> Trained:
         d = self.train_dir(key)
-        meta = json.loads((d / "trained.json").read_text())
+        meta = read_record(d / "trained.json")
         q_state = torch.load(io.BytesIO((d / "q.pt").read_bytes()), weights_only=True)
-        import csv
-
         with open(d / "training.csv", newline="") as fh:
             log = [
                 {
@@ -106,6 +109,9 @@ class Store:
                 }
                 for row in csv.DictReader(fh)
             ]
+        for column, values in read_timings(d / "training.csv").items():  # absent in a restored store
+            for row, value in zip(log, values, strict=True):
+                row[column] = value
         return Trained(
             scheme=meta["scheme"],
             seed=meta["seed"],
@@ -114,7 +120,7 @@ class Store:
             n_actions=meta["n_actions"],
             hidden=tuple(meta["hidden"]),
             log=log,
-            train_wall_s=meta["train_wall_s"],
+            train_wall_s=meta.get("train_wall_s"),
             expert=meta["expert"],
             training_solver_failures=meta["training_solver_failures"],
         )
@@ -267,7 +273,7 @@ def _save_eval(store: Store, ek, tk, r, trained, episode, eval_wall, plan_info) 
     d = store.eval_dir(ek)
     d.mkdir(parents=True, exist_ok=True)
     write_slots_csv(d / "slots.csv", r.scenario, episode)
-    write_json(
+    write_record(
         d / "summary.json",
         run_summary(
             r.scenario,

@@ -21,7 +21,7 @@ array                   shape       meaning
 ``sum_rate``            (M,)        the slot's sum rate, bit/s/Hz
 ``done``                (M,)        True on the last slot of an episode (the time limit T)
 ``episode``, ``t``      (M,)        episode index and slot index
-``meta``                ()          JSON: key, its inputs, seed, T, episodes, wall time
+``meta``                ()          JSON: key, its inputs, seed, T, episodes
 ======================  ==========  =====================================================
 
 The state is :func:`aisle.learning.env.normalise_position` of ``pos`` (``next_pos``); without
@@ -45,6 +45,7 @@ from pathlib import Path
 import numpy as np
 
 from ..config import Scenario
+from ..files import read_timings, write_timings
 from ..identity import expert_inputs, expert_key
 from .env import UavEnv, normalise_position
 
@@ -232,7 +233,8 @@ def load_or_generate(
     if have_eps < need:
         t0 = time.perf_counter()
         parts = generate(scenario, expert_seed, range(have_eps, need), workers, progress, warm_start)
-        wall = time.perf_counter() - t0 + (have.meta.get("wall_s", 0.0) if have is not None else 0.0)
+        earlier = read_timings(path).get("wall_s", 0.0) if have is not None else 0.0
+        wall = time.perf_counter() - t0 + earlier
         meta = {
             "key": fp,
             "inputs": expert_inputs(scenario, expert_seed, warm_start),
@@ -240,11 +242,10 @@ def load_or_generate(
             "warm_start": bool(warm_start),
             "slots": scenario.slots,
             "episodes": need,
-            "wall_s": wall,
-            "workers": workers,
         }
         have = ExpertData.concatenate(([have] if have is not None else []) + parts, meta)
         have.save(path)
+        write_timings(path, {"wall_s": wall, "workers": workers})  # not in the file: its bytes are the data's
     return have.prefix(pairs), path
 
 

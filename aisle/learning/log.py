@@ -29,7 +29,8 @@ def time_to_converge(log: Sequence[dict], tol: float = 0.01, last: int = 5) -> t
     episode : int or None
         Its index (None if even the last episode lies outside the band, or the log is empty).
     wall_s : float or None
-        The cumulative training wall time at the end of that episode (s).
+        The cumulative training wall time at the end of that episode (s); None if the log has no
+        wall times.
     """
     if not log:
         return None, None
@@ -41,4 +42,5 @@ def time_to_converge(log: Sequence[dict], tol: float = 0.01, last: int = 5) -> t
     k = len(ee) - 1
     while k > 0 and inside[k - 1]:
         k -= 1
-    return int(log[k]["episode"]), float(log[k]["wall_s"])
+    wall = log[k].get("wall_s")  # absent from a log read back without its timings
+    return int(log[k]["episode"]), None if wall is None else float(wall)
