@@ -241,6 +241,7 @@ def test_a_failing_kernel_keeps_the_slot_feasible(scenario, monkeypatch, kind):
         return tuple(out)
 
     monkeypatch.setattr(kernels, "p2_kernel", broken)
+    monkeypatch.setenv("AISLE_SOLVER_MODE", "fast")  # the kernel's mode, whatever the suite runs in
     uav = np.array([120.0, 330.0, 90.0])
     rec = run_slot(scenario, uav, np.array([8.0, -3.0]), np.array([0, 1, 0]))
     assert rec.rejected > 0 and np.all(np.isfinite([rec.ee, *rec.position, *rec.powers_w]))
