@@ -29,7 +29,7 @@ TINY_PROFILE = {
     "planning.max_iter": 3,
 }
 TINY_SWEEPS = {
-    "fig4_dataset_size": {"expert_pairs": [4, 8]},
+    "fig4_dataset_size": {"expert_pairs": [4, 12]},
     "fig5_6_elements": {"elements": [50, 100]},
     "fig7_power": {"p_max_dbm": [20, 30]},
     "fig8_slots": {"slots": [4, 6]},
@@ -125,6 +125,32 @@ def test_a_second_run_computes_nothing_and_a_new_point_only_itself(tiny_run, tmp
     fewer = tiny_params(tmp_path / "params2.yaml", {"fig7_power": {"p_max_dbm": [20]}})
     shrunk = runner.runs_stage(fewer, "quick", root / "expert", store, workers=1)
     assert shrunk["trainings"] == shrunk["evaluations"] == 0 and shrunk["pruned"] > 0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scheme", ["tdq", "tps", "aisle", "fsd"])
+def test_a_point_run_alone_gives_the_bytes_the_pipeline_stored(tiny_run, tmp_path, scheme):
+    """The default point of a learned scheme, run alone by ``aisle run`` in a fresh process, gives
+    the slots the pipeline stored for it (computed on a worker after other points; the Dask test
+    shows a Dask worker gives the serial bytes): no state left by earlier runs, no thread count and
+    no expert-set size (the pipeline reads a prefix of a larger file) reaches the numbers."""
+    params, root, _ = tiny_run
+    index = json.loads((root / "runs" / "index.json").read_text())["points"]
+    point = next(p for p in index if p["figure"] == "trajectories" and p["scheme"] == scheme)
+    stored = root / "runs" / "eval" / point["eval_key"]
+    summary = json.loads((stored / "summary.json").read_text())
+    alone_params = tmp_path / "params.yaml"
+    alone_params.write_text(yaml.safe_dump(summary["params"], sort_keys=False))
+    # the pipeline's expert file holds Fig. 4's largest set; the default point read a prefix of it
+    assert summary["expert"]["pairs"] == TINY_PROFILE["learning.expert_pairs"] < 12
+    out = tmp_path / "alone"
+    cmd = [str(Path(sys.executable).parent / "aisle"), "run", "--params", str(alone_params), "--scheme", scheme]
+    cmd += ["--seed", "0", "--out", str(out), "--quiet", "--set", f"learning.expert_dir={root / 'expert'}"]
+    subprocess.run(cmd, check=True, cwd=ROOT, capture_output=True)
+    alone = json.loads((out / "summary.json").read_text())
+    assert (alone["train_key"], alone["eval_key"]) == (point["train_key"], point["eval_key"])
+    assert alone["total_ee"] == summary["total_ee"]
+    assert (out / "slots.csv").read_bytes() == (stored / "slots.csv").read_bytes()
 
 
 @pytest.mark.slow
