@@ -271,11 +271,11 @@ stages:
     outs:
     - results/paper/runs:
         persist: true
-  fig4_dataset_size:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/paper/notebooks/fig4_dataset_size.src.ipynb
-      && papermill results/paper/notebooks/fig4_dataset_size.src.ipynb results/paper/notebooks/fig4_dataset_size.ipynb -k
-      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p runs_dir ../results/paper/runs
-      -p out_dir ../figures
+  fig4_dataset_size.as-printed:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/paper/notebooks/fig4_dataset_size.as-printed.src.ipynb
+      && papermill results/paper/notebooks/fig4_dataset_size.as-printed.src.ipynb results/paper/notebooks/fig4_dataset_size.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
@@ -309,23 +309,24 @@ stages:
     - results/paper/runs
     params:
     - figures.fig4_dataset_size
+    - experiments.readings.as-printed
     outs:
-    - figures/fig4_dataset_size.png:
+    - figures/as-printed/fig4_dataset_size.png:
         cache: false
-    - figures/fig4_dataset_size.pdf:
+    - figures/as-printed/fig4_dataset_size.pdf:
         cache: false
-    - figures/fig4_dataset_size.csv:
+    - figures/as-printed/fig4_dataset_size.csv:
         cache: false
-    - figures/fig4_dataset_size_plot.csv:
+    - figures/as-printed/fig4_dataset_size_plot.csv:
         cache: false
     metrics:
-    - figures/fig4_dataset_size.json:
+    - figures/as-printed/fig4_dataset_size.json:
         cache: false
-  fig5_6_elements:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig5_6_elements.py -o results/paper/notebooks/fig5_6_elements.src.ipynb
-      && papermill results/paper/notebooks/fig5_6_elements.src.ipynb results/paper/notebooks/fig5_6_elements.ipynb -k python3
-      --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p runs_dir ../results/paper/runs -p
-      out_dir ../figures
+  fig5_6_elements.as-printed:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig5_6_elements.py -o results/paper/notebooks/fig5_6_elements.as-printed.src.ipynb
+      && papermill results/paper/notebooks/fig5_6_elements.as-printed.src.ipynb results/paper/notebooks/fig5_6_elements.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
@@ -356,25 +357,26 @@ stages:
     - results/paper/runs
     params:
     - figures.fig5_6_elements
+    - experiments.readings.as-printed
     outs:
-    - figures/fig5_6_elements.png:
+    - figures/as-printed/fig5_6_elements.png:
         cache: false
-    - figures/fig5_6_elements.pdf:
+    - figures/as-printed/fig5_6_elements.pdf:
         cache: false
-    - figures/fig5_6_elements.csv:
+    - figures/as-printed/fig5_6_elements.csv:
         cache: false
-    - figures/fig5_6_elements_plot.csv:
+    - figures/as-printed/fig5_6_elements_plot.csv:
         cache: false
-    - figures/fig5_6_elements_throughput_plot.csv:
+    - figures/as-printed/fig5_6_elements_throughput_plot.csv:
         cache: false
     metrics:
-    - figures/fig5_6_elements.json:
+    - figures/as-printed/fig5_6_elements.json:
         cache: false
-  fig7_power:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig7_power.py -o results/paper/notebooks/fig7_power.src.ipynb
-      && papermill results/paper/notebooks/fig7_power.src.ipynb results/paper/notebooks/fig7_power.ipynb -k python3 --cwd
-      notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p runs_dir ../results/paper/runs -p out_dir
-      ../figures
+  fig7_power.as-printed:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig7_power.py -o results/paper/notebooks/fig7_power.as-printed.src.ipynb
+      && papermill results/paper/notebooks/fig7_power.as-printed.src.ipynb results/paper/notebooks/fig7_power.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
@@ -405,23 +407,24 @@ stages:
     - results/paper/runs
     params:
     - figures.fig7_power
+    - experiments.readings.as-printed
     outs:
-    - figures/fig7_power.png:
+    - figures/as-printed/fig7_power.png:
         cache: false
-    - figures/fig7_power.pdf:
+    - figures/as-printed/fig7_power.pdf:
         cache: false
-    - figures/fig7_power.csv:
+    - figures/as-printed/fig7_power.csv:
         cache: false
-    - figures/fig7_power_plot.csv:
+    - figures/as-printed/fig7_power_plot.csv:
         cache: false
     metrics:
-    - figures/fig7_power.json:
+    - figures/as-printed/fig7_power.json:
         cache: false
-  fig8_slots:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig8_slots.py -o results/paper/notebooks/fig8_slots.src.ipynb
-      && papermill results/paper/notebooks/fig8_slots.src.ipynb results/paper/notebooks/fig8_slots.ipynb -k python3 --cwd
-      notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p runs_dir ../results/paper/runs -p out_dir
-      ../figures
+  fig8_slots.as-printed:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig8_slots.py -o results/paper/notebooks/fig8_slots.as-printed.src.ipynb
+      && papermill results/paper/notebooks/fig8_slots.as-printed.src.ipynb results/paper/notebooks/fig8_slots.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
@@ -452,23 +455,24 @@ stages:
     - results/paper/runs
     params:
     - figures.fig8_slots
+    - experiments.readings.as-printed
     outs:
-    - figures/fig8_slots.png:
+    - figures/as-printed/fig8_slots.png:
         cache: false
-    - figures/fig8_slots.pdf:
+    - figures/as-printed/fig8_slots.pdf:
         cache: false
-    - figures/fig8_slots.csv:
+    - figures/as-printed/fig8_slots.csv:
         cache: false
-    - figures/fig8_slots_plot.csv:
+    - figures/as-printed/fig8_slots_plot.csv:
         cache: false
     metrics:
-    - figures/fig8_slots.json:
+    - figures/as-printed/fig8_slots.json:
         cache: false
-  fig9_start:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig9_start.py -o results/paper/notebooks/fig9_start.src.ipynb
-      && papermill results/paper/notebooks/fig9_start.src.ipynb results/paper/notebooks/fig9_start.ipynb -k python3 --cwd
-      notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p runs_dir ../results/paper/runs -p out_dir
-      ../figures
+  fig9_start.as-printed:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig9_start.py -o results/paper/notebooks/fig9_start.as-printed.src.ipynb
+      && papermill results/paper/notebooks/fig9_start.as-printed.src.ipynb results/paper/notebooks/fig9_start.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
@@ -499,21 +503,22 @@ stages:
     - results/paper/runs
     params:
     - figures.fig9_start
+    - experiments.readings.as-printed
     outs:
-    - figures/fig9_start.png:
+    - figures/as-printed/fig9_start.png:
         cache: false
-    - figures/fig9_start.pdf:
+    - figures/as-printed/fig9_start.pdf:
         cache: false
-    - figures/fig9_start.csv:
+    - figures/as-printed/fig9_start.csv:
         cache: false
     metrics:
-    - figures/fig9_start.json:
+    - figures/as-printed/fig9_start.json:
         cache: false
-  trajectories:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/trajectories.py -o results/paper/notebooks/trajectories.src.ipynb
-      && papermill results/paper/notebooks/trajectories.src.ipynb results/paper/notebooks/trajectories.ipynb -k python3 --cwd
-      notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p runs_dir ../results/paper/runs -p out_dir
-      ../figures
+  trajectories.as-printed:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/trajectories.py -o results/paper/notebooks/trajectories.as-printed.src.ipynb
+      && papermill results/paper/notebooks/trajectories.as-printed.src.ipynb results/paper/notebooks/trajectories.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
@@ -547,20 +552,22 @@ stages:
     - results/paper/runs
     params:
     - figures.trajectories
+    - experiments.readings.as-printed
     outs:
-    - figures/trajectories.png:
+    - figures/as-printed/trajectories.png:
         cache: false
-    - figures/trajectories.pdf:
+    - figures/as-printed/trajectories.pdf:
         cache: false
-    - figures/trajectories.csv:
+    - figures/as-printed/trajectories.csv:
         cache: false
     metrics:
-    - figures/trajectories.json:
+    - figures/as-printed/trajectories.json:
         cache: false
-  qos:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/qos.py -o results/paper/notebooks/qos.src.ipynb
-      && papermill results/paper/notebooks/qos.src.ipynb results/paper/notebooks/qos.ipynb -k python3 --cwd notebooks --no-progress-bar
-      -p params_path ../params.yaml -p profile paper -p runs_dir ../results/paper/runs -p out_dir ../figures
+  qos.as-printed:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/qos.py -o results/paper/notebooks/qos.as-printed.src.ipynb
+      && papermill results/paper/notebooks/qos.as-printed.src.ipynb results/paper/notebooks/qos.as-printed.ipynb -k python3
+      --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs
+      -p out_dir ../figures/as-printed
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
@@ -591,15 +598,354 @@ stages:
     - results/paper/runs
     params:
     - figures.qos
+    - experiments.readings.as-printed
     outs:
-    - figures/qos.png:
+    - figures/as-printed/qos.png:
         cache: false
-    - figures/qos.pdf:
+    - figures/as-printed/qos.pdf:
         cache: false
-    - figures/qos.csv:
+    - figures/as-printed/qos.csv:
         cache: false
     metrics:
-    - figures/qos.json:
+    - figures/as-printed/qos.json:
+        cache: false
+  fig4_dataset_size.free-space:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/paper/notebooks/fig4_dataset_size.free-space.src.ipynb
+      && papermill results/paper/notebooks/fig4_dataset_size.free-space.src.ipynb results/paper/notebooks/fig4_dataset_size.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    deps:
+    - notebooks/fig4_dataset_size.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/paper/runs
+    params:
+    - figures.fig4_dataset_size
+    - experiments.readings.free-space
+    outs:
+    - figures/free-space/fig4_dataset_size.png:
+        cache: false
+    - figures/free-space/fig4_dataset_size.pdf:
+        cache: false
+    - figures/free-space/fig4_dataset_size.csv:
+        cache: false
+    - figures/free-space/fig4_dataset_size_plot.csv:
+        cache: false
+    metrics:
+    - figures/free-space/fig4_dataset_size.json:
+        cache: false
+  fig5_6_elements.free-space:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig5_6_elements.py -o results/paper/notebooks/fig5_6_elements.free-space.src.ipynb
+      && papermill results/paper/notebooks/fig5_6_elements.free-space.src.ipynb results/paper/notebooks/fig5_6_elements.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    deps:
+    - notebooks/fig5_6_elements.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/paper/runs
+    params:
+    - figures.fig5_6_elements
+    - experiments.readings.free-space
+    outs:
+    - figures/free-space/fig5_6_elements.png:
+        cache: false
+    - figures/free-space/fig5_6_elements.pdf:
+        cache: false
+    - figures/free-space/fig5_6_elements.csv:
+        cache: false
+    - figures/free-space/fig5_6_elements_plot.csv:
+        cache: false
+    - figures/free-space/fig5_6_elements_throughput_plot.csv:
+        cache: false
+    metrics:
+    - figures/free-space/fig5_6_elements.json:
+        cache: false
+  fig7_power.free-space:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig7_power.py -o results/paper/notebooks/fig7_power.free-space.src.ipynb
+      && papermill results/paper/notebooks/fig7_power.free-space.src.ipynb results/paper/notebooks/fig7_power.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    deps:
+    - notebooks/fig7_power.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/paper/runs
+    params:
+    - figures.fig7_power
+    - experiments.readings.free-space
+    outs:
+    - figures/free-space/fig7_power.png:
+        cache: false
+    - figures/free-space/fig7_power.pdf:
+        cache: false
+    - figures/free-space/fig7_power.csv:
+        cache: false
+    - figures/free-space/fig7_power_plot.csv:
+        cache: false
+    metrics:
+    - figures/free-space/fig7_power.json:
+        cache: false
+  fig8_slots.free-space:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig8_slots.py -o results/paper/notebooks/fig8_slots.free-space.src.ipynb
+      && papermill results/paper/notebooks/fig8_slots.free-space.src.ipynb results/paper/notebooks/fig8_slots.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    deps:
+    - notebooks/fig8_slots.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/paper/runs
+    params:
+    - figures.fig8_slots
+    - experiments.readings.free-space
+    outs:
+    - figures/free-space/fig8_slots.png:
+        cache: false
+    - figures/free-space/fig8_slots.pdf:
+        cache: false
+    - figures/free-space/fig8_slots.csv:
+        cache: false
+    - figures/free-space/fig8_slots_plot.csv:
+        cache: false
+    metrics:
+    - figures/free-space/fig8_slots.json:
+        cache: false
+  fig9_start.free-space:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig9_start.py -o results/paper/notebooks/fig9_start.free-space.src.ipynb
+      && papermill results/paper/notebooks/fig9_start.free-space.src.ipynb results/paper/notebooks/fig9_start.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    deps:
+    - notebooks/fig9_start.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/paper/runs
+    params:
+    - figures.fig9_start
+    - experiments.readings.free-space
+    outs:
+    - figures/free-space/fig9_start.png:
+        cache: false
+    - figures/free-space/fig9_start.pdf:
+        cache: false
+    - figures/free-space/fig9_start.csv:
+        cache: false
+    metrics:
+    - figures/free-space/fig9_start.json:
+        cache: false
+  trajectories.free-space:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/trajectories.py -o results/paper/notebooks/trajectories.free-space.src.ipynb
+      && papermill results/paper/notebooks/trajectories.free-space.src.ipynb results/paper/notebooks/trajectories.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    deps:
+    - notebooks/trajectories.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/paper/runs
+    params:
+    - figures.trajectories
+    - experiments.readings.free-space
+    outs:
+    - figures/free-space/trajectories.png:
+        cache: false
+    - figures/free-space/trajectories.pdf:
+        cache: false
+    - figures/free-space/trajectories.csv:
+        cache: false
+    metrics:
+    - figures/free-space/trajectories.json:
+        cache: false
+  qos.free-space:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/qos.py -o results/paper/notebooks/qos.free-space.src.ipynb
+      && papermill results/paper/notebooks/qos.free-space.src.ipynb results/paper/notebooks/qos.free-space.ipynb -k python3
+      --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p runs_dir ../results/paper/runs
+      -p out_dir ../figures/free-space
+    deps:
+    - notebooks/qos.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/paper/runs
+    params:
+    - figures.qos
+    - experiments.readings.free-space
+    outs:
+    - figures/free-space/qos.png:
+        cache: false
+    - figures/free-space/qos.pdf:
+        cache: false
+    - figures/free-space/qos.csv:
+        cache: false
+    metrics:
+    - figures/free-space/qos.json:
         cache: false
   claims:
     cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/claims.py -o results/paper/notebooks/claims.src.ipynb
@@ -618,21 +964,52 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
-    - figures/fig4_dataset_size.csv
-    - figures/fig4_dataset_size.json
-    - figures/fig5_6_elements.csv
-    - figures/fig5_6_elements.json
-    - figures/fig7_power.csv
-    - figures/fig7_power.json
-    - figures/fig8_slots.csv
-    - figures/fig8_slots.json
-    - figures/fig9_start.csv
-    - figures/fig9_start.json
-    - figures/trajectories.csv
-    - figures/trajectories.json
-    - figures/qos.csv
-    - figures/qos.json
+    - aisle/experiments/points.py
+    - aisle/identity.py
+    - aisle/sources.py
+    - figures/as-printed/fig4_dataset_size.csv
+    - figures/as-printed/fig4_dataset_size.json
+    - figures/as-printed/fig5_6_elements.csv
+    - figures/as-printed/fig5_6_elements.json
+    - figures/as-printed/fig7_power.csv
+    - figures/as-printed/fig7_power.json
+    - figures/as-printed/fig8_slots.csv
+    - figures/as-printed/fig8_slots.json
+    - figures/as-printed/fig9_start.csv
+    - figures/as-printed/fig9_start.json
+    - figures/as-printed/trajectories.csv
+    - figures/as-printed/trajectories.json
+    - figures/as-printed/qos.csv
+    - figures/as-printed/qos.json
+    - figures/free-space/fig4_dataset_size.csv
+    - figures/free-space/fig4_dataset_size.json
+    - figures/free-space/fig5_6_elements.csv
+    - figures/free-space/fig5_6_elements.json
+    - figures/free-space/fig7_power.csv
+    - figures/free-space/fig7_power.json
+    - figures/free-space/fig8_slots.csv
+    - figures/free-space/fig8_slots.json
+    - figures/free-space/fig9_start.csv
+    - figures/free-space/fig9_start.json
+    - figures/free-space/trajectories.csv
+    - figures/free-space/trajectories.json
+    - figures/free-space/qos.csv
+    - figures/free-space/qos.json
+    params:
+    - experiments.readings
     outs:
+    - figures/as-printed/claims.md:
+        cache: false
+    - figures/as-printed/claims.csv:
+        cache: false
+    - figures/as-printed/claims.json:
+        cache: false
+    - figures/free-space/claims.md:
+        cache: false
+    - figures/free-space/claims.csv:
+        cache: false
+    - figures/free-space/claims.json:
+        cache: false
     - figures/claims.md:
         cache: false
     - figures/claims.csv:
@@ -640,23 +1017,43 @@ stages:
     - figures/claims.json:
         cache: false
 plots:
-- figures/fig4_dataset_size_plot.csv:
+- figures/as-printed/fig4_dataset_size_plot.csv:
     x: episode
-    title: 'Fig. 4: total EE per training episode'
+    title: 'Fig. 4: total EE per training episode (as-printed)'
     template: linear
-- figures/fig5_6_elements_plot.csv:
+- figures/as-printed/fig5_6_elements_plot.csv:
     x: x
-    title: 'Fig. 5: total EE against elements'
+    title: 'Fig. 5: total EE against elements (as-printed)'
     template: linear
-- figures/fig5_6_elements_throughput_plot.csv:
+- figures/as-printed/fig5_6_elements_throughput_plot.csv:
     x: x
-    title: 'Fig. 6: average effective throughput against elements'
+    title: 'Fig. 6: average effective throughput against elements (as-printed)'
     template: linear
-- figures/fig7_power_plot.csv:
+- figures/as-printed/fig7_power_plot.csv:
     x: x
-    title: 'Fig. 7: total EE against p_max'
+    title: 'Fig. 7: total EE against p_max (as-printed)'
     template: linear
-- figures/fig8_slots_plot.csv:
+- figures/as-printed/fig8_slots_plot.csv:
     x: x
-    title: 'Fig. 8: total EE against T'
+    title: 'Fig. 8: total EE against T (as-printed)'
+    template: linear
+- figures/free-space/fig4_dataset_size_plot.csv:
+    x: episode
+    title: 'Fig. 4: total EE per training episode (free-space)'
+    template: linear
+- figures/free-space/fig5_6_elements_plot.csv:
+    x: x
+    title: 'Fig. 5: total EE against elements (free-space)'
+    template: linear
+- figures/free-space/fig5_6_elements_throughput_plot.csv:
+    x: x
+    title: 'Fig. 6: average effective throughput against elements (free-space)'
+    template: linear
+- figures/free-space/fig7_power_plot.csv:
+    x: x
+    title: 'Fig. 7: total EE against p_max (free-space)'
+    template: linear
+- figures/free-space/fig8_slots_plot.csv:
+    x: x
+    title: 'Fig. 8: total EE against T (free-space)'
     template: linear

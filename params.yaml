@@ -104,6 +104,11 @@ experiments:                    # the figure pipeline (aisle/experiments/, docs/
       learning.iq.learn_start: 40
       planning.explore_iter: 4
       planning.rounds: 3
+  readings:                     # constants the paper leaves ambiguous: every figure is made under each (docs/model.md)
+    as-printed:                 # beta as the paper prints it, "10^-5 W"
+      channel.beta: 1.0e-5
+    free-space:                 # the free-space path gain at 1 m at 2.4 GHz, (lambda / 4 pi)^2 = 1.0e-4 (SPEC 1a)
+      channel.beta: 1.0e-4
 
 figures:                        # one section per figure: the schemes drawn, and each profile's sweep and seeds
   fig4_dataset_size:

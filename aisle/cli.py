@@ -2,12 +2,13 @@
 
 ``aisle params check [PATH]``
     Validate a params file.
-``aisle run --scheme NAME [--params PATH] [--set key=value ...] [--seed N] --out DIR [--resume|--force] [--quiet]``
+``aisle run --scheme NAME [--params PATH] [--reading NAME] [--set key=value ...] [--seed N] --out DIR``
+``[--resume|--force] [--quiet]``
     Run one scheme (train it if it learns, then one evaluation episode; ``planned`` plans the whole
     trajectory) and write ``DIR/slots.csv``,
     ``DIR/training.csv`` and ``DIR/summary.json`` (schema: :mod:`aisle.results`; its wall times in
     ``DIR/summary.timing.json``).
-``aisle expert [--params PATH] [--set key=value ...] [--pairs N] [--quiet]``
+``aisle expert [--params PATH] [--reading NAME] [--set key=value ...] [--pairs N] [--quiet]``
     Make (or extend) the expert file of a scenario so that it holds N pairs (default: the largest
     of ``learning.expert_sizes``) and print its path.
 
@@ -86,6 +87,12 @@ def _common(p: argparse.ArgumentParser) -> None:
         metavar="KEY=VALUE",
         help="override a parameter (dotted key, YAML value); repeatable",
     )
+    p.add_argument(
+        "--reading",
+        default=None,
+        metavar="NAME",
+        help="apply a reading of experiments.readings (e.g. free-space) before the --set overrides",
+    )
     p.add_argument("--quiet", action="store_true", help="no progress bars")
 
 
@@ -110,8 +117,13 @@ def run_keys(configs, scheme: str, seed: int) -> tuple[str | None, str]:
 
 
 def _load(args):
-    """Params with the ``--set`` overrides -> Configs; ParamError on bad input."""
-    return load_configs(args.params, dict(parse_override(item) for item in args.overrides))
+    """Params with the reading's and the ``--set`` overrides -> Configs; ParamError on bad input."""
+    overrides = dict(parse_override(item) for item in args.overrides)
+    if args.reading is not None:
+        from .experiments.points import load, reading_overrides
+
+        overrides = {**reading_overrides(load(args.params), args.reading), **overrides}
+    return load_configs(args.params, overrides)
 
 
 def _fail(message: str) -> int:

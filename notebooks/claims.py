@@ -15,23 +15,29 @@
 # %% [markdown]
 # # The paper's claims beside ours
 #
-# Each quantitative claim of the paper's §IV next to the number our figures give (read from their
-# CSVs in `figures_dir`), with one sentence on each difference. Written as `claims.md` and
-# `claims.csv`.
+# Each quantitative claim of the paper's §IV next to the number our figures give under each reading
+# (read from their CSVs in `figures_dir/<reading>/`), with one sentence on each difference. Written as
+# `<reading>/claims.md` and `.csv` per reading, and `claims.md` with a column per reading.
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
-# shows the claims of `profile`'s committed figures (figures/ or figures/quick/) and writes nothing.
+# shows the claims of `profile`'s committed figures (figures/ or figures/quick/, a directory per
+# reading) and writes nothing.
 params_path = "../params.yaml"
 profile = "paper"            # whose figures: "paper" or "quick"
-out_dir = None               # where to write claims.md/.csv/.json; None: write nothing
+out_dir = None               # where to write claims.md/.csv/.json (and <reading>/claims.*); None: write nothing
 
 # %%
 from pathlib import Path
 
 from aisle.experiments import claims as C
+from aisle.experiments.points import load, readings
 
 figures_dir = Path(out_dir) if out_dir else Path(params_path).parent / "figures" / ("" if profile == "paper" else profile)
-table = C.claims_table(figures_dir)
-C.write_claims(table, out_dir, profile)
+tables = {}
+for reading in readings(load(params_path)):
+    tables[reading] = C.claims_table(figures_dir / reading)
+    C.write_claims(tables[reading], None if out_dir is None else figures_dir / reading, profile, reading)
+table = C.readings_table(tables)
+C.write_readings(table, out_dir, profile)
 table

@@ -30,6 +30,7 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
+reading = "as-printed"       # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
@@ -40,10 +41,10 @@ from aisle.experiments.points import load
 
 raw = load(params_path)
 runs = F.runs_path(params_path, profile, runs_dir)
-print(f"profile {profile}; runs from {runs}")
+print(f"profile {profile}, reading {reading}; runs from {runs}")
 
 # %%
-curves, points = F.fig4_data(runs)
+curves, points = F.fig4_data(runs, reading)
 line = raw["figures"]["fig4_dataset_size"]["line"]
 fig = plots.fig4_figure(curves, points, line)
 ub = points[points.scheme == line].total_ee.mean()
@@ -56,5 +57,5 @@ for (scheme, size), g in points[points.expert_pairs.notna()].groupby(["scheme", 
 table = curves.assign(kind="curve").merge(points.assign(kind="point"), how="outer")
 curves_wide = F.wide(curves.assign(series=curves.scheme + "_" + curves.expert_pairs.astype(int).astype(str)),
                      "episode", "total_ee", "series")
-F.write_outputs(out_dir, "fig4_dataset_size", fig, table, metrics, {"plot": curves_wide})
+F.write_outputs(out_dir, "fig4_dataset_size", fig, table, metrics, {"plot": curves_wide}, reading=reading)
 points

@@ -24,6 +24,7 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
+reading = "as-printed"       # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
@@ -31,8 +32,8 @@ out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: 
 from aisle.experiments import figures as F
 
 runs = F.runs_path(params_path, profile, runs_dir)
-print(f"profile {profile}; runs from {runs}")
+print(f"profile {profile}, reading {reading}; runs from {runs}")
 
 # %%
-df = F.sweep_outputs(runs, "fig5_6_elements", out_dir, panels=("total_ee", "avg_effective_throughput"))
+df = F.sweep_outputs(runs, "fig5_6_elements", out_dir, panels=("total_ee", "avg_effective_throughput"), reading=reading)
 df.pivot_table(index="scheme", columns="x_label", values="total_ee", sort=False)

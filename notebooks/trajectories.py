@@ -24,6 +24,7 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
+reading = "as-printed"       # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
@@ -34,17 +35,17 @@ from aisle.experiments.points import load
 
 raw = load(params_path)
 runs = F.runs_path(params_path, profile, runs_dir)
-print(f"profile {profile}; runs from {runs}")
+print(f"profile {profile}, reading {reading}; runs from {runs}")
 
 # %%
 import pandas as pd
 
 from aisle.experiments.points import figure_points, resolve
 
-default = resolve(raw, profile, figure_points(raw, profile, "trajectories")[0]).scenario
-episodes = F.trajectories_data(runs, default.start_xyz)
+default = resolve(raw, profile, figure_points(raw, profile, "trajectories", reading)[0]).scenario
+episodes = F.trajectories_data(runs, default.start_xyz, reading)
 fig = plots.trajectories_figure(default, episodes)
 table = F.episode_table(episodes)
 metrics = {name: {"total_ee": ep.total_ee, "last_position_m": ep.positions[-1].tolist()} for name, ep in episodes.items()}
-F.write_outputs(out_dir, "trajectories", fig, table, metrics)
+F.write_outputs(out_dir, "trajectories", fig, table, metrics, reading=reading)
 pd.DataFrame(metrics).T

@@ -134,11 +134,11 @@ stages:
     - results/quick/runs:
         persist: true
     wdir: ..
-  fig4_dataset_size:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/quick/notebooks/fig4_dataset_size.src.ipynb
-      && papermill results/quick/notebooks/fig4_dataset_size.src.ipynb results/quick/notebooks/fig4_dataset_size.ipynb -k
-      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p runs_dir ../results/quick/runs
-      -p out_dir ../figures/quick
+  fig4_dataset_size.as-printed:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/quick/notebooks/fig4_dataset_size.as-printed.src.ipynb
+      && papermill results/quick/notebooks/fig4_dataset_size.as-printed.src.ipynb results/quick/notebooks/fig4_dataset_size.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
@@ -172,24 +172,25 @@ stages:
     - results/quick/runs
     params:
     - figures.fig4_dataset_size
+    - experiments.readings.as-printed
     outs:
-    - figures/quick/fig4_dataset_size.png:
+    - figures/quick/as-printed/fig4_dataset_size.png:
         cache: false
-    - figures/quick/fig4_dataset_size.pdf:
+    - figures/quick/as-printed/fig4_dataset_size.pdf:
         cache: false
-    - figures/quick/fig4_dataset_size.csv:
+    - figures/quick/as-printed/fig4_dataset_size.csv:
         cache: false
-    - figures/quick/fig4_dataset_size_plot.csv:
+    - figures/quick/as-printed/fig4_dataset_size_plot.csv:
         cache: false
     metrics:
-    - figures/quick/fig4_dataset_size.json:
+    - figures/quick/as-printed/fig4_dataset_size.json:
         cache: false
     wdir: ..
-  fig5_6_elements:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig5_6_elements.py -o results/quick/notebooks/fig5_6_elements.src.ipynb
-      && papermill results/quick/notebooks/fig5_6_elements.src.ipynb results/quick/notebooks/fig5_6_elements.ipynb -k python3
-      --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p runs_dir ../results/quick/runs -p
-      out_dir ../figures/quick
+  fig5_6_elements.as-printed:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig5_6_elements.py -o results/quick/notebooks/fig5_6_elements.as-printed.src.ipynb
+      && papermill results/quick/notebooks/fig5_6_elements.as-printed.src.ipynb results/quick/notebooks/fig5_6_elements.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
@@ -220,26 +221,27 @@ stages:
     - results/quick/runs
     params:
     - figures.fig5_6_elements
+    - experiments.readings.as-printed
     outs:
-    - figures/quick/fig5_6_elements.png:
+    - figures/quick/as-printed/fig5_6_elements.png:
         cache: false
-    - figures/quick/fig5_6_elements.pdf:
+    - figures/quick/as-printed/fig5_6_elements.pdf:
         cache: false
-    - figures/quick/fig5_6_elements.csv:
+    - figures/quick/as-printed/fig5_6_elements.csv:
         cache: false
-    - figures/quick/fig5_6_elements_plot.csv:
+    - figures/quick/as-printed/fig5_6_elements_plot.csv:
         cache: false
-    - figures/quick/fig5_6_elements_throughput_plot.csv:
+    - figures/quick/as-printed/fig5_6_elements_throughput_plot.csv:
         cache: false
     metrics:
-    - figures/quick/fig5_6_elements.json:
+    - figures/quick/as-printed/fig5_6_elements.json:
         cache: false
     wdir: ..
-  fig7_power:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig7_power.py -o results/quick/notebooks/fig7_power.src.ipynb
-      && papermill results/quick/notebooks/fig7_power.src.ipynb results/quick/notebooks/fig7_power.ipynb -k python3 --cwd
-      notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p runs_dir ../results/quick/runs -p out_dir
-      ../figures/quick
+  fig7_power.as-printed:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig7_power.py -o results/quick/notebooks/fig7_power.as-printed.src.ipynb
+      && papermill results/quick/notebooks/fig7_power.as-printed.src.ipynb results/quick/notebooks/fig7_power.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
@@ -270,24 +272,25 @@ stages:
     - results/quick/runs
     params:
     - figures.fig7_power
+    - experiments.readings.as-printed
     outs:
-    - figures/quick/fig7_power.png:
+    - figures/quick/as-printed/fig7_power.png:
         cache: false
-    - figures/quick/fig7_power.pdf:
+    - figures/quick/as-printed/fig7_power.pdf:
         cache: false
-    - figures/quick/fig7_power.csv:
+    - figures/quick/as-printed/fig7_power.csv:
         cache: false
-    - figures/quick/fig7_power_plot.csv:
+    - figures/quick/as-printed/fig7_power_plot.csv:
         cache: false
     metrics:
-    - figures/quick/fig7_power.json:
+    - figures/quick/as-printed/fig7_power.json:
         cache: false
     wdir: ..
-  fig8_slots:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig8_slots.py -o results/quick/notebooks/fig8_slots.src.ipynb
-      && papermill results/quick/notebooks/fig8_slots.src.ipynb results/quick/notebooks/fig8_slots.ipynb -k python3 --cwd
-      notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p runs_dir ../results/quick/runs -p out_dir
-      ../figures/quick
+  fig8_slots.as-printed:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig8_slots.py -o results/quick/notebooks/fig8_slots.as-printed.src.ipynb
+      && papermill results/quick/notebooks/fig8_slots.as-printed.src.ipynb results/quick/notebooks/fig8_slots.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
@@ -318,24 +321,25 @@ stages:
     - results/quick/runs
     params:
     - figures.fig8_slots
+    - experiments.readings.as-printed
     outs:
-    - figures/quick/fig8_slots.png:
+    - figures/quick/as-printed/fig8_slots.png:
         cache: false
-    - figures/quick/fig8_slots.pdf:
+    - figures/quick/as-printed/fig8_slots.pdf:
         cache: false
-    - figures/quick/fig8_slots.csv:
+    - figures/quick/as-printed/fig8_slots.csv:
         cache: false
-    - figures/quick/fig8_slots_plot.csv:
+    - figures/quick/as-printed/fig8_slots_plot.csv:
         cache: false
     metrics:
-    - figures/quick/fig8_slots.json:
+    - figures/quick/as-printed/fig8_slots.json:
         cache: false
     wdir: ..
-  fig9_start:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig9_start.py -o results/quick/notebooks/fig9_start.src.ipynb
-      && papermill results/quick/notebooks/fig9_start.src.ipynb results/quick/notebooks/fig9_start.ipynb -k python3 --cwd
-      notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p runs_dir ../results/quick/runs -p out_dir
-      ../figures/quick
+  fig9_start.as-printed:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig9_start.py -o results/quick/notebooks/fig9_start.as-printed.src.ipynb
+      && papermill results/quick/notebooks/fig9_start.as-printed.src.ipynb results/quick/notebooks/fig9_start.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
@@ -366,22 +370,23 @@ stages:
     - results/quick/runs
     params:
     - figures.fig9_start
+    - experiments.readings.as-printed
     outs:
-    - figures/quick/fig9_start.png:
+    - figures/quick/as-printed/fig9_start.png:
         cache: false
-    - figures/quick/fig9_start.pdf:
+    - figures/quick/as-printed/fig9_start.pdf:
         cache: false
-    - figures/quick/fig9_start.csv:
+    - figures/quick/as-printed/fig9_start.csv:
         cache: false
     metrics:
-    - figures/quick/fig9_start.json:
+    - figures/quick/as-printed/fig9_start.json:
         cache: false
     wdir: ..
-  trajectories:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/trajectories.py -o results/quick/notebooks/trajectories.src.ipynb
-      && papermill results/quick/notebooks/trajectories.src.ipynb results/quick/notebooks/trajectories.ipynb -k python3 --cwd
-      notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p runs_dir ../results/quick/runs -p out_dir
-      ../figures/quick
+  trajectories.as-printed:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/trajectories.py -o results/quick/notebooks/trajectories.as-printed.src.ipynb
+      && papermill results/quick/notebooks/trajectories.as-printed.src.ipynb results/quick/notebooks/trajectories.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
@@ -415,21 +420,23 @@ stages:
     - results/quick/runs
     params:
     - figures.trajectories
+    - experiments.readings.as-printed
     outs:
-    - figures/quick/trajectories.png:
+    - figures/quick/as-printed/trajectories.png:
         cache: false
-    - figures/quick/trajectories.pdf:
+    - figures/quick/as-printed/trajectories.pdf:
         cache: false
-    - figures/quick/trajectories.csv:
+    - figures/quick/as-printed/trajectories.csv:
         cache: false
     metrics:
-    - figures/quick/trajectories.json:
+    - figures/quick/as-printed/trajectories.json:
         cache: false
     wdir: ..
-  qos:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/qos.py -o results/quick/notebooks/qos.src.ipynb
-      && papermill results/quick/notebooks/qos.src.ipynb results/quick/notebooks/qos.ipynb -k python3 --cwd notebooks --no-progress-bar
-      -p params_path ../params.yaml -p profile quick -p runs_dir ../results/quick/runs -p out_dir ../figures/quick
+  qos.as-printed:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/qos.py -o results/quick/notebooks/qos.as-printed.src.ipynb
+      && papermill results/quick/notebooks/qos.as-printed.src.ipynb results/quick/notebooks/qos.as-printed.ipynb -k python3
+      --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs
+      -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
@@ -460,15 +467,361 @@ stages:
     - results/quick/runs
     params:
     - figures.qos
+    - experiments.readings.as-printed
     outs:
-    - figures/quick/qos.png:
+    - figures/quick/as-printed/qos.png:
         cache: false
-    - figures/quick/qos.pdf:
+    - figures/quick/as-printed/qos.pdf:
         cache: false
-    - figures/quick/qos.csv:
+    - figures/quick/as-printed/qos.csv:
         cache: false
     metrics:
-    - figures/quick/qos.json:
+    - figures/quick/as-printed/qos.json:
+        cache: false
+    wdir: ..
+  fig4_dataset_size.free-space:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/quick/notebooks/fig4_dataset_size.free-space.src.ipynb
+      && papermill results/quick/notebooks/fig4_dataset_size.free-space.src.ipynb results/quick/notebooks/fig4_dataset_size.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/fig4_dataset_size.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/quick/runs
+    params:
+    - figures.fig4_dataset_size
+    - experiments.readings.free-space
+    outs:
+    - figures/quick/free-space/fig4_dataset_size.png:
+        cache: false
+    - figures/quick/free-space/fig4_dataset_size.pdf:
+        cache: false
+    - figures/quick/free-space/fig4_dataset_size.csv:
+        cache: false
+    - figures/quick/free-space/fig4_dataset_size_plot.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/fig4_dataset_size.json:
+        cache: false
+    wdir: ..
+  fig5_6_elements.free-space:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig5_6_elements.py -o results/quick/notebooks/fig5_6_elements.free-space.src.ipynb
+      && papermill results/quick/notebooks/fig5_6_elements.free-space.src.ipynb results/quick/notebooks/fig5_6_elements.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/fig5_6_elements.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/quick/runs
+    params:
+    - figures.fig5_6_elements
+    - experiments.readings.free-space
+    outs:
+    - figures/quick/free-space/fig5_6_elements.png:
+        cache: false
+    - figures/quick/free-space/fig5_6_elements.pdf:
+        cache: false
+    - figures/quick/free-space/fig5_6_elements.csv:
+        cache: false
+    - figures/quick/free-space/fig5_6_elements_plot.csv:
+        cache: false
+    - figures/quick/free-space/fig5_6_elements_throughput_plot.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/fig5_6_elements.json:
+        cache: false
+    wdir: ..
+  fig7_power.free-space:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig7_power.py -o results/quick/notebooks/fig7_power.free-space.src.ipynb
+      && papermill results/quick/notebooks/fig7_power.free-space.src.ipynb results/quick/notebooks/fig7_power.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/fig7_power.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/quick/runs
+    params:
+    - figures.fig7_power
+    - experiments.readings.free-space
+    outs:
+    - figures/quick/free-space/fig7_power.png:
+        cache: false
+    - figures/quick/free-space/fig7_power.pdf:
+        cache: false
+    - figures/quick/free-space/fig7_power.csv:
+        cache: false
+    - figures/quick/free-space/fig7_power_plot.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/fig7_power.json:
+        cache: false
+    wdir: ..
+  fig8_slots.free-space:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig8_slots.py -o results/quick/notebooks/fig8_slots.free-space.src.ipynb
+      && papermill results/quick/notebooks/fig8_slots.free-space.src.ipynb results/quick/notebooks/fig8_slots.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/fig8_slots.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/quick/runs
+    params:
+    - figures.fig8_slots
+    - experiments.readings.free-space
+    outs:
+    - figures/quick/free-space/fig8_slots.png:
+        cache: false
+    - figures/quick/free-space/fig8_slots.pdf:
+        cache: false
+    - figures/quick/free-space/fig8_slots.csv:
+        cache: false
+    - figures/quick/free-space/fig8_slots_plot.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/fig8_slots.json:
+        cache: false
+    wdir: ..
+  fig9_start.free-space:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig9_start.py -o results/quick/notebooks/fig9_start.free-space.src.ipynb
+      && papermill results/quick/notebooks/fig9_start.free-space.src.ipynb results/quick/notebooks/fig9_start.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/fig9_start.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/quick/runs
+    params:
+    - figures.fig9_start
+    - experiments.readings.free-space
+    outs:
+    - figures/quick/free-space/fig9_start.png:
+        cache: false
+    - figures/quick/free-space/fig9_start.pdf:
+        cache: false
+    - figures/quick/free-space/fig9_start.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/fig9_start.json:
+        cache: false
+    wdir: ..
+  trajectories.free-space:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/trajectories.py -o results/quick/notebooks/trajectories.free-space.src.ipynb
+      && papermill results/quick/notebooks/trajectories.free-space.src.ipynb results/quick/notebooks/trajectories.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/trajectories.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/quick/runs
+    params:
+    - figures.trajectories
+    - experiments.readings.free-space
+    outs:
+    - figures/quick/free-space/trajectories.png:
+        cache: false
+    - figures/quick/free-space/trajectories.pdf:
+        cache: false
+    - figures/quick/free-space/trajectories.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/trajectories.json:
+        cache: false
+    wdir: ..
+  qos.free-space:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/qos.py -o results/quick/notebooks/qos.free-space.src.ipynb
+      && papermill results/quick/notebooks/qos.free-space.src.ipynb results/quick/notebooks/qos.free-space.ipynb -k python3
+      --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p runs_dir ../results/quick/runs
+      -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/qos.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/quick/runs
+    params:
+    - figures.qos
+    - experiments.readings.free-space
+    outs:
+    - figures/quick/free-space/qos.png:
+        cache: false
+    - figures/quick/free-space/qos.pdf:
+        cache: false
+    - figures/quick/free-space/qos.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/qos.json:
         cache: false
     wdir: ..
   claims:
@@ -488,21 +841,52 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
-    - figures/quick/fig4_dataset_size.csv
-    - figures/quick/fig4_dataset_size.json
-    - figures/quick/fig5_6_elements.csv
-    - figures/quick/fig5_6_elements.json
-    - figures/quick/fig7_power.csv
-    - figures/quick/fig7_power.json
-    - figures/quick/fig8_slots.csv
-    - figures/quick/fig8_slots.json
-    - figures/quick/fig9_start.csv
-    - figures/quick/fig9_start.json
-    - figures/quick/trajectories.csv
-    - figures/quick/trajectories.json
-    - figures/quick/qos.csv
-    - figures/quick/qos.json
+    - aisle/experiments/points.py
+    - aisle/identity.py
+    - aisle/sources.py
+    - figures/quick/as-printed/fig4_dataset_size.csv
+    - figures/quick/as-printed/fig4_dataset_size.json
+    - figures/quick/as-printed/fig5_6_elements.csv
+    - figures/quick/as-printed/fig5_6_elements.json
+    - figures/quick/as-printed/fig7_power.csv
+    - figures/quick/as-printed/fig7_power.json
+    - figures/quick/as-printed/fig8_slots.csv
+    - figures/quick/as-printed/fig8_slots.json
+    - figures/quick/as-printed/fig9_start.csv
+    - figures/quick/as-printed/fig9_start.json
+    - figures/quick/as-printed/trajectories.csv
+    - figures/quick/as-printed/trajectories.json
+    - figures/quick/as-printed/qos.csv
+    - figures/quick/as-printed/qos.json
+    - figures/quick/free-space/fig4_dataset_size.csv
+    - figures/quick/free-space/fig4_dataset_size.json
+    - figures/quick/free-space/fig5_6_elements.csv
+    - figures/quick/free-space/fig5_6_elements.json
+    - figures/quick/free-space/fig7_power.csv
+    - figures/quick/free-space/fig7_power.json
+    - figures/quick/free-space/fig8_slots.csv
+    - figures/quick/free-space/fig8_slots.json
+    - figures/quick/free-space/fig9_start.csv
+    - figures/quick/free-space/fig9_start.json
+    - figures/quick/free-space/trajectories.csv
+    - figures/quick/free-space/trajectories.json
+    - figures/quick/free-space/qos.csv
+    - figures/quick/free-space/qos.json
+    params:
+    - experiments.readings
     outs:
+    - figures/quick/as-printed/claims.md:
+        cache: false
+    - figures/quick/as-printed/claims.csv:
+        cache: false
+    - figures/quick/as-printed/claims.json:
+        cache: false
+    - figures/quick/free-space/claims.md:
+        cache: false
+    - figures/quick/free-space/claims.csv:
+        cache: false
+    - figures/quick/free-space/claims.json:
+        cache: false
     - figures/quick/claims.md:
         cache: false
     - figures/quick/claims.csv:
@@ -511,23 +895,43 @@ stages:
         cache: false
     wdir: ..
 plots:
-- ../figures/quick/fig4_dataset_size_plot.csv:
+- ../figures/quick/as-printed/fig4_dataset_size_plot.csv:
     x: episode
-    title: 'Fig. 4: total EE per training episode'
+    title: 'Fig. 4: total EE per training episode (as-printed)'
     template: linear
-- ../figures/quick/fig5_6_elements_plot.csv:
+- ../figures/quick/as-printed/fig5_6_elements_plot.csv:
     x: x
-    title: 'Fig. 5: total EE against elements'
+    title: 'Fig. 5: total EE against elements (as-printed)'
     template: linear
-- ../figures/quick/fig5_6_elements_throughput_plot.csv:
+- ../figures/quick/as-printed/fig5_6_elements_throughput_plot.csv:
     x: x
-    title: 'Fig. 6: average effective throughput against elements'
+    title: 'Fig. 6: average effective throughput against elements (as-printed)'
     template: linear
-- ../figures/quick/fig7_power_plot.csv:
+- ../figures/quick/as-printed/fig7_power_plot.csv:
     x: x
-    title: 'Fig. 7: total EE against p_max'
+    title: 'Fig. 7: total EE against p_max (as-printed)'
     template: linear
-- ../figures/quick/fig8_slots_plot.csv:
+- ../figures/quick/as-printed/fig8_slots_plot.csv:
     x: x
-    title: 'Fig. 8: total EE against T'
+    title: 'Fig. 8: total EE against T (as-printed)'
+    template: linear
+- ../figures/quick/free-space/fig4_dataset_size_plot.csv:
+    x: episode
+    title: 'Fig. 4: total EE per training episode (free-space)'
+    template: linear
+- ../figures/quick/free-space/fig5_6_elements_plot.csv:
+    x: x
+    title: 'Fig. 5: total EE against elements (free-space)'
+    template: linear
+- ../figures/quick/free-space/fig5_6_elements_throughput_plot.csv:
+    x: x
+    title: 'Fig. 6: average effective throughput against elements (free-space)'
+    template: linear
+- ../figures/quick/free-space/fig7_power_plot.csv:
+    x: x
+    title: 'Fig. 7: total EE against p_max (free-space)'
+    template: linear
+- ../figures/quick/free-space/fig8_slots_plot.csv:
+    x: x
+    title: 'Fig. 8: total EE against T (free-space)'
     template: linear

@@ -9,7 +9,7 @@ import pytest
 
 from aisle.experiments.claims import claims_table
 
-FIGURES = Path(__file__).resolve().parents[1] / "figures"
+FIGURES = Path(__file__).resolve().parents[1] / "figures" / "as-printed"  # the paper profile, beta as printed
 CLAIMS = [
     "ordering",
     "0.8 %",

@@ -31,6 +31,7 @@ BAD = {
     "override without =": (["--scheme", "random", "--set", "scenario.slots"], "scenario.slots"),
     "unreadable params": (["--scheme", "random", "--params", "/nonexistent/params.yaml"], "/nonexistent/params.yaml"),
     "resume without checkpoint": (["--scheme", "aisle", "--resume"], "--resume"),
+    "unknown reading": (["--scheme", "random", "--reading", "fog"], "--reading"),
     "resume an untrained scheme": (["--scheme", "hover", "--resume"], "--resume"),
     "climb faster than V_max": (["--scheme", "tdq", "--set", "learning.dqn.climb_mps=25"], "learning.dqn.climb_mps"),
     "planned with a rate floor": (
@@ -244,3 +245,42 @@ def test_experiments_commands_refuse_bad_input(tmp_path, capsys, write_params):
         == 2
     )
     assert "expert stage" in capsys.readouterr().err
+
+
+def test_a_reading_sets_its_constants_before_the_overrides(tmp_path, expert_dir, raw_params):
+    """``--reading free-space`` runs under that reading's beta (params.yaml: 1e-4 against the
+    printed 1e-5); a ``--set`` of the same key wins; a reading whose override breaks a rule is
+    refused naming the reading's key, with nothing written."""
+    import copy
+    import json
+
+    import yaml
+
+    def run(*extra, params=PARAMS, out="o"):
+        return main(
+            [
+                "run",
+                "--params",
+                str(params),
+                "--scheme",
+                "random",
+                "--out",
+                str(tmp_path / out),
+                "--quiet",
+                *_tiny_sets(expert_dir),
+                *extra,
+            ]
+        )
+
+    readings = raw_params["experiments"]["readings"]
+    assert readings["free-space"]["channel.beta"] != raw_params["channel"]["beta"]
+    assert run("--reading", "free-space") == 0
+    s = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert s["params"]["channel"]["beta"] == readings["free-space"]["channel.beta"]
+    assert run("--reading", "free-space", "--set", "channel.beta=3e-5", out="o2") == 0
+    assert json.loads((tmp_path / "o2" / "summary.json").read_text())["params"]["channel"]["beta"] == 3e-5
+    bad = copy.deepcopy(raw_params)
+    bad["experiments"]["readings"]["free-space"] = {"channel.beta": -1.0}
+    (tmp_path / "bad.yaml").write_text(yaml.safe_dump(bad, sort_keys=False))
+    assert run("--reading", "as-printed", params=tmp_path / "bad.yaml", out="o3") == 2
+    assert not (tmp_path / "o3").exists()

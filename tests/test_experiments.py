@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from aisle.experiments import runner
-from aisle.experiments.points import all_points, figure_points, keys, load, resolve
+from aisle.experiments.points import all_points, figure_points, keys, load, readings, resolve
 from aisle.sources import ROOT, dependency_files
 
 from .conftest import PARAMS
@@ -55,12 +55,17 @@ def test_the_default_point_is_one_run_shared_by_the_figures():
     by_key = {}
     for p in all_points(raw, "paper"):
         tk, ek = keys(resolve(raw, "paper", p), "code")
-        by_key.setdefault((p.scheme, ek), set()).add((p.figure, json.dumps(p.x)))
+        by_key.setdefault((p.scheme, ek), set()).add((p.reading, p.figure, json.dumps(p.x)))
     for scheme in ("aisle", "upper_bound", "planned"):
-        shared = [figs for (s, _), figs in by_key.items() if s == scheme and len({f for f, _ in figs}) >= 4]
-        assert len(shared) == 1, scheme
-        figs = {f for f, _ in shared[0]}
-        assert {"fig5_6_elements", "fig7_power", "fig8_slots", "fig9_start", "trajectories"} <= figs
+        shared = [figs for (s, _), figs in by_key.items() if s == scheme and len({f for _, f, _ in figs}) >= 4]
+        # one default point per reading, each shared by that reading's figures only
+        owners = [{r for r, _, _ in figs} for figs in shared]
+        assert all(len(o) == 1 for o in owners), scheme
+        assert sorted(o.pop() for o in owners) == sorted(readings(raw)), scheme
+        for figs in shared:
+            assert {"fig5_6_elements", "fig7_power", "fig8_slots", "fig9_start", "trajectories"} <= {
+                f for _, f, _ in figs
+            }
     # Fig. 8 and Fig. 9 evaluate the default point's trained agents: one training key for all
     train = {
         keys(resolve(raw, "paper", p), "code")[0]
@@ -121,7 +126,8 @@ def test_a_second_run_computes_nothing_and_a_new_point_only_itself(tiny_run, tmp
     grown = runner.runs_stage(more, "quick", root / "expert", store, workers=1)
     schemes = yaml.safe_load(more.read_text())["figures"]["fig7_power"]["schemes"]
     trained = sum(1 for s in schemes if s in ("aisle", "fsd", "tdq", "tps"))
-    assert grown["evaluations"] == len(schemes) and grown["trainings"] == trained and grown["pruned"] == 0
+    n = len(readings(load(more)))  # the new power under every reading
+    assert grown["evaluations"] == n * len(schemes) and grown["trainings"] == n * trained and grown["pruned"] == 0
     fewer = tiny_params(tmp_path / "params2.yaml", {"fig7_power": {"p_max_dbm": [20]}})
     shrunk = runner.runs_stage(fewer, "quick", root / "expert", store, workers=1)
     assert shrunk["trainings"] == shrunk["evaluations"] == 0 and shrunk["pruned"] > 0
@@ -237,7 +243,7 @@ def test_every_stage_depends_on_every_module_it_imports(tiny_run):
         ) - {d for d in stages[stage]["deps"] if d.startswith("results/")}
     for name, st in list(stages.items()) + list(quick.items()):
         if "jupytext" in st["cmd"]:
-            src = (ROOT / "notebooks" / f"{name}.py").read_text()
+            src = (ROOT / "notebooks" / f"{name.split('.')[0]}.py").read_text()  # <figure>.<reading>
             imports = "\n".join(line for line in src.splitlines() if line.startswith(("import ", "from ")))
             missing = _runtime_files(imports) - set(st["deps"])
             assert not missing, (name, missing)

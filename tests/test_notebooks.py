@@ -143,23 +143,38 @@ FIGURES = {
 }
 
 
+READINGS = list(yaml.safe_load(PARAMS.read_text())["experiments"]["readings"])
+
+
 @pytest.fixture(scope="module")
 def figure_outputs(tiny_store, tmp_path_factory):
-    """Every figure notebook executed once on the tiny store."""
+    """Every figure notebook executed once per reading on the tiny store (into figs/<reading>/)."""
     params, root = tiny_store
     work = tmp_path_factory.mktemp("figs")
     out = work / "figs"
-    for name in FIGURES:
-        _run(name, work, params_path=str(params), profile="quick", runs_dir=str(root / "runs"), out_dir=str(out))
+    for reading in READINGS:
+        for name in FIGURES:
+            _run(
+                name,
+                work,
+                params_path=str(params),
+                profile="quick",
+                reading=reading,
+                runs_dir=str(root / "runs"),
+                out_dir=str(out / reading),
+            )
     return params, out, work
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("reading", READINGS)
 @pytest.mark.parametrize("name", list(FIGURES))
-def test_figure_notebook_writes_png_csv_metrics(name, figure_outputs):
+def test_figure_notebook_writes_png_csv_metrics(name, reading, figure_outputs):
     params, out, _ = figure_outputs
+    out = out / reading
     assert (out / f"{name}.png").read_bytes().startswith(PNG_MAGIC)
     assert (out / f"{name}.pdf").read_bytes().startswith(b"%PDF")
+    assert f"reading {reading}".encode() in (out / f"{name}.png").read_bytes()  # the PNG's Title
     metrics = json.loads((out / f"{name}.json").read_text())
     assert metrics
     table = pd.read_csv(out / f"{name}.csv")
@@ -187,12 +202,44 @@ def test_figure_notebook_writes_png_csv_metrics(name, figure_outputs):
 def test_claims_notebook_sets_each_claim_beside_ours(figure_outputs):
     params, out, work = figure_outputs
     _run("claims", work, params_path=str(params), profile="quick", out_dir=str(out))
-    table = pd.read_csv(out / "claims.csv")
-    assert {"claim", "paper", "ours", "note"} <= set(table.columns)
-    assert table.claim.str.contains("ordering").any() and table.claim.str.contains("upper bound").any()
-    assert table.ours.notna().all() and table.note.str.len().min() > 20
+    per = {}
+    for reading in READINGS:
+        table = pd.read_csv(out / reading / "claims.csv")
+        assert {"claim", "paper", "ours", "note"} <= set(table.columns)
+        assert table.claim.str.contains("ordering").any() and table.claim.str.contains("upper bound").any()
+        assert table.ours.notna().all() and table.note.str.len().min() > 20
+        md = (out / reading / "claims.md").read_text()
+        assert md.count("\n|") >= len(table) + 1 and f"reading {reading}" in md
+        per[reading] = table.set_index("claim").ours
+    both = pd.read_csv(out / "claims.csv", keep_default_na=False).set_index("claim")
+    assert list(both.columns) == ["figure", "paper", *READINGS]
+    for reading in READINGS:  # each reading's column is that reading's own table
+        assert both[reading].to_dict() == per[reading].to_dict()
     md = (out / "claims.md").read_text()
-    assert md.count("\n|") >= len(table) + 1
+    assert all(f"[{r}]({r}/claims.md)" in md for r in READINGS)
+
+
+@pytest.mark.slow
+def test_each_reading_runs_under_its_own_constants(tiny_store):
+    """Every stored point carries its reading's overrides (the summary's params), and the upper
+    bound, whose slots maximise the slot EE, gains with the path gain: free space's beta = 1e-4
+    against the printed 1e-5 (the same positions would give each user 10 dB more SNR)."""
+    from aisle.experiments.figures import load_index
+
+    params, root = tiny_store
+    raw = yaml.safe_load(params.read_text())
+    index = json.loads((root / "runs" / "index.json").read_text())["points"]
+    assert {p["reading"] for p in index} == set(READINGS)
+    for p in index:
+        s = json.loads((root / "runs" / "eval" / p["eval_key"] / "summary.json").read_text())
+        for key, value in raw["experiments"]["readings"][p["reading"]].items():
+            section, name = key.split(".")
+            assert s["params"][section][name] == value
+    ee = {
+        r: load_index(root / "runs", r).query("figure == 'trajectories' and scheme == 'upper_bound'").total_ee.item()
+        for r in READINGS
+    }
+    assert ee["free-space"] > ee["as-printed"]
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)

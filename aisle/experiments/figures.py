@@ -21,6 +21,7 @@ from ..results import read_slots_csv
 
 __all__ = [
     "runs_path",
+    "store_readings",
     "load_index",
     "fig4_data",
     "sweep_data",
@@ -74,17 +75,31 @@ def runs_path(params_path: str | Path, profile: str, runs_dir: str | Path | None
     )
 
 
-def load_index(runs_dir: str | Path) -> pd.DataFrame:
-    """Every point with its evaluation's summary numbers (one row per point). The wall times
-    (``train_wall_s``, ``converge_wall_s``) are NaN where the store has none (restored from the
-    DVC cache); no figure output carries them (a rerun must write the same bytes)."""
+def store_readings(runs_dir: str | Path) -> list[str]:
+    """The readings a run store holds (``experiments.readings``), in params.yaml's order."""
+    index = json.loads((Path(runs_dir) / "index.json").read_text())
+    return list(dict.fromkeys(p["reading"] for p in index["points"]))
+
+
+def load_index(runs_dir: str | Path, reading: str | None = None) -> pd.DataFrame:
+    """Every point of one reading (default: the store's first) with its evaluation's summary
+    numbers (one row per point). The wall times (``train_wall_s``, ``converge_wall_s``) are NaN
+    where the store has none (restored from the DVC cache); no figure output carries them (a rerun
+    must write the same bytes)."""
     runs_dir = Path(runs_dir)
     index = json.loads((runs_dir / "index.json").read_text())
+    held = list(dict.fromkeys(p["reading"] for p in index["points"]))
+    reading = held[0] if reading is None else reading
+    if reading not in held:
+        raise ValueError(f"reading: {runs_dir} holds no reading {reading!r}; it holds {held}")
     rows = []
     for p in index["points"]:
+        if p["reading"] != reading:
+            continue
         s = read_record(runs_dir / "eval" / p["eval_key"] / "summary.json")
         rows.append(
             {
+                "reading": p["reading"],
                 "figure": p["figure"],
                 "x": p["x"],
                 "scheme": p["scheme"],
@@ -109,12 +124,13 @@ def _x_text(x) -> str:
     return f"({x[0]:g}, {x[1]:g})" if isinstance(x, list) else str(x)
 
 
-def sweep_data(runs_dir: str | Path, figure: str) -> pd.DataFrame:
+def sweep_data(runs_dir: str | Path, figure: str, reading: str | None = None) -> pd.DataFrame:
     """Total EE and average effective throughput of every scheme at every sweep value (and seed)."""
-    df = load_index(runs_dir)
+    df = load_index(runs_dir, reading)
     df = df[df.figure == figure].copy()
     df["x_label"] = df.x.map(_x_text)
     cols = [
+        "reading",
         "figure",
         "scheme",
         "x",
@@ -130,7 +146,7 @@ def sweep_data(runs_dir: str | Path, figure: str) -> pd.DataFrame:
     return df[cols].reset_index(drop=True)
 
 
-def fig4_data(runs_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
+def fig4_data(runs_dir: str | Path, reading: str | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Fig. 4: every trained scheme's training curve at every dataset size, and the episode after
     which it settled; the line scheme's (the upper bound's) total EE. No wall times: they differ
     on every run (docs/benchmarks.md has them).
@@ -144,7 +160,7 @@ def fig4_data(runs_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
         evaluation), converge_episode (None: never settled), training_episodes.
     """
     runs_dir = Path(runs_dir)
-    df = load_index(runs_dir)
+    df = load_index(runs_dir, reading)
     df = df[df.figure == "fig4_dataset_size"]
     curves = []
     for _, r in df[df.train_key.notna()].iterrows():
@@ -165,10 +181,10 @@ def fig4_data(runs_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     return pd.DataFrame(curves), points.reset_index(drop=True)
 
 
-def trajectories_data(runs_dir: str | Path, start_xyz) -> dict[str, Episode]:
+def trajectories_data(runs_dir: str | Path, start_xyz, reading: str | None = None) -> dict[str, Episode]:
     """Every scheme's evaluation episode at the default point (seed 0 or the first seed)."""
     runs_dir = Path(runs_dir)
-    df = load_index(runs_dir)
+    df = load_index(runs_dir, reading)
     df = df[df.figure == "trajectories"].sort_values("seed")
     out = {}
     for _, r in df.drop_duplicates("scheme").iterrows():
@@ -200,11 +216,11 @@ def episode_table(episodes: dict[str, Episode]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def qos_data(runs_dir: str | Path) -> pd.DataFrame:
+def qos_data(runs_dir: str | Path, reading: str | None = None) -> pd.DataFrame:
     """Per rate floor: total EE, the weakest user's mean rate and the share of slots in which every
     user gets the floor (to 1e-7 bit/s/Hz, P3's own tolerance), for each scheme (and seed)."""
     runs_dir = Path(runs_dir)
-    df = load_index(runs_dir)
+    df = load_index(runs_dir, reading)
     df = df[df.figure == "qos"]
     rows = []
     for _, r in df.iterrows():
@@ -232,16 +248,21 @@ SWEEP_PANELS = {
 
 
 def sweep_outputs(
-    runs_dir: str | Path, figure: str, out_dir: str | Path | None, panels=("total_ee",), plot_tables: bool = True
+    runs_dir: str | Path,
+    figure: str,
+    out_dir: str | Path | None,
+    panels=("total_ee",),
+    plot_tables: bool = True,
+    reading: str | None = None,
 ) -> pd.DataFrame:
     """A sweep figure end to end (Figs. 5-9): its data, one panel per column of ``panels`` against
     the sweep's x, metrics for total EE and effective throughput, and (``plot_tables``, for a
     numeric x) a wide table per panel; written by :func:`write_outputs`. Returns the tidy table."""
-    df = sweep_data(runs_dir, figure)
+    df = sweep_data(runs_dir, figure, reading)
     fig = plots.sweep_figure(df, X_LABEL[figure], tuple((c, SWEEP_PANELS[c][0]) for c in panels))
     metrics = {c: figure_metrics(df, c) for c in SWEEP_PANELS}
     tables = {SWEEP_PANELS[c][1]: wide(df, "x", c) for c in panels} if plot_tables else None
-    write_outputs(out_dir, figure, fig, df, metrics, tables)
+    write_outputs(out_dir, figure, fig, df, metrics, tables, reading=df.reading.iloc[0] if len(df) else reading)
     return df
 
 
@@ -259,19 +280,29 @@ def wide(df: pd.DataFrame, index: str, value: str, columns: str = "scheme") -> p
 
 
 def write_outputs(
-    out_dir: str | Path | None, name: str, fig, table: pd.DataFrame, metrics: dict, plot_tables: dict | None = None
+    out_dir: str | Path | None,
+    name: str,
+    fig,
+    table: pd.DataFrame,
+    metrics: dict,
+    plot_tables: dict | None = None,
+    reading: str | None = None,
 ) -> list[Path]:
     """``<out_dir>/<name>.png``, ``.pdf``, ``.csv`` (every number plotted, tidy) and ``.json``
     (the headline numbers: DVC metrics), and ``<name>_<key>.csv`` for each of ``plot_tables`` (wide
     tables for ``dvc plots``). Nothing when ``out_dir`` is None (an interactive run: the notebook
-    only shows its figure)."""
+    only shows its figure). A ``reading`` is written in the figure's corner and in the PNG's and
+    PDF's metadata."""
+    if reading is not None:
+        fig.text(0.998, 0.002, f"reading: {reading}", ha="right", va="bottom", fontsize=7, color="0.35")
     if out_dir is None:
         return []
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = [out_dir / f"{name}.{ext}" for ext in ("png", "pdf", "csv", "json")]
-    fig.savefig(paths[0], dpi=110, metadata={"Software": None})
-    fig.savefig(paths[1], metadata={"Creator": None, "Producer": None, "CreationDate": None})
+    about = f"{name}, reading {reading}" if reading else name
+    fig.savefig(paths[0], dpi=110, metadata={"Software": None, "Title": about})
+    fig.savefig(paths[1], metadata={"Creator": None, "Producer": None, "CreationDate": None, "Title": about})
     table.to_csv(paths[2], index=False)
     paths[3].write_text(json.dumps(metrics, indent=2, sort_keys=True, default=float) + "\n")
     for key, t in (plot_tables or {}).items():

@@ -6,9 +6,11 @@ profile's sizes, into ``figures/quick/``). ``aisle experiments pipeline`` rewrit
 Every stage's code deps are the files its commands import, transitively
 (:func:`aisle.sources.dependency_files`), so a hand-kept list cannot miss one. The stages:
 
-``expert`` -> ``runs`` -> one stage per figure notebook -> ``claims``. A figure notebook reads
-only the run store, so changing a plot reruns no training; the run store is a ``persist`` output
-keyed by every input of each run (:mod:`aisle.experiments.runner`).
+``expert`` -> ``runs`` -> one stage per figure notebook and reading (``<figure>.<reading>``, into
+``figures/<reading>/``; ``experiments.readings`` in params.yaml) -> ``claims.<reading>`` -> ``claims``
+(one table, a column per reading). A figure notebook reads only the run store, so changing a plot
+reruns no training; the run store (every reading's runs) is a ``persist`` output keyed by every
+input of each run (:mod:`aisle.experiments.runner`).
 
 Every output a stage declares is byte for byte the same on a rerun (wall times live beside the
 run store's files, out of its hash: :mod:`aisle.files`), so a reproduction leaves git clean. The
@@ -24,6 +26,7 @@ from pathlib import Path
 import yaml
 
 from ..sources import ROOT, dependency_files
+from .points import load, readings
 
 __all__ = ["FIGURE_NOTEBOOKS", "pipeline", "render", "write", "notebook_modules"]
 
@@ -64,13 +67,13 @@ def notebook_modules(name: str) -> list[str]:
     return sorted({".".join(m.split(".")[:k]) for m in out for k in range(1, m.count(".") + 2)})
 
 
-def _notebook_cmd(name: str, profile: str, params: dict) -> str:
+def _notebook_cmd(name: str, profile: str, params: dict, suffix: str = "") -> str:
     nbdir = f"results/{profile}/notebooks"
     args = " ".join(f"-p {k} {v}" for k, v in params.items())
+    src, log = f"{nbdir}/{name}{suffix}.src.ipynb", f"{nbdir}/{name}{suffix}.ipynb"
     return (
-        f"mkdir -p {nbdir} && jupytext --quiet --to notebook notebooks/{name}.py -o {nbdir}/{name}.src.ipynb"
-        f" && papermill {nbdir}/{name}.src.ipynb {nbdir}/{name}.ipynb -k python3 --cwd notebooks"
-        f" --no-progress-bar {args}"
+        f"mkdir -p {nbdir} && jupytext --quiet --to notebook notebooks/{name}.py -o {src}"
+        f" && papermill {src} {log} -k python3 --cwd notebooks --no-progress-bar {args}"
     )
 
 
@@ -79,8 +82,9 @@ def _notebook_deps(name: str) -> list[str]:
 
 
 def _figure_stages(profile: str) -> dict:
-    fig_dir = "figures" if profile == "paper" else f"figures/{profile}"
+    root_dir = "figures" if profile == "paper" else f"figures/{profile}"
     res = f"results/{profile}"
+    names = list(readings(load(ROOT / "params.yaml")))
     run_deps = dependency_files(["aisle.experiments.runner", "aisle.cli"])
     stages = {
         "expert": {
@@ -96,36 +100,38 @@ def _figure_stages(profile: str) -> dict:
             "outs": [{f"{res}/runs": {"persist": True}}],
         },
     }
-    for name in FIGURE_NOTEBOOKS:
-        outs = [{f"{fig_dir}/{name}.{ext}": {"cache": False}} for ext in ("png", "pdf", "csv")]
-        outs += [{f"{fig_dir}/{csv}": {"cache": False}} for csv in _PLOTS if csv.startswith(name + "_")]
-        stages[name] = {
-            "cmd": _notebook_cmd(
-                name,
-                profile,
-                {
-                    "params_path": "../params.yaml",
-                    "profile": profile,
-                    "runs_dir": f"../{res}/runs",
-                    "out_dir": f"../{fig_dir}",
-                },
-            ),
-            "deps": _notebook_deps(name) + [f"{res}/runs"],
-            "params": [f"figures.{name}"],
-            "outs": outs,
-            "metrics": [{f"{fig_dir}/{name}.json": {"cache": False}}],
-        }
-    claim_inputs = [f"{fig_dir}/{n}.{ext}" for n in FIGURE_NOTEBOOKS for ext in ("csv", "json")]
+    for reading in names:
+        fig_dir = f"{root_dir}/{reading}"
+        for name in FIGURE_NOTEBOOKS:
+            outs = [{f"{fig_dir}/{name}.{ext}": {"cache": False}} for ext in ("png", "pdf", "csv")]
+            outs += [{f"{fig_dir}/{csv}": {"cache": False}} for csv in _PLOTS if csv.startswith(name + "_")]
+            stages[f"{name}.{reading}"] = {
+                "cmd": _notebook_cmd(
+                    name,
+                    profile,
+                    {
+                        "params_path": "../params.yaml",
+                        "profile": profile,
+                        "reading": reading,
+                        "runs_dir": f"../{res}/runs",
+                        "out_dir": f"../{fig_dir}",
+                    },
+                    suffix=f".{reading}",
+                ),
+                "deps": _notebook_deps(name) + [f"{res}/runs"],
+                "params": [f"figures.{name}", f"experiments.readings.{reading}"],
+                "outs": outs,
+                "metrics": [{f"{fig_dir}/{name}.json": {"cache": False}}],
+            }
+    claim_inputs = [f"{root_dir}/{r}/{n}.{ext}" for r in names for n in FIGURE_NOTEBOOKS for ext in ("csv", "json")]
     stages["claims"] = {
         "cmd": _notebook_cmd(
-            "claims", profile, {"params_path": "../params.yaml", "profile": profile, "out_dir": f"../{fig_dir}"}
+            "claims", profile, {"params_path": "../params.yaml", "profile": profile, "out_dir": f"../{root_dir}"}
         ),
         "deps": _notebook_deps("claims") + claim_inputs,
-        "outs": [
-            {f"{fig_dir}/claims.md": {"cache": False}},
-            {f"{fig_dir}/claims.csv": {"cache": False}},
-            {f"{fig_dir}/claims.json": {"cache": False}},
-        ],
+        "params": ["experiments.readings"],
+        "outs": [{f"{root_dir}/{r}/claims.{ext}": {"cache": False}} for r in names for ext in ("md", "csv", "json")]
+        + [{f"{root_dir}/claims.{ext}": {"cache": False}} for ext in ("md", "csv", "json")],
     }
     return stages
 
@@ -195,7 +201,11 @@ def pipeline(profile: str) -> dict:
         stages.update(_exploration_stages())
     stages.update(_figure_stages(profile))
     fig_dir = "figures" if profile == "paper" else f"../figures/{profile}"  # plots: relative to the file
-    plots = [{f"{fig_dir}/{csv}": {"x": x, "title": title, "template": "linear"}} for csv, (x, title) in _PLOTS.items()]
+    plots = [
+        {f"{fig_dir}/{reading}/{csv}": {"x": x, "title": f"{title} ({reading})", "template": "linear"}}
+        for reading in readings(load(ROOT / "params.yaml"))
+        for csv, (x, title) in _PLOTS.items()
+    ]
     doc = {"stages": stages, "plots": plots}
     if profile != "paper":
         for st in stages.values():

@@ -1,8 +1,11 @@
 """The runs every figure needs, as points of one registry (``experiments:`` and ``figures:`` in
 params.yaml).
 
-A :class:`Point` is one scheme, one seed and one set of parameter overrides on top of the profile's
-(``experiments.profiles.<profile>``). Each figure's sweep is written as overrides:
+A :class:`Point` is one scheme, one seed, one *reading* and one set of parameter overrides on top of
+the profile's (``experiments.profiles.<profile>``). A reading (``experiments.readings.<name>``) is a
+named set of constant overrides the paper leaves ambiguous (its β as printed, or the free-space
+value: docs/model.md, readings); every figure is made under every reading. The overrides apply in
+the order profile, reading, point. Each figure's sweep is written as overrides:
 
 ==================  =====================================================================
 figure              a sweep value x becomes
@@ -24,6 +27,7 @@ the default point's, evaluated elsewhere.
 from __future__ import annotations
 
 import dataclasses
+import re
 from pathlib import Path
 from typing import Any
 
@@ -43,9 +47,13 @@ __all__ = [
     "experiments_config",
     "ExperimentsConfig",
     "load",
+    "readings",
+    "reading_overrides",
 ]
 
 PROFILES = ("paper", "quick")
+#: a reading's name: it names directories (figures/<reading>/) and pipeline stages
+READING_NAME = re.compile(r"^[a-z0-9][a-z0-9-]*$")
 #: figure -> the sweep's key in its profile block (None: the default point only), and the kind of its values
 FIGURES = {
     "fig4_dataset_size": ("expert_pairs", Integers(1)),
@@ -60,16 +68,25 @@ FIGURES = {
 
 @dataclasses.dataclass(frozen=True)
 class ExperimentsSection(Section):
-    """``experiments:``: local workers, an optional Dask scheduler, and each profile's overrides."""
+    """``experiments:``: local workers, an optional Dask scheduler, each profile's overrides and
+    each reading's."""
 
     workers: int = param(Integer(1))
     scheduler: str | None = param(Optional(Text()))
     profiles: dict = param(AnyMapping())
+    readings: dict = param(AnyMapping())
 
     def check(self, key: str) -> None:
         for prof in PROFILES:
             if not isinstance(self.profiles.get(prof), dict):
                 raise ParamError(f"{key}.profiles.{prof}", "missing profile (a mapping of overrides)")
+        if not self.readings:
+            raise ParamError(f"{key}.readings", "needs at least one reading (a name: a mapping of overrides)")
+        for name, ov in self.readings.items():
+            if not (isinstance(name, str) and READING_NAME.match(name)):
+                raise ParamError(f"{key}.readings.{name}", "a reading's name is lower-case letters, digits and '-'")
+            if not isinstance(ov, dict):
+                raise ParamError(f"{key}.readings.{name}", f"must be a mapping of overrides (got {ov!r})")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -125,7 +142,25 @@ def experiments_config(raw: dict) -> ExperimentsConfig:
     for name in figs:
         if name not in FIGURES:
             raise ParamError(f"figures.{name}", f"unknown figure; known: {sorted(FIGURES)}")
+    for name, ov in ex.readings.items():  # every override names a parameter and gives it a valid value
+        try:
+            load_configs(raw, ov)
+        except ParamError as err:
+            raise ParamError(f"experiments.readings.{name}.{err.key}", err.rule) from None
     return ExperimentsConfig(ex, {name: FigureSpec.parse(name, figs.get(name)) for name in FIGURES})
+
+
+def readings(raw: dict) -> dict[str, dict]:
+    """The readings of ``experiments.readings`` (name -> overrides), in their order."""
+    return {name: dict(ov or {}) for name, ov in experiments_config(raw).experiments.readings.items()}
+
+
+def reading_overrides(raw: dict, reading: str) -> dict:
+    """The overrides of one reading (ParamError naming ``--reading`` for an unknown one)."""
+    known = readings(raw)
+    if reading not in known:
+        raise ParamError("--reading", f"unknown reading {reading!r}; choose one of {list(known)}")
+    return known[reading]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -140,7 +175,9 @@ class Point:
     scheme : str
     seed : int
     overrides : tuple of (key, value)
-        On top of the profile's overrides.
+        On top of the profile's and the reading's overrides.
+    reading : str
+        A name of ``experiments.readings``.
     """
 
     figure: str
@@ -148,9 +185,11 @@ class Point:
     scheme: str
     seed: int
     overrides: tuple
+    reading: str
 
     def as_dict(self) -> dict:
         return {
+            "reading": self.reading,
             "figure": self.figure,
             "x": self.x,
             "scheme": self.scheme,
@@ -179,26 +218,30 @@ def _sweep_overrides(figure: str, x, base: Configs) -> dict:
     return {}
 
 
-def figure_points(raw: dict, profile: str, figure: str) -> list[Point]:
-    """The points of one figure (its schemes x sweep x seeds; Fig. 4 adds its line scheme)."""
+def figure_points(raw: dict, profile: str, figure: str, reading: str | None = None) -> list[Point]:
+    """The points of one figure under one reading (default: the first) -- its schemes x sweep x
+    seeds; Fig. 4 adds its line scheme."""
     spec = experiments_config(raw).figures[figure]
-    base = load_configs(raw, raw["experiments"]["profiles"][profile] or {})
+    reading = next(iter(readings(raw))) if reading is None else reading
+    base = load_configs(raw, {**(raw["experiments"]["profiles"][profile] or {}), **reading_overrides(raw, reading)})
     out = []
     for x in spec.sweeps[profile]:
         x = list(x) if isinstance(x, tuple) else x
         ov = tuple(sorted(_sweep_overrides(figure, x, base).items(), key=lambda kv: kv[0])) if x is not None else ()
-        out += [Point(figure, x, scheme, int(seed), ov) for scheme in spec.schemes for seed in spec.seeds[profile]]
+        out += [
+            Point(figure, x, scheme, int(seed), ov, reading) for scheme in spec.schemes for seed in spec.seeds[profile]
+        ]
     if spec.line:
-        out += [Point(figure, None, spec.line, int(seed), ()) for seed in spec.seeds[profile]]
+        out += [Point(figure, None, spec.line, int(seed), (), reading) for seed in spec.seeds[profile]]
     return out
 
 
 def all_points(raw: dict, profile: str) -> list[Point]:
-    """Every figure's points, in figure order."""
+    """Every figure's points under every reading, reading by reading in figure order."""
     experiments_config(raw)
     if profile not in PROFILES:
         raise ParamError("--profile", f"unknown profile {profile!r}; choose one of {list(PROFILES)}")
-    return [p for fig in FIGURES for p in figure_points(raw, profile, fig)]
+    return [p for rd in readings(raw) for fig in FIGURES for p in figure_points(raw, profile, fig, rd)]
 
 
 @dataclasses.dataclass
@@ -226,8 +269,12 @@ class Resolved:
 
 
 def resolve(raw: dict, profile: str, point: Point, expert_dir: str | Path | None = None) -> Resolved:
-    """The point's parameters: params.yaml, then the profile's overrides, then the point's."""
-    ov = {**(raw["experiments"]["profiles"][profile] or {}), **dict(point.overrides)}
+    """The point's parameters: params.yaml, then the profile's overrides, the reading's, the point's."""
+    ov = {
+        **(raw["experiments"]["profiles"][profile] or {}),
+        **reading_overrides(raw, point.reading),
+        **dict(point.overrides),
+    }
     if expert_dir is not None:
         ov["learning.expert_dir"] = str(expert_dir)
     return Resolved(point, load_configs(raw, ov))
