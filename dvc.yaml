@@ -112,6 +112,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/planning/__init__.py
@@ -144,7 +145,7 @@ stages:
         cache: false
   expert:
     cmd: aisle experiments expert --profile paper --out results/paper/expert --quiet
-    deps:
+    deps: &id001
     - aisle/__init__.py
     - aisle/cli.py
     - aisle/config/__init__.py
@@ -302,6 +303,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -351,6 +353,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -401,6 +404,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -449,6 +453,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -497,6 +502,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -545,6 +551,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -592,6 +599,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -608,6 +616,56 @@ stages:
         cache: false
     metrics:
     - figures/as-printed/qos.json:
+        cache: false
+  fading.as-printed:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fading.py -o results/paper/notebooks/fading.as-printed.src.ipynb
+      && papermill results/paper/notebooks/fading.as-printed.src.ipynb results/paper/notebooks/fading.as-printed.ipynb -k
+      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p runs_dir
+      ../results/paper/runs -p out_dir ../figures/as-printed
+    deps:
+    - notebooks/fading.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/paper/runs
+    params:
+    - notebooks.fading
+    - experiments.readings.as-printed
+    outs:
+    - figures/as-printed/fading.png:
+        cache: false
+    - figures/as-printed/fading.pdf:
+        cache: false
+    - figures/as-printed/fading.csv:
+        cache: false
+    metrics:
+    - figures/as-printed/fading.json:
         cache: false
   fig4_dataset_size.free-space:
     cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/paper/notebooks/fig4_dataset_size.free-space.src.ipynb
@@ -640,6 +698,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -689,6 +748,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -739,6 +799,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -787,6 +848,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -835,6 +897,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -883,6 +946,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -930,6 +994,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -946,6 +1011,126 @@ stages:
         cache: false
     metrics:
     - figures/free-space/qos.json:
+        cache: false
+  fading.free-space:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fading.py -o results/paper/notebooks/fading.free-space.src.ipynb
+      && papermill results/paper/notebooks/fading.free-space.src.ipynb results/paper/notebooks/fading.free-space.ipynb -k
+      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p runs_dir
+      ../results/paper/runs -p out_dir ../figures/free-space
+    deps:
+    - notebooks/fading.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/paper/runs
+    params:
+    - notebooks.fading
+    - experiments.readings.free-space
+    outs:
+    - figures/free-space/fading.png:
+        cache: false
+    - figures/free-space/fading.pdf:
+        cache: false
+    - figures/free-space/fading.csv:
+        cache: false
+    metrics:
+    - figures/free-space/fading.json:
+        cache: false
+  calibration_runs:
+    cmd: aisle experiments runs --profile paper --study calibration --expert results/paper/expert --out results/paper/calibration
+      --quiet
+    deps: *id001
+    params:
+    - scenario
+    - channel
+    - energy
+    - noma
+    - metrics
+    - learning
+    - planning
+    - experiments
+    - figures.calibration
+    outs:
+    - results/paper/calibration:
+        persist: true
+  calibration:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/calibration.py -o results/paper/notebooks/calibration.src.ipynb
+      && papermill results/paper/notebooks/calibration.src.ipynb results/paper/notebooks/calibration.ipynb -k python3 --cwd
+      notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p runs_dir ../results/paper/calibration
+      -p out_dir ../figures
+    deps:
+    - notebooks/calibration.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/calibration.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/paper/calibration
+    params:
+    - figures.calibration
+    - experiments.readings
+    outs:
+    - figures/calibration.png:
+        cache: false
+    - figures/calibration.pdf:
+        cache: false
+    - figures/calibration.csv:
+        cache: false
+    - figures/calibration_trap.csv:
+        cache: false
+    metrics:
+    - figures/calibration.json:
         cache: false
   claims:
     cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/claims.py -o results/paper/notebooks/claims.src.ipynb
@@ -981,6 +1166,8 @@ stages:
     - figures/as-printed/trajectories.json
     - figures/as-printed/qos.csv
     - figures/as-printed/qos.json
+    - figures/as-printed/fading.csv
+    - figures/as-printed/fading.json
     - figures/free-space/fig4_dataset_size.csv
     - figures/free-space/fig4_dataset_size.json
     - figures/free-space/fig5_6_elements.csv
@@ -995,6 +1182,8 @@ stages:
     - figures/free-space/trajectories.json
     - figures/free-space/qos.csv
     - figures/free-space/qos.json
+    - figures/free-space/fading.csv
+    - figures/free-space/fading.json
     params:
     - experiments.readings
     outs:

@@ -140,6 +140,25 @@ figures:                        # one section per figure: the schemes drawn, and
     schemes: [aisle, upper_bound]
     paper: {min_rate_bps_hz: [0.0, 0.0025, 0.005, 0.01, 0.02], seeds: [0]}
     quick: {min_rate_bps_hz: [0.0, 0.01], seeds: [0]}
+  calibration:                  # the upper bound's claims over beta x sigma^2 x Z_min (not per reading: it sets beta)
+    schemes: [upper_bound]      # in every cell: at each element count (first power), at each power (default elements)
+    trap: planned               # against the upper bound over beta x trap_elements (default sigma^2 and Z_min)
+    paper:
+      beta: [1.0e-5, 3.162e-5, 1.0e-4, 3.162e-4, 1.0e-3]
+      noise_dbm: [-80.0, -90.0]
+      z_min_m: [50.0, 100.0]
+      elements: [50, 100, 150, 200, 250]
+      p_max_dbm: [20.0, 30.0]
+      trap_elements: [50, 100, 150, 200, 250]
+      seeds: [0]
+    quick:
+      beta: [1.0e-5, 1.0e-4, 1.0e-3]
+      noise_dbm: [-80.0, -90.0]
+      z_min_m: [50.0]
+      elements: [50, 100, 250]
+      p_max_dbm: [20.0, 30.0]
+      trap_elements: [50, 100, 250]
+      seeds: [0]
 
 notebooks:
   scenario:
@@ -149,3 +168,6 @@ notebooks:
     seed: 0
     n_p2_states: 40             # random states, P2 vs dense search
     n_p3_states: 200            # random gain vectors, P3 SCA vs exact
+  fading:                       # Fig. 5's designs under Rician NLoS draws (notebooks/fading.py)
+    draws: 200                  # channel draws per designed episode
+    seed: 0                     # with each point's evaluation key, seeds its draws

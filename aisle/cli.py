@@ -62,6 +62,9 @@ def _build_parser() -> argparse.ArgumentParser:
         a.add_argument("--quiet", action="store_true", help="no progress bars")
         if action == "runs":
             a.add_argument("--expert", required=True, help="the expert stage's directory")
+            a.add_argument(
+                "--study", default="figures", help="figures (every figure's points) or calibration (default: figures)"
+            )
     cmp_ = exsub.add_parser("compare", help="compare two run stores point by point (exit 1 beyond --rtol)")
     cmp_.add_argument("a", help="a run store (results/<profile>/runs), or a figures directory")
     cmp_.add_argument("b", help="another run store, or figures directory")
@@ -195,6 +198,7 @@ def _cmd_run(args) -> int:
 def _write_run(out: Path, args, configs, result, train_key, eval_key) -> None:
     from . import __version__
     from .files import write_record, write_text
+    from .identity import recorded_params
     from .learning.log import LOG_COLUMNS
     from .results import run_summary, write_slots_csv
 
@@ -213,7 +217,7 @@ def _write_run(out: Path, args, configs, result, train_key, eval_key) -> None:
             result.planning,
             train_key=train_key,
             eval_key=eval_key,
-            params=configs.raw,
+            params=recorded_params(configs.raw),
             overrides=list(args.overrides),
             aisle_version=__version__,
         ),
@@ -323,8 +327,8 @@ def _cmd_experiments(args) -> int:
             print(f"{row['path']}: {row['pairs']} pairs ({row['episodes']} episodes) in {row['wall_s']:.1f} s")
         return 0
     try:
-        done = runs_stage(args.params, args.profile, args.expert, args.out, progress=not args.quiet)
-    except FileNotFoundError as err:
+        done = runs_stage(args.params, args.profile, args.expert, args.out, progress=not args.quiet, study=args.study)
+    except (FileNotFoundError, ParamError) as err:
         return _fail(str(err))
     print(", ".join(f"{k} {v:.1f}" if isinstance(v, float) else f"{k} {v}" for k, v in done.items()))
     return 0

@@ -33,6 +33,8 @@ from .config import LearningConfig, PlanningConfig, Scenario, solver_mode
 from .sources import ROOT, dependency_files, source_text
 
 __all__ = [
+    "RUN_SECTIONS",
+    "recorded_params",
     "NEUTRAL_LEARNING",
     "EXPERT_FORMAT",
     "STORE_FORMAT",
@@ -58,9 +60,25 @@ EXPERT_FORMAT = 1
 #: Modules whose code decides a run's numbers (with every module they import).
 RUN_MODULES = ("aisle.schemes",)
 #: The run store's layout; bump it when what is stored for a run changes.
-STORE_FORMAT = 1
+STORE_FORMAT = 2  # 2: summary.json records only the sections a run depends on (identity.recorded_params)
 #: Scenario fields an expert file does not depend on (a metrics threshold).
 _EXPERT_IGNORED = ("r_min_bps_hz",)
+
+
+#: The params sections a run's numbers come from (the others say which runs to make and how to show them).
+RUN_SECTIONS = ("scenario", "channel", "energy", "noma", "metrics", "learning", "planning")
+#: Learning parameters that say only how a run is computed or filed (a subset of NEUTRAL_LEARNING).
+HOW_LEARNING = ("workers", "expert_dir", "expert_sizes", "checkpoint_every")
+
+
+def recorded_params(raw: dict) -> dict:
+    """The parameters a run's ``summary.json`` records: the sections its numbers come from
+    (:data:`RUN_SECTIONS`) without those that say only how it was computed (:data:`HOW_LEARNING`),
+    so a run reused from the store carries the same record as one computed afresh."""
+    out = {k: raw[k] for k in RUN_SECTIONS if k in raw}
+    if "learning" in out:
+        out["learning"] = {k: v for k, v in out["learning"].items() if k not in HOW_LEARNING}
+    return out
 
 
 def digest(obj, length: int = 20) -> str:

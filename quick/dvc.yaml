@@ -5,7 +5,7 @@ vars:
 stages:
   expert:
     cmd: aisle experiments expert --profile quick --out results/quick/expert --quiet
-    deps:
+    deps: &id001
     - aisle/__init__.py
     - aisle/cli.py
     - aisle/config/__init__.py
@@ -165,6 +165,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -215,6 +216,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -266,6 +268,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -315,6 +318,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -364,6 +368,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -413,6 +418,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -461,6 +467,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -477,6 +484,57 @@ stages:
         cache: false
     metrics:
     - figures/quick/as-printed/qos.json:
+        cache: false
+    wdir: ..
+  fading.as-printed:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fading.py -o results/quick/notebooks/fading.as-printed.src.ipynb
+      && papermill results/quick/notebooks/fading.as-printed.src.ipynb results/quick/notebooks/fading.as-printed.ipynb -k
+      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p runs_dir
+      ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    deps:
+    - notebooks/fading.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/quick/runs
+    params:
+    - notebooks.fading
+    - experiments.readings.as-printed
+    outs:
+    - figures/quick/as-printed/fading.png:
+        cache: false
+    - figures/quick/as-printed/fading.pdf:
+        cache: false
+    - figures/quick/as-printed/fading.csv:
+        cache: false
+    metrics:
+    - figures/quick/as-printed/fading.json:
         cache: false
     wdir: ..
   fig4_dataset_size.free-space:
@@ -510,6 +568,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -560,6 +619,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -611,6 +671,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -660,6 +721,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -709,6 +771,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -758,6 +821,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -806,6 +870,7 @@ stages:
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/episode.py
+    - aisle/model/fading.py
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
@@ -822,6 +887,129 @@ stages:
         cache: false
     metrics:
     - figures/quick/free-space/qos.json:
+        cache: false
+    wdir: ..
+  fading.free-space:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fading.py -o results/quick/notebooks/fading.free-space.src.ipynb
+      && papermill results/quick/notebooks/fading.free-space.src.ipynb results/quick/notebooks/fading.free-space.ipynb -k
+      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p runs_dir
+      ../results/quick/runs -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/fading.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/quick/runs
+    params:
+    - notebooks.fading
+    - experiments.readings.free-space
+    outs:
+    - figures/quick/free-space/fading.png:
+        cache: false
+    - figures/quick/free-space/fading.pdf:
+        cache: false
+    - figures/quick/free-space/fading.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/fading.json:
+        cache: false
+    wdir: ..
+  calibration_runs:
+    cmd: aisle experiments runs --profile quick --study calibration --expert results/quick/expert --out results/quick/calibration
+      --quiet
+    deps: *id001
+    params:
+    - scenario
+    - channel
+    - energy
+    - noma
+    - metrics
+    - learning
+    - planning
+    - experiments
+    - figures.calibration
+    outs:
+    - results/quick/calibration:
+        persist: true
+    wdir: ..
+  calibration:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/calibration.py -o results/quick/notebooks/calibration.src.ipynb
+      && papermill results/quick/notebooks/calibration.src.ipynb results/quick/notebooks/calibration.ipynb -k python3 --cwd
+      notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p runs_dir ../results/quick/calibration
+      -p out_dir ../figures/quick
+    deps:
+    - notebooks/calibration.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/calibration.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/quick/calibration
+    params:
+    - figures.calibration
+    - experiments.readings
+    outs:
+    - figures/quick/calibration.png:
+        cache: false
+    - figures/quick/calibration.pdf:
+        cache: false
+    - figures/quick/calibration.csv:
+        cache: false
+    - figures/quick/calibration_trap.csv:
+        cache: false
+    metrics:
+    - figures/quick/calibration.json:
         cache: false
     wdir: ..
   claims:
@@ -858,6 +1046,8 @@ stages:
     - figures/quick/as-printed/trajectories.json
     - figures/quick/as-printed/qos.csv
     - figures/quick/as-printed/qos.json
+    - figures/quick/as-printed/fading.csv
+    - figures/quick/as-printed/fading.json
     - figures/quick/free-space/fig4_dataset_size.csv
     - figures/quick/free-space/fig4_dataset_size.json
     - figures/quick/free-space/fig5_6_elements.csv
@@ -872,6 +1062,8 @@ stages:
     - figures/quick/free-space/trajectories.json
     - figures/quick/free-space/qos.csv
     - figures/quick/free-space/qos.json
+    - figures/quick/free-space/fading.csv
+    - figures/quick/free-space/fading.json
     params:
     - experiments.readings
     outs:

@@ -134,6 +134,31 @@ def test_a_second_run_computes_nothing_and_a_new_point_only_itself(tiny_run, tmp
 
 
 @pytest.mark.slow
+def test_a_grown_store_holds_the_bytes_of_a_fresh_one(tiny_run, tmp_path):
+    """History does not reach the store: a store grown by a new sweep point, with the figures,
+    the experiments section and the worker counts changed meanwhile, holds byte for byte the files
+    a store made afresh from the final params holds (the records keep only what decides a run)."""
+    import shutil
+
+    params, root, _ = tiny_run
+    grown = tmp_path / "grown"
+    shutil.copytree(root / "runs", grown)
+    more = tiny_params(tmp_path / "params.yaml", {"fig7_power": {"p_max_dbm": [20, 30, 25]}}, {"learning.workers": 2})
+    raw = yaml.safe_load(more.read_text())
+    raw["experiments"]["workers"] = 1
+    raw["learning"]["checkpoint_every"] = 7
+    raw["figures"]["qos"]["schemes"] = ["upper_bound", "aisle"]
+    more.write_text(yaml.safe_dump(raw, sort_keys=False))
+    runner.expert_stage(more, "quick", root / "expert", workers=1)
+    runner.runs_stage(more, "quick", root / "expert", grown, workers=1)
+    fresh = runner.runs_stage(more, "quick", root / "expert", tmp_path / "fresh", workers=2)
+    assert fresh["trainings"] > 0
+    a, b = _result_files(grown), _result_files(tmp_path / "fresh")
+    assert sorted(a) == sorted(b)
+    assert [n for n in a if a[n] != b[n]] == []
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize("scheme", ["tdq", "tps", "aisle", "fsd"])
 def test_a_point_run_alone_gives_the_bytes_the_pipeline_stored(tiny_run, tmp_path, scheme):
     """The default point of a learned scheme, run alone by ``aisle run`` in a fresh process, gives
@@ -145,14 +170,18 @@ def test_a_point_run_alone_gives_the_bytes_the_pipeline_stored(tiny_run, tmp_pat
     point = next(p for p in index if p["figure"] == "trajectories" and p["scheme"] == scheme)
     stored = root / "runs" / "eval" / point["eval_key"]
     summary = json.loads((stored / "summary.json").read_text())
+    tree = yaml.safe_load(params.read_text())  # params.yaml with every value the run recorded
+    for section, values in summary["params"].items():
+        tree[section].update(values)
     alone_params = tmp_path / "params.yaml"
-    alone_params.write_text(yaml.safe_dump(summary["params"], sort_keys=False))
+    alone_params.write_text(yaml.safe_dump(tree, sort_keys=False))
     # the pipeline's expert file holds Fig. 4's largest set; the default point read a prefix of it
     assert summary["expert"]["pairs"] == TINY_PROFILE["learning.expert_pairs"] < 12
     out = tmp_path / "alone"
     cmd = [str(Path(sys.executable).parent / "aisle"), "run", "--params", str(alone_params), "--scheme", scheme]
     cmd += ["--seed", "0", "--out", str(out), "--quiet", "--set", f"learning.expert_dir={root / 'expert'}"]
-    subprocess.run(cmd, check=True, cwd=ROOT, capture_output=True)
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
     alone = json.loads((out / "summary.json").read_text())
     assert (alone["train_key"], alone["eval_key"]) == (point["train_key"], point["eval_key"])
     assert alone["total_ee"] == summary["total_ee"]
@@ -241,11 +270,15 @@ def test_every_stage_depends_on_every_module_it_imports(tiny_run):
         assert set(quick[stage]["deps"]) - {d for d in quick[stage]["deps"] if d.startswith("results/")} == set(
             stages[stage]["deps"]
         ) - {d for d in stages[stage]["deps"] if d.startswith("results/")}
+    loaded_by = {}  # notebook -> what its imports load (the same for each reading and profile)
     for name, st in list(stages.items()) + list(quick.items()):
         if "jupytext" in st["cmd"]:
-            src = (ROOT / "notebooks" / f"{name.split('.')[0]}.py").read_text()  # <figure>.<reading>
-            imports = "\n".join(line for line in src.splitlines() if line.startswith(("import ", "from ")))
-            missing = _runtime_files(imports) - set(st["deps"])
+            notebook = name.split(".")[0]  # <figure>.<reading>
+            if notebook not in loaded_by:
+                src = (ROOT / "notebooks" / f"{notebook}.py").read_text()
+                imports = "\n".join(line for line in src.splitlines() if line.startswith(("import ", "from ")))
+                loaded_by[notebook] = _runtime_files(imports)
+            missing = loaded_by[notebook] - set(st["deps"])
             assert not missing, (name, missing)
 
 

@@ -7,6 +7,7 @@ import json
 import subprocess
 
 import jupytext
+import numpy as np
 import pandas as pd
 import papermill as pm
 import pytest
@@ -140,6 +141,7 @@ FIGURES = {
     "fig9_start": ("x_label", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
     "trajectories": (None, {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "hover", "planned"}),
     "qos": ("min_rate_bps_hz", {"aisle", "upper_bound"}),
+    "fading": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
 }
 
 
@@ -149,20 +151,27 @@ READINGS = list(yaml.safe_load(PARAMS.read_text())["experiments"]["readings"])
 @pytest.fixture(scope="module")
 def figure_outputs(tiny_store, tmp_path_factory):
     """Every figure notebook executed once per reading on the tiny store (into figs/<reading>/)."""
+    from concurrent.futures import ThreadPoolExecutor
+
     params, root = tiny_store
     work = tmp_path_factory.mktemp("figs")
     out = work / "figs"
-    for reading in READINGS:
-        for name in FIGURES:
-            _run(
-                name,
-                work,
-                params_path=str(params),
-                profile="quick",
-                reading=reading,
-                runs_dir=str(root / "runs"),
-                out_dir=str(out / reading),
-            )
+
+    def run(job):
+        reading, name = job
+        (work / reading).mkdir(exist_ok=True)
+        _run(
+            name,
+            work / reading,
+            params_path=str(params),
+            profile="quick",
+            reading=reading,
+            runs_dir=str(root / "runs"),
+            out_dir=str(out / reading),
+        )
+
+    with ThreadPoolExecutor(max_workers=2) as pool:  # two kernels at a time, one per core
+        list(pool.map(run, [(r, n) for r in READINGS for n in FIGURES]))
     return params, out, work
 
 
@@ -188,9 +197,10 @@ def test_figure_notebook_writes_png_csv_metrics(name, reading, figure_outputs):
         "fig8_slots": "slots",
         "fig9_start": "starts",
         "qos": "min_rate_bps_hz",
+        "fading": "elements",  # Fig. 5's designs
     }.get(name)
     if sweep:
-        want = raw["figures"][name]["quick"][sweep]
+        want = raw["figures"]["fig5_6_elements" if name == "fading" else name]["quick"][sweep]
         got = table[col].dropna().unique()
         if name == "fig9_start":
             assert sorted(got) == sorted(f"({s[0]:g}, {s[1]:g})" for s in want)
@@ -291,3 +301,68 @@ def test_a_notebook_by_hand_reads_the_store_there_is(tmp_path, capsys):
     (paper / "index.json").write_text("{}")
     assert runs_path(params, "paper") == paper
     assert runs_path(params, "paper", tmp_path / "elsewhere") == tmp_path / "elsewhere"
+
+
+@pytest.mark.slow
+def test_calibration_notebook_ranks_the_cells_of_its_own_store(tmp_path):
+    """A tiny calibration grid (2 β, one σ² and Z_min, 2 element counts, 2 powers) computed with no
+    expert data at all (it trains nothing), then the notebook: one row per cell, the distance of
+    each recomputed from its row, the nearest reading among the readings, and the trap's ratio the
+    stored planned run over the stored upper-bound run."""
+    from aisle.experiments import calibration as C
+    from aisle.experiments.runner import runs_stage
+
+    from .test_experiments import tiny_params
+
+    params = tiny_params(tmp_path / "params.yaml")
+    raw = yaml.safe_load(params.read_text())
+    raw["figures"]["calibration"]["quick"] = {
+        "beta": [1.0e-5, 1.0e-4],
+        "noise_dbm": [-80.0],
+        "z_min_m": [50.0],
+        "elements": [50, 100],
+        "p_max_dbm": [20.0, 30.0],
+        "trap_elements": [50],
+        "seeds": [0],
+    }
+    params.write_text(yaml.safe_dump(raw, sort_keys=False))
+    store = tmp_path / "calibration"
+    done = runs_stage(params, "quick", tmp_path / "no-expert", store, workers=1, study="calibration")
+    assert done["trainings"] == 0 and done["evaluations"] == 2 * 3 + 2 and not (tmp_path / "no-expert").exists()
+    out = tmp_path / "figs"
+    _run("calibration", tmp_path, params_path=str(params), profile="quick", runs_dir=str(store), out_dir=str(out))
+    table = pd.read_csv(out / "calibration.csv")
+    assert sorted(table.beta) == [1.0e-5, 1.0e-4]
+    for row in table.to_dict("records"):
+        claims = {k: row[k] for k in C.PAPER if k in row and pd.notna(row[k])}
+        assert row["distance"] == pytest.approx(C.distance(claims))
+    metrics = json.loads((out / "calibration.json").read_text())
+    assert metrics["nearest_reading"] in raw["experiments"]["readings"]
+    assert metrics["nearest_cell"]["distance"] == pytest.approx(table.distance.min())
+    index = json.loads((store / "index.json").read_text())["points"]
+    ee = {
+        (p["scheme"], p["x"]["beta"], p["x"]["elements"], p["x"]["p_max_dbm"]): json.loads(
+            (store / "eval" / p["eval_key"] / "summary.json").read_text()
+        )["total_ee"]
+        for p in index
+    }
+    trap = pd.read_csv(out / "calibration_trap.csv")
+    for row in trap.to_dict("records"):
+        want = ee["planned", row["beta"], row["elements"], 20.0] / ee["upper_bound", row["beta"], row["elements"], 20.0]
+        assert row["ratio"] == pytest.approx(want, rel=1e-12)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("reading", READINGS)
+def test_the_fading_view_draws_fig5s_designs(reading, figure_outputs):
+    """The fading table's LoS column is Fig. 5's total EE point by point (the same designs), each
+    faded mean lies in its 5-95 % band, and every point has the configured number of draws."""
+    params, out, _ = figure_outputs
+    fading = pd.read_csv(out / reading / "fading.csv")
+    fig5 = pd.read_csv(out / reading / "fig5_6_elements.csv")
+    merged = fading.merge(fig5, on=["scheme", "x", "seed"], validate="one_to_one")
+    assert len(merged) == len(fig5) == len(fading)
+    np.testing.assert_array_equal(merged.los_total_ee, merged.total_ee)
+    assert (fading.faded_p05_total_ee <= fading.faded_mean_total_ee).all()
+    assert (fading.faded_mean_total_ee <= fading.faded_p95_total_ee).all()
+    assert set(fading.draws) == {yaml.safe_load(params.read_text())["notebooks"]["fading"]["draws"]}

@@ -15,6 +15,8 @@ __all__ = [
     "fig4_figure",
     "sweep_figure",
     "qos_figure",
+    "calibration_figure",
+    "fading_figure",
     "SCHEME_STYLE",
 ]
 
@@ -409,4 +411,78 @@ def qos_figure(df):
         ax.xaxis.set_major_locator(plt.MaxNLocator(5))
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
+    return fig
+
+
+def calibration_figure(claims, trap, paper: dict, readings: dict | None = None):
+    """The calibration study: per claim, the upper bound's number against β (a line per σ² and
+    Z_min, the paper's number dashed), the distance of every cell, and the trap's ratio over β x
+    elements. ``claims``: one row per cell (beta, noise_dbm, z_min_m, a column per claim,
+    distance); ``trap``: beta, elements, ratio; ``paper``: claim -> the paper's number;
+    ``readings``: name -> beta, marked on the distance panel."""
+    import matplotlib.pyplot as plt
+
+    panels = [
+        ("distance", "distance to the paper (RMS relative error)", None),
+        ("power_gain_pct", "EE gain, first to last p_max (%)", "power_gain_pct"),
+        ("elements_gain_pct", "EE gain, 100² to 250² elements (%)", "elements_gain_pct"),
+        ("settled_slot_ee", "settled slot EE (bit/J/Hz)", "settled_slot_ee"),
+        ("throughput_step_first", "throughput step 50² → 100² (bit/s/Hz)", "throughput_step_first"),
+    ]
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8.4), constrained_layout=True)
+    cells = claims.groupby(["noise_dbm", "z_min_m"], sort=True)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for ax, (col, label, ref) in zip(axes.ravel(), panels, strict=False):
+        if col not in claims:
+            ax.set_visible(False)
+            continue
+        for k, ((noise, zmin), g) in enumerate(cells):
+            g = g.sort_values("beta")
+            ax.plot(g.beta, g[col], "o-", color=colors[k % len(colors)], label=f"σ² {noise:g} dBm, Z_min {zmin:g} m")
+        if ref is not None:
+            ax.axhline(paper[ref], color="k", ls="--", lw=1, label="the paper")
+        ax.set(xscale="log", xlabel="β (path gain at 1 m)", ylabel=label)
+        if col in ("distance", "settled_slot_ee"):
+            ax.set_yscale("log")
+        ax.grid(alpha=0.3, which="both")
+    for name, beta in (readings or {}).items():
+        axes[0, 0].axvline(beta, color="0.5", lw=0.8, ls=":")
+        axes[0, 0].annotate(name, (beta, 1.0), xycoords=("data", "axes fraction"), rotation=90, va="top", fontsize=7)
+    axes[0, 0].legend(fontsize=7)
+    ax = axes[1, 2]
+    if len(trap):
+        pivot = trap.pivot_table(index="elements", columns="beta", values="ratio", aggfunc="mean").sort_index()
+        im = ax.imshow(pivot.values, origin="lower", aspect="auto", cmap="viridis")
+        ax.set_xticks(range(len(pivot.columns)), [f"{b:.1e}" for b in pivot.columns], fontsize=7)
+        ax.set_yticks(range(len(pivot.index)), [f"{e}²" for e in pivot.index])
+        for (i, j), v in np.ndenumerate(pivot.values):
+            ax.text(j, i, f"{v:.2f}", ha="center", va="center", color="w", fontsize=8)
+        fig.colorbar(im, ax=ax, label="planned / upper bound")
+        ax.set(xlabel="β", ylabel="elements", title="the trap: whole-trajectory plan over per-slot greedy")
+    else:
+        ax.set_visible(False)
+    return fig
+
+
+def fading_figure(df, x_label: str = "reflecting elements (J_b = J_I)"):
+    """Each scheme's designed episode under Rician NLoS draws against the sweep value: total EE
+    (the faded mean with its 5-95 % band; the LoS design dashed) and the share of user-slots below
+    R_min (faded, and the design's dashed)."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(11.2, 4.2), constrained_layout=True)
+    for scheme, g in df.groupby("scheme", sort=False):
+        g = g.groupby("x").mean(numeric_only=True).sort_index()
+        st = _style(scheme)
+        x = g.index.astype(float)
+        axes[0].plot(x, g.faded_mean_total_ee, **st)
+        axes[0].fill_between(x, g.faded_p05_total_ee, g.faded_p95_total_ee, color=st["color"], alpha=0.15, lw=0)
+        axes[0].plot(x, g.los_total_ee, color=st["color"], ls="--", lw=0.9)
+        axes[1].plot(x, g.faded_outage, **st)
+        axes[1].plot(x, g.los_outage, color=st["color"], ls="--", lw=0.9)
+    axes[0].set(xlabel=x_label, ylabel="total EE (bit/J/Hz)", title="Rician draws: mean, 5-95 % (LoS design dashed)")
+    axes[1].set(xlabel=x_label, ylabel="share of served user-slots below R_min", ylim=(-0.03, 1.03), title="Outage")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
     return fig

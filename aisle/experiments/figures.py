@@ -15,8 +15,10 @@ import numpy as np
 import pandas as pd
 
 from ..analysis import plots
+from ..config import Scenario
 from ..files import read_record
 from ..model.episode import Episode
+from ..model.fading import faded_episode, served
 from ..results import read_slots_csv
 
 __all__ = [
@@ -29,6 +31,7 @@ __all__ = [
     "trajectories_data",
     "episode_table",
     "qos_data",
+    "fading_data",
     "figure_metrics",
     "write_outputs",
     "wide",
@@ -50,19 +53,19 @@ X_LABEL = {
 MAKE_STORE = {"quick": "make quick", "paper": "make repro"}
 
 
-def runs_path(params_path: str | Path, profile: str, runs_dir: str | Path | None = None) -> Path:
+def runs_path(params_path: str | Path, profile: str, runs_dir: str | Path | None = None, store: str = "runs") -> Path:
     """The run store a notebook reads: ``runs_dir`` if given (the pipeline gives it), else
-    ``results/<profile>/runs`` beside the params file. Run by hand on a clone that lacks that
-    store, a notebook reads the other profile's if it exists, saying so in its output; with
-    neither, FileNotFoundError names the command that makes one."""
+    ``results/<profile>/<store>`` beside the params file (``runs``, or ``calibration``). Run by
+    hand on a clone that lacks that store, a notebook reads the other profile's if it exists,
+    saying so in its output; with neither, FileNotFoundError names the command that makes one."""
     if runs_dir:
         return Path(runs_dir)
     results = Path(params_path).parent / "results"
-    want = results / profile / "runs"
+    want = results / profile / store
     if (want / "index.json").is_file():
         return want
     for other in MAKE_STORE:
-        alt = results / other / "runs"
+        alt = results / other / store
         if other != profile and (alt / "index.json").is_file():
             print(
                 f"NOTE: no {profile} results here ({want}); showing the {other} profile's instead "
@@ -235,6 +238,46 @@ def qos_data(runs_dir: str | Path, reading: str | None = None) -> pd.DataFrame:
                 "weakest_user_mean_rate": float(rates.mean(axis=0).min()),
                 "slots_floor_met": float(np.mean(np.all(rates >= r.x - 1e-7, axis=1))),
                 "slots_all_users_served": float(np.mean(np.all(rates > 1e-6, axis=1))),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def fading_data(
+    runs_dir: str | Path, reading: str | None = None, draws: int = 200, seed: int = 0, figure: str = "fig5_6_elements"
+) -> pd.DataFrame:
+    """Every scheme's designed episode at each point of ``figure`` under ``draws`` draws of the
+    Rician NLoS parts (:mod:`aisle.model.fading`, at the scenario's own K-factors): the LoS total
+    EE and share of served user-slots below R_min (the design), the faded mean, 5 % and 95 % total EE, and
+    the faded mean outage. A point's draws come from ``SeedSequence([seed, <its evaluation key>])``,
+    so each point's numbers do not depend on which others are drawn."""
+    runs_dir = Path(runs_dir)
+    df = load_index(runs_dir, reading)
+    rows = []
+    for _, r in df[df.figure == figure].iterrows():
+        d = runs_dir / "eval" / r.eval_key
+        summary = read_record(d / "summary.json")
+        scenario = Scenario.from_dict(summary["params"])
+        r_min = float(summary["params"]["metrics"]["r_min_bps_hz"])
+        t = read_slots_csv(d / "slots.csv")
+        rng = np.random.default_rng(np.random.SeedSequence([int(seed), int(r.eval_key[:12], 16)]))
+        power = t["p_flight_w"] + t["p_comm_w"]
+        mask = served(t["powers_w"])
+        out = faded_episode(scenario, t["position"], t["assoc"], t["order"], t["powers_w"], power, draws, rng, r_min)
+        ee = out["total_ee"]
+        rows.append(
+            {
+                "reading": r.reading,
+                "scheme": r.scheme,
+                "x": r.x,
+                "seed": r.seed,
+                "los_total_ee": r.total_ee,
+                "los_outage": float(np.mean(t["rates_bps_hz"][mask] < r_min)),
+                "faded_mean_total_ee": float(ee.mean()),
+                "faded_p05_total_ee": float(np.quantile(ee, 0.05)),
+                "faded_p95_total_ee": float(np.quantile(ee, 0.95)),
+                "faded_outage": float(out["outage"].mean()),
+                "draws": int(draws),
             }
         )
     return pd.DataFrame(rows)

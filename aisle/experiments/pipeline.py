@@ -6,7 +6,9 @@ profile's sizes, into ``figures/quick/``). ``aisle experiments pipeline`` rewrit
 Every stage's code deps are the files its commands import, transitively
 (:func:`aisle.sources.dependency_files`), so a hand-kept list cannot miss one. The stages:
 
-``expert`` -> ``runs`` -> one stage per figure notebook and reading (``<figure>.<reading>``, into
+``calibration_runs`` -> ``calibration`` (the calibration study: the upper bound over β x σ² x
+Z_min, its own run store; :mod:`aisle.experiments.calibration`), and ``expert`` -> ``runs`` -> one
+stage per figure notebook and reading (``<figure>.<reading>``, into
 ``figures/<reading>/``; ``experiments.readings`` in params.yaml) -> ``claims.<reading>`` -> ``claims``
 (one table, a column per reading). A figure notebook reads only the run store, so changing a plot
 reruns no training; the run store (every reading's runs) is a ``persist`` output keyed by every
@@ -39,7 +41,10 @@ FIGURE_NOTEBOOKS = (
     "fig9_start",
     "trajectories",
     "qos",
+    "fading",
 )
+#: the params section a figure stage depends on, where it is not ``figures.<name>``
+_FIGURE_PARAMS = {"fading": "notebooks.fading"}
 _MODEL_SECTIONS = ["scenario", "channel", "energy", "noma", "metrics", "learning", "planning"]
 _PLOTS = {  # wide CSV -> (x column, title)
     "fig4_dataset_size_plot.csv": ("episode", "Fig. 4: total EE per training episode"),
@@ -119,10 +124,35 @@ def _figure_stages(profile: str) -> dict:
                     suffix=f".{reading}",
                 ),
                 "deps": _notebook_deps(name) + [f"{res}/runs"],
-                "params": [f"figures.{name}", f"experiments.readings.{reading}"],
+                "params": [_FIGURE_PARAMS.get(name, f"figures.{name}"), f"experiments.readings.{reading}"],
                 "outs": outs,
                 "metrics": [{f"{fig_dir}/{name}.json": {"cache": False}}],
             }
+    # the calibration study: its own run store (no training, no expert data) and one figure
+    stages["calibration_runs"] = {
+        "cmd": f"aisle experiments runs --profile {profile} --study calibration --expert {res}/expert"
+        f" --out {res}/calibration --quiet",
+        "deps": run_deps,
+        "params": _MODEL_SECTIONS + ["experiments", "figures.calibration"],
+        "outs": [{f"{res}/calibration": {"persist": True}}],
+    }
+    stages["calibration"] = {
+        "cmd": _notebook_cmd(
+            "calibration",
+            profile,
+            {
+                "params_path": "../params.yaml",
+                "profile": profile,
+                "runs_dir": f"../{res}/calibration",
+                "out_dir": f"../{root_dir}",
+            },
+        ),
+        "deps": _notebook_deps("calibration") + [f"{res}/calibration"],
+        "params": ["figures.calibration", "experiments.readings"],
+        "outs": [{f"{root_dir}/calibration.{ext}": {"cache": False}} for ext in ("png", "pdf", "csv")]
+        + [{f"{root_dir}/calibration_trap.csv": {"cache": False}}],
+        "metrics": [{f"{root_dir}/calibration.json": {"cache": False}}],
+    }
     claim_inputs = [f"{root_dir}/{r}/{n}.{ext}" for r in names for n in FIGURE_NOTEBOOKS for ext in ("csv", "json")]
     stages["claims"] = {
         "cmd": _notebook_cmd(

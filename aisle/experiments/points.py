@@ -17,7 +17,14 @@ fig8_slots          ``scenario.slots = x``, ``learning.train_slots`` = the profi
 fig9_start          ``scenario.start_xyz_m = x``, ``learning.train_start_xyz_m`` = the profile's start
 trajectories        nothing (the default point)
 qos                 ``noma.min_rate_bps_hz = x``
+calibration         x = {beta, noise_dbm, z_min_m, elements, p_max_dbm}: each its parameter
 ==================  =====================================================================
+
+``calibration`` (:class:`CalibrationSpec`) is the one figure not made per reading: it sets β itself.
+Its grid is β x σ² x Z_min; in every cell the upper bound runs at each element count (at the first
+power) and at each other power (at the default elements); the trap scheme (``planned``) runs over
+β x ``trap_elements`` at the default σ² and Z_min. It has a run store of its own
+(``results/<profile>/calibration/``), so that it is made without the figures' runs.
 
 Runs are identified by what decides their numbers (:func:`keys`), not by how a figure asks for
 them: the default point of Figs. 4-9 is one run, and Fig. 8's and Fig. 9's trained agents are
@@ -49,6 +56,8 @@ __all__ = [
     "load",
     "readings",
     "reading_overrides",
+    "calibration_points",
+    "CALIBRATION",
 ]
 
 PROFILES = ("paper", "quick")
@@ -125,12 +134,54 @@ class FigureSpec:
         )
 
 
+#: the calibration study's figure name (not in FIGURES: it is not made per reading)
+CALIBRATION = "calibration"
+
+
+@dataclasses.dataclass(frozen=True)
+class CalibrationBlock(Section):
+    """One profile's grid of ``figures.calibration``."""
+
+    seeds: tuple = param(Integers(0))
+    beta: tuple = param(Numbers())
+    noise_dbm: tuple = param(Numbers())
+    z_min_m: tuple = param(Numbers())
+    elements: tuple = param(Integers(1))
+    p_max_dbm: tuple = param(Numbers())
+    trap_elements: tuple = param(Integers(1))
+
+    def check(self, key: str) -> None:
+        if any(b <= 0 for b in self.beta):
+            raise ParamError(f"{key}.beta", f"every path gain must be > 0 (got {list(self.beta)})")
+        missing = sorted(set(self.trap_elements) - set(self.elements))
+        if missing:  # the trap's ratio needs the upper bound at the same elements
+            raise ParamError(f"{key}.trap_elements", f"must be among {key}.elements (not there: {missing})")
+
+
+@dataclasses.dataclass(frozen=True)
+class CalibrationSpec(Section):
+    """``figures.calibration``: the upper bound's claims over the constants, and the trap's extent."""
+
+    schemes: tuple = param(Names())
+    trap: str = param(Text())
+    paper: CalibrationBlock = param(CalibrationBlock)
+    quick: CalibrationBlock = param(CalibrationBlock)
+
+    def check(self, key: str) -> None:
+        for s in (*self.schemes, self.trap):
+            if s not in SCHEMES or SCHEMES[s].trained:
+                raise ParamError(
+                    f"{key}.schemes", f"{s!r}: the calibration runs untrained schemes of {sorted(SCHEMES)}"
+                )
+
+
 @dataclasses.dataclass(frozen=True)
 class ExperimentsConfig:
     """The validated ``experiments`` and ``figures`` sections."""
 
     experiments: ExperimentsSection
     figures: dict  # name -> FigureSpec
+    calibration: CalibrationSpec
 
 
 def experiments_config(raw: dict) -> ExperimentsConfig:
@@ -140,14 +191,18 @@ def experiments_config(raw: dict) -> ExperimentsConfig:
     if not isinstance(figs, dict):
         raise ParamError("figures", "missing section")
     for name in figs:
-        if name not in FIGURES:
-            raise ParamError(f"figures.{name}", f"unknown figure; known: {sorted(FIGURES)}")
+        if name not in FIGURES and name != CALIBRATION:
+            raise ParamError(f"figures.{name}", f"unknown figure; known: {sorted([*FIGURES, CALIBRATION])}")
     for name, ov in ex.readings.items():  # every override names a parameter and gives it a valid value
         try:
             load_configs(raw, ov)
         except ParamError as err:
             raise ParamError(f"experiments.readings.{name}.{err.key}", err.rule) from None
-    return ExperimentsConfig(ex, {name: FigureSpec.parse(name, figs.get(name)) for name in FIGURES})
+    return ExperimentsConfig(
+        ex,
+        {name: FigureSpec.parse(name, figs.get(name)) for name in FIGURES},
+        CalibrationSpec.parse(figs.get(CALIBRATION), f"figures.{CALIBRATION}"),
+    )
 
 
 def readings(raw: dict) -> dict[str, dict]:
@@ -156,11 +211,12 @@ def readings(raw: dict) -> dict[str, dict]:
 
 
 def reading_overrides(raw: dict, reading: str) -> dict:
-    """The overrides of one reading (ParamError naming ``--reading`` for an unknown one)."""
-    known = readings(raw)
+    """The overrides of one reading (ParamError naming ``--reading`` for an unknown one). Reads the
+    tree as :func:`load` validated it."""
+    known = (raw.get("experiments") or {}).get("readings") or {}
     if reading not in known:
         raise ParamError("--reading", f"unknown reading {reading!r}; choose one of {list(known)}")
-    return known[reading]
+    return dict(known[reading] or {})
 
 
 @dataclasses.dataclass(frozen=True)
@@ -236,11 +292,51 @@ def figure_points(raw: dict, profile: str, figure: str, reading: str | None = No
     return out
 
 
-def all_points(raw: dict, profile: str) -> list[Point]:
-    """Every figure's points under every reading, reading by reading in figure order."""
+def calibration_points(raw: dict, profile: str) -> list[Point]:
+    """The calibration study's points (see the module docstring), under the first reading, whose
+    β each point overrides."""
+    spec = experiments_config(raw).calibration
+    grid = getattr(spec, profile)
+    reading = next(iter(readings(raw)))
+    base = load_configs(raw, {**(raw["experiments"]["profiles"][profile] or {}), **reading_overrides(raw, reading)})
+    sc = base.raw["scenario"]
+    default_elements, powers = int(sc["rows"]), list(grid.p_max_dbm)
+
+    def point(scheme, seed, beta, noise, zmin, elements, p):
+        x = {"beta": beta, "noise_dbm": noise, "z_min_m": zmin, "elements": elements, "p_max_dbm": p}
+        ov = {
+            "channel.beta": beta,
+            "scenario.noise_dbm": noise,
+            "scenario.z_min_m": zmin,
+            "scenario.rows": elements,
+            "scenario.cols": elements,
+            "scenario.p_max_dbm": p,
+        }
+        return Point(CALIBRATION, x, scheme, int(seed), tuple(sorted(ov.items())), reading)
+
+    out = []
+    for seed in grid.seeds:
+        for beta in grid.beta:
+            for noise in grid.noise_dbm:
+                for zmin in grid.z_min_m:
+                    cells = [(e, powers[0]) for e in grid.elements] + [(default_elements, p) for p in powers[1:]]
+                    out += [point(s, seed, beta, noise, zmin, e, p) for s in spec.schemes for e, p in cells]
+            out += [
+                point(spec.trap, seed, beta, sc["noise_dbm"], sc["z_min_m"], e, powers[0]) for e in grid.trap_elements
+            ]
+    return out
+
+
+def all_points(raw: dict, profile: str, study: str = "figures") -> list[Point]:
+    """Every figure's points under every reading, reading by reading in figure order
+    (``study="figures"``), or the calibration study's (``study="calibration"``)."""
     experiments_config(raw)
     if profile not in PROFILES:
         raise ParamError("--profile", f"unknown profile {profile!r}; choose one of {list(PROFILES)}")
+    if study == CALIBRATION:
+        return calibration_points(raw, profile)
+    if study != "figures":
+        raise ParamError("--study", f"unknown study {study!r}; choose one of ['figures', '{CALIBRATION}']")
     return [p for rd in readings(raw) for fig in FIGURES for p in figure_points(raw, profile, fig, rd)]
 
 

@@ -33,7 +33,7 @@ from pathlib import Path
 import torch
 
 from ..files import is_timing, read_record, read_timings, write_json, write_record, write_text, write_timings
-from ..identity import expert_key, runs_code
+from ..identity import expert_key, recorded_params, runs_code
 from ..learning.expert import load_or_generate
 from ..learning.log import LOG_COLUMNS, format_row, time_to_converge
 from ..results import run_summary, write_slots_csv
@@ -192,8 +192,10 @@ def runs_stage(
     workers: int | None = None,
     scheduler: str | None = None,
     progress: bool = False,
+    study: str = "figures",
 ) -> dict:
-    """Compute every point not in the store yet (see the module docstring).
+    """Compute every point of ``study`` (the figures', or the calibration's:
+    :func:`aisle.experiments.points.all_points`) not in the store yet (see the module docstring).
 
     Returns
     -------
@@ -206,7 +208,7 @@ def runs_stage(
     ex = raw["experiments"]
     workers = workers or ex["workers"]
     scheduler = scheduler_address(scheduler or ex.get("scheduler"))
-    points = all_points(raw, profile)
+    points = all_points(raw, profile, study)
     resolved = [resolve(raw, profile, p, expert_dir=expert_dir) for p in points]
     keyed = [(r, *keys(r, code)) for r in resolved]
     t0 = time.perf_counter()
@@ -256,7 +258,8 @@ def runs_stage(
     eval_keys = {ek for _, _, ek in keyed}
     pruned = store.prune(train_keys, eval_keys)
     index = [{**r.point.as_dict(), "train_key": tk, "eval_key": ek} for r, tk, ek in keyed]
-    write_json(store.root / "index.json", {"profile": profile, "code": code, "points": index})
+    store.root.mkdir(parents=True, exist_ok=True)
+    write_json(store.root / "index.json", {"profile": profile, "study": study, "code": code, "points": index})
     return {
         "points": len(points),
         "trainings": len(todo_train),
@@ -285,6 +288,6 @@ def _save_eval(store: Store, ek, tk, r, trained, episode, eval_wall, plan_info) 
             plan_info,
             train_key=tk,
             eval_key=ek,
-            params=r.raw,
+            params=recorded_params(r.raw),
         ),
     )

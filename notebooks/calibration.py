@@ -1,0 +1,76 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     notebook_metadata_filter: -jupytext.text_representation.jupytext_version,-jupytext.text_representation.format_version
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Calibration: which constants did the paper run?
+#
+# The paper prints β = 10⁻⁵ (the path gain at 1 m), yet its own numbers need a higher SNR
+# (docs/model.md, readings). The per-slot greedy upper bound over a grid of β, σ² and Z_min
+# (`figures.calibration`): in every cell the paper's claims the upper bound can be held to (+55.6 %
+# EE from 20 to 30 dBm, +49.9 % from 100² to 250² elements, throughput steps of 1.4 and
+# 0.9 bit/s/Hz, 0.035 bit/J/Hz a settled slot), and one distance to the paper's numbers, fixed
+# before the numbers were read: the RMS of the relative errors (`aisle/experiments/calibration.py`).
+# The last panel: the whole-trajectory plan over the per-slot greedy run, over β × elements; above 1
+# the greedy UAV is held beside an IRS (the trap).
+
+# %% tags=["parameters"]
+# Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
+# shows the results of `profile` and writes nothing. Without that profile's results (a fresh clone
+# has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
+params_path = "../params.yaml"
+profile = "paper"  # whose results: "paper" (make repro) or "quick" (make quick)
+runs_dir = None  # default: ../results/<profile>/calibration
+out_dir = None  # where to write calibration.png/.pdf/.csv/.json; None: write nothing
+
+# %%
+from aisle.analysis import plots
+from aisle.config import load_configs
+from aisle.experiments import calibration as C
+from aisle.experiments import figures as F
+from aisle.experiments.points import load, readings
+
+runs = F.runs_path(params_path, profile, runs_dir, store="calibration")
+print(f"profile {profile}; runs from {runs}")
+raw = load(params_path)
+sc = load_configs(raw, raw["experiments"]["profiles"][profile] or {}).raw
+
+# %%
+df = C.calibration_data(runs)
+claims = C.cell_claims(df, default_elements=int(sc["scenario"]["rows"]))
+trap = C.trap_table(df, raw["figures"]["calibration"]["trap"])
+defaults = {
+    "beta": sc["channel"]["beta"],
+    "noise_dbm": sc["scenario"]["noise_dbm"],
+    "z_min_m": sc["scenario"]["z_min_m"],
+}
+ranked = C.best_reading(claims, readings(raw), defaults)
+best = claims.sort_values("distance").iloc[0]
+print(
+    f"nearest cell: beta {best.beta:g}, sigma^2 {best.noise_dbm:g} dBm, Z_min {best.z_min_m:g} m "
+    f"(distance {best.distance:.3f}); nearest reading: {ranked['best']}"
+)
+ranked
+
+# %%
+fig = plots.calibration_figure(claims, trap, C.PAPER, {n: r["beta"] for n, r in ranked["readings"].items()})
+metrics = {
+    "rule": "distance = RMS over the claims of (ours - paper) / paper",
+    "paper": C.PAPER,
+    "nearest_cell": {k: (bool(v) if isinstance(v, (bool,)) else float(v)) for k, v in best.items()},
+    "readings": ranked["readings"],
+    "nearest_reading": ranked["best"],
+    "trap": [{k: float(v) for k, v in r.items()} for r in trap.to_dict("records")],
+}
+F.write_outputs(out_dir, "calibration", fig, claims, metrics, {"trap": trap})
+claims.sort_values("distance")
