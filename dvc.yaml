@@ -667,6 +667,56 @@ stages:
     metrics:
     - figures/as-printed/fading.json:
         cache: false
+  layouts.as-printed:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/layouts.py -o results/paper/notebooks/layouts.as-printed.src.ipynb
+      && papermill results/paper/notebooks/layouts.as-printed.src.ipynb results/paper/notebooks/layouts.as-printed.ipynb -k
+      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p runs_dir
+      ../results/paper/runs -p out_dir ../figures/as-printed
+    deps:
+    - notebooks/layouts.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/layouts.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/paper/runs
+    params:
+    - figures.layouts
+    - experiments.readings.as-printed
+    outs:
+    - figures/as-printed/layouts.png:
+        cache: false
+    - figures/as-printed/layouts.pdf:
+        cache: false
+    - figures/as-printed/layouts.csv:
+        cache: false
+    - figures/as-printed/layouts_claims.csv:
+        cache: false
+    metrics:
+    - figures/as-printed/layouts.json:
+        cache: false
   fig4_dataset_size.free-space:
     cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/paper/notebooks/fig4_dataset_size.free-space.src.ipynb
       && papermill results/paper/notebooks/fig4_dataset_size.free-space.src.ipynb results/paper/notebooks/fig4_dataset_size.free-space.ipynb
@@ -1062,6 +1112,56 @@ stages:
     metrics:
     - figures/free-space/fading.json:
         cache: false
+  layouts.free-space:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/layouts.py -o results/paper/notebooks/layouts.free-space.src.ipynb
+      && papermill results/paper/notebooks/layouts.free-space.src.ipynb results/paper/notebooks/layouts.free-space.ipynb -k
+      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p runs_dir
+      ../results/paper/runs -p out_dir ../figures/free-space
+    deps:
+    - notebooks/layouts.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/layouts.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/paper/runs
+    params:
+    - figures.layouts
+    - experiments.readings.free-space
+    outs:
+    - figures/free-space/layouts.png:
+        cache: false
+    - figures/free-space/layouts.pdf:
+        cache: false
+    - figures/free-space/layouts.csv:
+        cache: false
+    - figures/free-space/layouts_claims.csv:
+        cache: false
+    metrics:
+    - figures/free-space/layouts.json:
+        cache: false
   calibration_runs:
     cmd: aisle experiments runs --profile paper --study calibration --expert results/paper/expert --out results/paper/calibration
       --quiet
@@ -1168,6 +1268,8 @@ stages:
     - figures/as-printed/qos.json
     - figures/as-printed/fading.csv
     - figures/as-printed/fading.json
+    - figures/as-printed/layouts.csv
+    - figures/as-printed/layouts.json
     - figures/free-space/fig4_dataset_size.csv
     - figures/free-space/fig4_dataset_size.json
     - figures/free-space/fig5_6_elements.csv
@@ -1184,6 +1286,8 @@ stages:
     - figures/free-space/qos.json
     - figures/free-space/fading.csv
     - figures/free-space/fading.json
+    - figures/free-space/layouts.csv
+    - figures/free-space/layouts.json
     params:
     - experiments.readings
     outs:

@@ -140,6 +140,10 @@ figures:                        # one section per figure: the schemes drawn, and
     schemes: [aisle, upper_bound]
     paper: {min_rate_bps_hz: [0.0, 0.0025, 0.005, 0.01, 0.02], seeds: [0]}
     quick: {min_rate_bps_hz: [0.0, 0.01], seeds: [0]}
+  layouts:                      # the default point for other draws of the users (scenario.users_seed; 7 the default)
+    schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
+    paper: {users_seeds: [7, 1, 2, 3, 4, 5, 6, 8, 9, 10], seeds: [0]}
+    quick: {users_seeds: [7, 1, 2], seeds: [0]}
   calibration:                  # the upper bound's claims over beta x sigma^2 x Z_min (not per reading: it sets beta)
     schemes: [upper_bound]      # in every cell: at each element count (first power), at each power (default elements)
     trap: planned               # against the upper bound over beta x trap_elements (default sigma^2 and Z_min)

@@ -181,6 +181,7 @@ def train_scheme(
             online_capacity=iq.online_capacity or len(expert),
             learn_start=len(expert) if iq.learn_start is None else iq.learn_start,
             generator=torch_gen,
+            initial_obs=train_env.reset()[0],  # the training start: eq. (18)'s initial state
         )
     else:
         agent = DQN(

@@ -537,6 +537,57 @@ stages:
     - figures/quick/as-printed/fading.json:
         cache: false
     wdir: ..
+  layouts.as-printed:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/layouts.py -o results/quick/notebooks/layouts.as-printed.src.ipynb
+      && papermill results/quick/notebooks/layouts.as-printed.src.ipynb results/quick/notebooks/layouts.as-printed.ipynb -k
+      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p runs_dir
+      ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    deps:
+    - notebooks/layouts.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/layouts.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/quick/runs
+    params:
+    - figures.layouts
+    - experiments.readings.as-printed
+    outs:
+    - figures/quick/as-printed/layouts.png:
+        cache: false
+    - figures/quick/as-printed/layouts.pdf:
+        cache: false
+    - figures/quick/as-printed/layouts.csv:
+        cache: false
+    - figures/quick/as-printed/layouts_claims.csv:
+        cache: false
+    metrics:
+    - figures/quick/as-printed/layouts.json:
+        cache: false
+    wdir: ..
   fig4_dataset_size.free-space:
     cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/quick/notebooks/fig4_dataset_size.free-space.src.ipynb
       && papermill results/quick/notebooks/fig4_dataset_size.free-space.src.ipynb results/quick/notebooks/fig4_dataset_size.free-space.ipynb
@@ -940,6 +991,57 @@ stages:
     - figures/quick/free-space/fading.json:
         cache: false
     wdir: ..
+  layouts.free-space:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/layouts.py -o results/quick/notebooks/layouts.free-space.src.ipynb
+      && papermill results/quick/notebooks/layouts.free-space.src.ipynb results/quick/notebooks/layouts.free-space.ipynb -k
+      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p runs_dir
+      ../results/quick/runs -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/layouts.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/layouts.py
+    - aisle/files.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - results/quick/runs
+    params:
+    - figures.layouts
+    - experiments.readings.free-space
+    outs:
+    - figures/quick/free-space/layouts.png:
+        cache: false
+    - figures/quick/free-space/layouts.pdf:
+        cache: false
+    - figures/quick/free-space/layouts.csv:
+        cache: false
+    - figures/quick/free-space/layouts_claims.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/layouts.json:
+        cache: false
+    wdir: ..
   calibration_runs:
     cmd: aisle experiments runs --profile quick --study calibration --expert results/quick/expert --out results/quick/calibration
       --quiet
@@ -1048,6 +1150,8 @@ stages:
     - figures/quick/as-printed/qos.json
     - figures/quick/as-printed/fading.csv
     - figures/quick/as-printed/fading.json
+    - figures/quick/as-printed/layouts.csv
+    - figures/quick/as-printed/layouts.json
     - figures/quick/free-space/fig4_dataset_size.csv
     - figures/quick/free-space/fig4_dataset_size.json
     - figures/quick/free-space/fig5_6_elements.csv
@@ -1064,6 +1168,8 @@ stages:
     - figures/quick/free-space/qos.json
     - figures/quick/free-space/fading.csv
     - figures/quick/free-space/fading.json
+    - figures/quick/free-space/layouts.csv
+    - figures/quick/free-space/layouts.json
     params:
     - experiments.readings
     outs:

@@ -36,6 +36,7 @@ TINY_SWEEPS = {
     "fig9_start": {"starts": [[0, 0, 100], [500, 500, 100]]},
     "trajectories": {},
     "qos": {"min_rate_bps_hz": [0.0, 0.1]},
+    "layouts": {"users_seeds": [7, 1]},
 }
 
 

@@ -40,7 +40,7 @@ def test_soft_value_is_log_sum_exp_and_tends_to_max():
     assert float(soft_value(q, 0.1)[1]) == pytest.approx(-3.0 + 0.1 * np.log(3.0))
 
 
-@pytest.mark.parametrize("variant", ["value", "value_expert"])
+@pytest.mark.parametrize("variant", ["value", "value_expert", "initial"])
 def test_iq_loss_matches_hand_computation(variant):
     """The loss, written out in numpy from the network's outputs."""
     rng = np.random.default_rng(0)
@@ -48,17 +48,22 @@ def test_iq_loss_matches_hand_computation(variant):
     batch = _batch(rng)
     is_expert = torch.tensor([True, True, True, False, False, False])
     gamma, alpha, c = 0.9, 0.3, 0.5
-    loss, info = iq_loss(net, None, batch, is_expert, gamma, alpha, c, variant)
+    s0 = torch.tensor([[0.2, -0.4, 0.9]])
+    loss, info = iq_loss(net, None, batch, is_expert, gamma, alpha, c, variant, s0)
     with torch.no_grad():
         q = net(batch["obs"]).double().numpy()
         qn = net(batch["next_obs"]).double().numpy()
+        q0 = net(s0).double().numpy()
     a, d, e = batch["action"].numpy(), batch["done"].numpy(), is_expert.numpy()
     v = alpha * np.log(np.exp(q / alpha).sum(axis=1))
     vn = alpha * np.log(np.exp(qn / alpha).sum(axis=1))
     y = (1 - d) * gamma * vn
     r = q[np.arange(6), a] - y
     rows = np.ones(6, bool) if variant == "value" else e
-    want = -r[e].mean() + (v - y)[rows].mean() + (r[e] ** 2).mean() / (4 * c)
+    value = (v - y)[rows].mean()
+    if variant == "initial":  # eq. (18): (1 - gamma) E[V(s0)]
+        value = (1 - gamma) * alpha * np.log(np.exp(q0 / alpha).sum())
+    want = -r[e].mean() + value + (r[e] ** 2).mean() / (4 * c)
     assert float(loss.detach()) == pytest.approx(want, rel=1e-5)
     assert info["expert_reward"] == pytest.approx(r[e].mean(), rel=1e-5)
 
@@ -367,7 +372,9 @@ def _captured_gradients(agent, rng):
     return seen["grads"]
 
 
-@pytest.mark.parametrize("loss, target", [("value", False), ("value_expert", False), ("value", True)])
+@pytest.mark.parametrize(
+    "loss, target", [("value", False), ("value_expert", False), ("value", True), ("initial", False), ("initial", True)]
+)
 def test_iq_learn_gradients_are_autograds_of_iq_loss(loss, target):
     """Oracle: autograd through :func:`iq_loss` on the same batch from the same weights."""
     iq = IQConfig(
@@ -391,6 +398,7 @@ def test_iq_learn_gradients_are_autograds_of_iq_loss(loss, target):
         online_capacity=50,
         learn_start=1,
         generator=torch.Generator().manual_seed(0),
+        initial_obs=np.array([0.37], np.float32),
     )
     for k in range(6):
         a.observe(np.array([0.1 * k], np.float32), k % 2, 0.0, np.array([0.1 * k + 0.05], np.float32), float(k == 5))
@@ -400,7 +408,7 @@ def test_iq_learn_gradients_are_autograds_of_iq_loss(loss, target):
     parts = [a.expert.sample(batch_rng, 4), a.online.sample(batch_rng, 4)]
     batch = {k: torch.cat([p[k] for p in parts]) for k in parts[0]}
     is_expert = torch.tensor([True] * 4 + [False] * 4)
-    want, _ = iq_loss(net, tgt, batch, is_expert, 0.9, 0.1, 0.5, loss)
+    want, _ = iq_loss(net, tgt, batch, is_expert, 0.9, 0.1, 0.5, loss, torch.tensor([[0.37]]))
     want.backward()
     got = _captured_gradients(a, np.random.default_rng(3))
     for g, p in zip(got, net.parameters(), strict=True):

@@ -142,6 +142,7 @@ FIGURES = {
     "trajectories": (None, {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "hover", "planned"}),
     "qos": ("min_rate_bps_hz", {"aisle", "upper_bound"}),
     "fading": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
+    "layouts": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
 }
 
 
@@ -198,6 +199,7 @@ def test_figure_notebook_writes_png_csv_metrics(name, reading, figure_outputs):
         "fig9_start": "starts",
         "qos": "min_rate_bps_hz",
         "fading": "elements",  # Fig. 5's designs
+        "layouts": "users_seeds",
     }.get(name)
     if sweep:
         want = raw["figures"]["fig5_6_elements" if name == "fading" else name]["quick"][sweep]
@@ -218,6 +220,10 @@ def test_claims_notebook_sets_each_claim_beside_ours(figure_outputs):
         assert {"claim", "paper", "ours", "note"} <= set(table.columns)
         assert table.claim.str.contains("ordering").any() and table.claim.str.contains("upper bound").any()
         assert table.ours.notna().all() and table.note.str.len().min() > 20
+        lay = pd.read_csv(out / reading / "layouts_claims.csv")  # each ordering across layouts: k of K
+        for r in lay.itertuples():
+            row = table[table.claim == f"{r.claim}, across user layouts"]
+            assert row.ours.item().startswith(f"{r.holds} of {r.layouts} layouts")
         md = (out / reading / "claims.md").read_text()
         assert md.count("\n|") >= len(table) + 1 and f"reading {reading}" in md
         per[reading] = table.set_index("claim").ours

@@ -17,6 +17,7 @@ __all__ = [
     "qos_figure",
     "calibration_figure",
     "fading_figure",
+    "layouts_figure",
     "SCHEME_STYLE",
 ]
 
@@ -485,4 +486,34 @@ def fading_figure(df, x_label: str = "reflecting elements (J_b = J_I)"):
     for ax in axes:
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7)
+    return fig
+
+
+def layouts_figure(df, reference: str = "planned"):
+    """Each scheme's total EE over the user layouts (a point per layout, the median marked), and
+    its ratio to ``reference`` at the same layout. ``df``: scheme, x (users seed), total_ee."""
+    import matplotlib.pyplot as plt
+
+    ee = df.groupby(["x", "scheme"]).total_ee.mean().unstack("scheme")
+    schemes = [s for s in dict.fromkeys(df.scheme) if s in ee]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.4), constrained_layout=True)
+    for k, scheme in enumerate(schemes):
+        st = _style(scheme)
+        vals = ee[scheme].dropna()
+        axes[0].plot(np.full(len(vals), k), vals.values, ls="none", marker=st["marker"], color=st["color"], alpha=0.7)
+        axes[0].plot([k - 0.3, k + 0.3], [vals.median()] * 2, color="k", lw=1.5)
+        if reference in ee:
+            ratio = (ee[scheme] / ee[reference]).dropna()
+            axes[1].plot(
+                np.full(len(ratio), k), ratio.values, ls="none", marker=st["marker"], color=st["color"], alpha=0.7
+            )
+            axes[1].plot([k - 0.3, k + 0.3], [ratio.median()] * 2, color="k", lw=1.5)
+    for ax in axes:
+        ax.set_xticks(
+            range(len(schemes)), [_style(s)["label"].split(" (")[0] for s in schemes], rotation=30, ha="right"
+        )
+        ax.grid(alpha=0.3, axis="y")
+    axes[0].set(ylabel="total EE (bit/J/Hz)", title=f"the default point over {len(ee)} user layouts (bar: median)")
+    axes[1].axhline(1.0, color="0.4", lw=0.8, ls="--")
+    axes[1].set(ylabel=f"total EE / {reference}'s at the same layout", title=f"against {reference}")
     return fig

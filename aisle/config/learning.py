@@ -34,8 +34,9 @@ class IQConfig(Section):
 
     Attributes
     ----------
-    loss : {"value", "value_expert"}
-        The value term over the whole mixed batch (online) or over its expert half only (offline).
+    loss : {"value", "value_expert", "initial"}
+        The value term over the whole mixed batch (online) or over its expert half only (offline),
+        or (1 - gamma) V(s0) at the training start (eq. 18 as printed).
     temperature : float
         Soft-Q temperature alpha: V(s) = alpha logsumexp(Q(s, .)/alpha), policy softmax(Q/alpha).
     chi_c : float
@@ -53,7 +54,7 @@ class IQConfig(Section):
         Online replay capacity (None: the expert dataset size; the paper's constant ER).
     """
 
-    loss: str = param(Choice("IQ-Learn loss", ("value", "value_expert")))
+    loss: str = param(Choice("IQ-Learn loss", ("value", "value_expert", "initial")))
     temperature: float = param(POSITIVE)
     chi_c: float = param(POSITIVE)
     lr: float = param(POSITIVE)

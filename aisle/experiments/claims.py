@@ -268,6 +268,20 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             if ratio > 1
             else "The trajectory-level plan does not beat the per-slot greedy run here.",
         )
+    # the orderings across user layouts (the layouts figure), k of K with a 95 % interval
+    if (d / "layouts_claims.csv").is_file():
+        lay = pd.read_csv(d / "layouts_claims.csv")
+        for r in lay.itertuples():
+            beyond = "beyond the paper" in r.claim
+            add(
+                f"{r.claim}, across user layouts",
+                "layouts",
+                "-" if beyond else "holds (one layout)",
+                f"{r.holds} of {r.layouts} layouts (95 % interval {100 * r.low:.0f}-{100 * r.high:.0f} %)",
+                "The default point for each users seed of figures.layouts, each with its own expert data and "
+                "trainings (one training seed); the test of each claim and its tolerance are in "
+                "aisle/experiments/layouts.py. A claim that holds in every layout of a few has a wide interval.",
+            )
     return pd.DataFrame(rows)
 
 

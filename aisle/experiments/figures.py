@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import json
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -249,8 +250,9 @@ def fading_data(
     """Every scheme's designed episode at each point of ``figure`` under ``draws`` draws of the
     Rician NLoS parts (:mod:`aisle.model.fading`, at the scenario's own K-factors): the LoS total
     EE and share of served user-slots below R_min (the design), the faded mean, 5 % and 95 % total EE, and
-    the faded mean outage. A point's draws come from ``SeedSequence([seed, <its evaluation key>])``,
-    so each point's numbers do not depend on which others are drawn."""
+    the faded mean outage. A point's draws come from ``SeedSequence([seed, crc32 of (reading,
+    scheme, x, its seed)])``, so they depend neither on which other points are drawn nor on the
+    code version (its evaluation key would change with any edit of the solvers)."""
     runs_dir = Path(runs_dir)
     df = load_index(runs_dir, reading)
     rows = []
@@ -260,7 +262,8 @@ def fading_data(
         scenario = Scenario.from_dict(summary["params"])
         r_min = float(summary["params"]["metrics"]["r_min_bps_hz"])
         t = read_slots_csv(d / "slots.csv")
-        rng = np.random.default_rng(np.random.SeedSequence([int(seed), int(r.eval_key[:12], 16)]))
+        which = zlib.crc32(json.dumps([r.reading, r.scheme, r.x, int(r.seed)]).encode())  # the point, not the code
+        rng = np.random.default_rng(np.random.SeedSequence([int(seed), which]))
         power = t["p_flight_w"] + t["p_comm_w"]
         mask = served(t["powers_w"])
         out = faded_episode(scenario, t["position"], t["assoc"], t["order"], t["powers_w"], power, draws, rng, r_min)

@@ -42,7 +42,10 @@ FIGURE_NOTEBOOKS = (
     "trajectories",
     "qos",
     "fading",
+    "layouts",
 )
+#: tables a figure notebook writes beside its own CSV
+_TABLES = {"layouts": ("layouts_claims.csv",)}
 #: the params section a figure stage depends on, where it is not ``figures.<name>``
 _FIGURE_PARAMS = {"fading": "notebooks.fading"}
 _MODEL_SECTIONS = ["scenario", "channel", "energy", "noma", "metrics", "learning", "planning"]
@@ -110,6 +113,7 @@ def _figure_stages(profile: str) -> dict:
         for name in FIGURE_NOTEBOOKS:
             outs = [{f"{fig_dir}/{name}.{ext}": {"cache": False}} for ext in ("png", "pdf", "csv")]
             outs += [{f"{fig_dir}/{csv}": {"cache": False}} for csv in _PLOTS if csv.startswith(name + "_")]
+            outs += [{f"{fig_dir}/{csv}": {"cache": False}} for csv in _TABLES.get(name, ())]
             stages[f"{name}.{reading}"] = {
                 "cmd": _notebook_cmd(
                     name,

@@ -17,6 +17,7 @@ fig8_slots          ``scenario.slots = x``, ``learning.train_slots`` = the profi
 fig9_start          ``scenario.start_xyz_m = x``, ``learning.train_start_xyz_m`` = the profile's start
 trajectories        nothing (the default point)
 qos                 ``noma.min_rate_bps_hz = x``
+layouts             ``scenario.users_seed = x`` (the default point for another draw of the users)
 calibration         x = {beta, noise_dbm, z_min_m, elements, p_max_dbm}: each its parameter
 ==================  =====================================================================
 
@@ -72,6 +73,7 @@ FIGURES = {
     "fig9_start": ("starts", Points()),
     "trajectories": (None, None),
     "qos": ("min_rate_bps_hz", Numbers()),
+    "layouts": ("users_seeds", Integers(0)),
 }
 
 
@@ -271,6 +273,10 @@ def _sweep_overrides(figure: str, x, base: Configs) -> dict:
         }
     if figure == "qos":
         return {"noma.min_rate_bps_hz": x}
+    if figure == "layouts":
+        if base.raw["scenario"].get("users_xyz_m") is not None:
+            raise ParamError("figures.layouts", "scenario.users_xyz_m lists the users: users_seed draws none")
+        return {"scenario.users_seed": x}
     return {}
 
 

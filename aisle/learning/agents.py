@@ -55,6 +55,7 @@ def iq_loss(
     alpha: float,
     chi_c: float,
     variant: str = "value",
+    initial_obs: torch.Tensor | None = None,
 ) -> tuple[torch.Tensor, dict]:
     """IQ-Learn's loss for one mixed batch (the negated eq. 18 with the chi^2 phi).
 
@@ -68,8 +69,12 @@ def iq_loss(
     is_expert : bool tensor, shape (B,)
     gamma, alpha, chi_c : float
         Discount, temperature, C of phi(x) = x - x^2/(4C).
-    variant : {"value", "value_expert"}
-        Rows of the value term: the whole batch, or the expert rows.
+    variant : {"value", "value_expert", "initial"}
+        The value term: mean_rows(V(s) - gamma V(s')) over the whole batch or the expert rows (the
+        official code's forms), or (1 - gamma) mean V(s0) over ``initial_obs`` (eq. 18 as printed:
+        the initial states' term).
+    initial_obs : tensor, shape (k, d), optional
+        The initial states (``variant="initial"``).
 
     Returns
     -------
@@ -88,8 +93,13 @@ def iq_loss(
     y = (1.0 - batch["done"]) * gamma * v_next
     reward = q_sa - y  # implicit reward r(s, a)
     expert_term = -reward[is_expert].mean()
-    rows = torch.ones_like(is_expert) if variant == "value" else is_expert
-    value_term = (v - y)[rows].mean()
+    if variant == "initial":
+        if initial_obs is None:
+            raise ValueError("iq_loss: variant 'initial' needs initial_obs")
+        value_term = (1.0 - gamma) * soft_value(q_net(initial_obs), alpha).mean()
+    else:
+        rows = torch.ones_like(is_expert) if variant == "value" else is_expert
+        value_term = (v - y)[rows].mean()
     chi2_term = (reward[is_expert] ** 2).mean() / (4.0 * chi_c)
     loss = expert_term + value_term + chi2_term
     info = {
@@ -290,6 +300,8 @@ class IQLearn(_QAgent):
     learn_start : int
         Online transitions before :meth:`ready` turns true.
     generator : torch.Generator
+    initial_obs : ndarray, shape (obs_dim,), optional
+        The initial state s0, whose soft value is the value term of ``iq.loss="initial"``.
     """
 
     def __init__(
@@ -304,9 +316,13 @@ class IQLearn(_QAgent):
         online_capacity: int,
         learn_start: int,
         generator: torch.Generator,
+        initial_obs: np.ndarray | None = None,
     ):
         super().__init__(obs_dim, n_actions, hidden, iq.lr, generator)
         self.gamma, self.batch, self.cfg = gamma, batch, iq
+        if iq.loss == "initial" and initial_obs is None:
+            raise ValueError("IQLearn: learning.iq.loss 'initial' needs the initial state (initial_obs)")
+        self.s0 = None if initial_obs is None else np.asarray(initial_obs, dtype=np.float32).reshape(1, obs_dim)
         self.alpha = iq.temperature
         self.learn_start = learn_start
         if iq.target:
@@ -347,34 +363,40 @@ class IQLearn(_QAgent):
         action = torch.from_numpy(np.concatenate([ex.action[e], on.action[o]]))
         done = torch.from_numpy(np.concatenate([ex.done[e], on.done[o]]))
         alpha, gamma, c = self.alpha, self.gamma, self.cfg.chi_c
-        value_rows = ne if (offline or self.cfg.loss == "value_expert") else b
-        # one forward pass over states and next states, then d loss / d Q written out
+        initial = self.cfg.loss == "initial"  # the value term is (1 - gamma) V(s0), eq. (18)
+        value_rows = 0 if initial else ne if (offline or self.cfg.loss == "value_expert") else b
+        s0 = [self.s0] if initial else []
+        # one forward pass over states, next states (and s0), then d loss / d Q written out; rows
+        # of q_all: the b states, the b next states, then s0
         if self.target is None:
-            q_all, inputs = self.q.forward_cached(torch.from_numpy(np.concatenate([obs, nxt])))
+            q_all, inputs = self.q.forward_cached(torch.from_numpy(np.concatenate([obs, nxt, *s0])))
         else:
-            q_all, inputs = self.q.forward_cached(torch.from_numpy(obs))
+            q_on, inputs = self.q.forward_cached(torch.from_numpy(np.concatenate([obs, *s0])))
             with torch.no_grad():
-                q_all = torch.cat([q_all, self.target(torch.from_numpy(nxt))])
+                q_all = torch.cat([q_on[:b], self.target(torch.from_numpy(nxt)), q_on[b:]])
         # V = alpha logsumexp(Q / alpha) and its gradient, the soft policy softmax(Q / alpha)
         top = q_all.amax(dim=1, keepdim=True)
         e = torch.exp((q_all - top) / alpha)
         total = e.sum(dim=1, keepdim=True)
         p = e / total
         v_all = (top + alpha * torch.log(total)).squeeze(1)
-        v, v_next = v_all[:b], v_all[b:]
+        v, v_next = v_all[:b], v_all[b : 2 * b]
         keep = (1.0 - done) * gamma
         y = keep * v_next
         a = action[:, None]
         reward = q_all[:b].gather(1, a).squeeze(1) - y  # implicit reward r(s, a)
         er = reward[:ne]
-        loss = -er.mean() + (v - y)[:value_rows].mean() + (er * er).mean() / (4.0 * c)
+        value = (1.0 - gamma) * v_all[2 * b] if initial else (v - y)[:value_rows].mean()
+        loss = -er.mean() + value + (er * er).mean() / (4.0 * c)
         d_r = torch.cat([(er / (2.0 * c) - 1.0) / ne, torch.zeros(b - ne)])  # d loss / d r
-        d_v = torch.cat([torch.full((value_rows,), 1.0 / value_rows), torch.zeros(b - value_rows)])  # d loss / d V(s)
+        d_v = torch.zeros(b)  # d loss / d V(s)
+        d_v[:value_rows] = 1.0 / max(value_rows, 1)
         dq_s = (d_v[:, None] * p[:b]).scatter_add_(1, a, d_r[:, None])
+        dq0 = [(1.0 - gamma) * p[2 * b :]] if initial else []  # d loss / d Q(s0, .)
         if self.target is None:
-            dq = torch.cat([dq_s, (-(d_r + d_v) * keep)[:, None] * p[b:]])  # through y into V(s')
+            dq = torch.cat([dq_s, (-(d_r + d_v) * keep)[:, None] * p[b : 2 * b], *dq0])  # through y into V(s')
         else:
-            dq = dq_s
+            dq = torch.cat([dq_s, *dq0])
         self._apply(self.q.backward(inputs, dq))
         self._sync_target(self.cfg.target_update)
         return {"loss": float(loss.detach())}
