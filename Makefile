@@ -3,10 +3,12 @@
 #   make quick   install, then the figure pipeline at the quick profile's sizes (figures/quick/)
 #   make test    install the project into .venv, then lint and the fast tests (`-m "not slow"`)
 #   make test-all  the same with every test (CI runs this)
+#   make push    send the run stores and expert data of both profiles to the DVC remote (.dvc/config)
+#   make pull    fetch them: `dvc repro` then redraws a figure without recomputing its runs
 VENV ?= .venv
 BIN := $(VENV)/bin
 
-.PHONY: install repro quick test test-all lint
+.PHONY: install repro quick test test-all lint push pull
 
 install: $(VENV)/.installed
 
@@ -30,3 +32,11 @@ test: lint
 
 test-all: lint
 	$(BIN)/python -m pytest
+
+push: install
+	$(BIN)/dvc push
+	$(BIN)/dvc push quick/dvc.yaml
+
+pull: install
+	$(BIN)/dvc pull --allow-missing
+	$(BIN)/dvc pull --allow-missing quick/dvc.yaml

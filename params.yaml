@@ -111,27 +111,28 @@ experiments:                    # the figure pipeline (aisle/experiments/, docs/
       channel.beta: 1.0e-4
 
 figures:                        # one section per figure: the schemes drawn, and each profile's sweep and seeds
+                                # (default_seeds: the training seeds at the default point, drawn as a spread)
   fig4_dataset_size:
     schemes: [aisle, fsd, tdq, tps]
     line: upper_bound           # drawn as a line in every panel
-    paper: {expert_pairs: [2000, 3000, 4000, 5000, 6000], seeds: [0]}
-    quick: {expert_pairs: [80, 160], seeds: [0]}
+    paper: {expert_pairs: [2000, 3000, 4000, 5000, 6000], seeds: [0], default_seeds: [0, 1, 2]}
+    quick: {expert_pairs: [80, 160], seeds: [0], default_seeds: [0, 1, 2]}
   fig5_6_elements:
     schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
-    paper: {elements: [50, 100, 150, 200, 250], seeds: [0]}
-    quick: {elements: [50, 100], seeds: [0]}
+    paper: {elements: [50, 100, 150, 200, 250], seeds: [0], default_seeds: [0, 1, 2]}
+    quick: {elements: [50, 100], seeds: [0], default_seeds: [0, 1, 2]}
   fig7_power:
     schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
-    paper: {p_max_dbm: [20, 22, 24, 26, 28, 30], seeds: [0]}
-    quick: {p_max_dbm: [20, 30], seeds: [0]}
+    paper: {p_max_dbm: [20, 22, 24, 26, 28, 30], seeds: [0], default_seeds: [0, 1, 2]}
+    quick: {p_max_dbm: [20, 30], seeds: [0], default_seeds: [0, 1, 2]}
   fig8_slots:                   # agents trained at the profile's T, evaluated over T slots (no time in the state)
     schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
-    paper: {slots: [200, 400, 600, 800, 1000], seeds: [0]}
-    quick: {slots: [40, 80], seeds: [0]}
+    paper: {slots: [200, 400, 600, 800, 1000], seeds: [0], default_seeds: [0, 1, 2]}
+    quick: {slots: [40, 80], seeds: [0], default_seeds: [0, 1, 2]}
   fig9_start:                   # agents trained from scenario.start_xyz_m, evaluated from each start
     schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
-    paper: {starts: [[0, 0, 100], [0, 500, 100], [500, 0, 100], [500, 500, 100]], seeds: [0]}
-    quick: {starts: [[0, 0, 100], [500, 500, 100]], seeds: [0]}
+    paper: {starts: [[0, 0, 100], [0, 500, 100], [500, 0, 100], [500, 500, 100]], seeds: [0], default_seeds: [0, 1, 2]}
+    quick: {starts: [[0, 0, 100], [500, 500, 100]], seeds: [0], default_seeds: [0, 1, 2]}
   trajectories:                 # the default point: every scheme's path
     schemes: [aisle, upper_bound, fsd, tdq, tps, random, hover, planned]
     paper: {seeds: [0]}

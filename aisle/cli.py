@@ -3,7 +3,7 @@
 ``aisle params check [PATH]``
     Validate a params file.
 ``aisle run --scheme NAME [--params PATH] [--reading NAME] [--set key=value ...] [--seed N] --out DIR``
-``[--resume|--force] [--quiet]``
+``[--expert-dir DIR] [--resume|--force] [--quiet]``
     Run one scheme (train it if it learns, then one evaluation episode; ``planned`` plans the whole
     trajectory) and write ``DIR/slots.csv``,
     ``DIR/training.csv`` and ``DIR/summary.json`` (schema: :mod:`aisle.results`; its wall times in
@@ -69,7 +69,9 @@ def _build_parser() -> argparse.ArgumentParser:
     cmp_.add_argument("a", help="a run store (results/<profile>/runs), or a figures directory")
     cmp_.add_argument("b", help="another run store, or figures directory")
     cmp_.add_argument("--rtol", type=float, default=1e-9, help="largest relative difference allowed (default 1e-9)")
-    pl = exsub.add_parser("pipeline", help="write dvc.yaml and quick/dvc.yaml from aisle/experiments/pipeline.py")
+    pl = exsub.add_parser(
+        "pipeline", help="write dvc.yaml, quick/dvc.yaml and figures/README.md from aisle/experiments/pipeline.py"
+    )
     pl.add_argument("--check", action="store_true", help="exit 1 if the files differ from what would be written")
 
     expert = sub.add_parser("expert", help="make the expert file of a scenario")
@@ -89,6 +91,13 @@ def _common(p: argparse.ArgumentParser) -> None:
         default=[],
         metavar="KEY=VALUE",
         help="override a parameter (dotted key, YAML value); repeatable",
+    )
+    p.add_argument(
+        "--expert-dir",
+        default=None,
+        metavar="DIR",
+        help="where expert data are read and made (default: learning.expert_dir, results/expert under the "
+        "working directory); files are keyed by scenario, so one directory serves every run",
     )
     p.add_argument(
         "--reading",
@@ -122,6 +131,8 @@ def run_keys(configs, scheme: str, seed: int) -> tuple[str | None, str]:
 def _load(args):
     """Params with the reading's and the ``--set`` overrides -> Configs; ParamError on bad input."""
     overrides = dict(parse_override(item) for item in args.overrides)
+    if args.expert_dir is not None:
+        overrides = {"learning.expert_dir": args.expert_dir, **overrides}
     if args.reading is not None:
         from .experiments.points import load, reading_overrides
 
@@ -296,14 +307,14 @@ def _cmd_experiments(args) -> int:
     if args.action == "compare":
         return _cmd_compare(args)
     if args.action == "pipeline":
-        from .experiments.pipeline import render, write
+        from .experiments.pipeline import GENERATED, write
         from .sources import ROOT
 
         if args.check:
             stale = [
                 rel
-                for prof, rel in (("paper", "dvc.yaml"), ("quick", "quick/dvc.yaml"))
-                if not (ROOT / rel).is_file() or (ROOT / rel).read_text() != render(prof)
+                for rel, text in GENERATED.items()
+                if not (ROOT / rel).is_file() or (ROOT / rel).read_text() != text()
             ]
             if stale:
                 print(f"aisle: out of date: {', '.join(stale)} (run `aisle experiments pipeline`)", file=sys.stderr)

@@ -263,8 +263,10 @@ def evaluate_scheme(
             # the paper's cold traversal on all workers (warm slots are too cheap to gain from it)
             pool = eval_env.pool = SlotPool(scenario, lcfg.workers)
         try:
+            from tqdm.auto import tqdm
+
             eval_env.reset()
-            for _ in range(scenario.slots):
+            for _ in tqdm(range(scenario.slots), desc="evaluate", unit="slot", disable=not progress, leave=False):
                 if spec.policy in ("traversal", "plan"):  # the plan starts from the greedy run
                     action = eval_env.expert_action()
                 else:

@@ -284,3 +284,30 @@ def test_a_reading_sets_its_constants_before_the_overrides(tmp_path, expert_dir,
     (tmp_path / "bad.yaml").write_text(yaml.safe_dump(bad, sort_keys=False))
     assert run("--reading", "as-printed", params=tmp_path / "bad.yaml", out="o3") == 2
     assert not (tmp_path / "o3").exists()
+
+
+def test_expert_data_go_where_expert_dir_says(tmp_path, capsys):
+    """``--expert-dir`` puts the expert file a trained run makes there (not under the working
+    directory's results/expert); a --set of learning.expert_dir wins over it."""
+    from aisle.config import load_params
+
+    sets = [x for k, v in TINY.items() for x in ("--set", f"{k}={v}")]
+    run = lambda *extra: main(  # noqa: E731
+        ["run", "--params", str(PARAMS), "--scheme", "aisle", "--quiet", *sets, *extra]
+    )
+    assert run("--out", str(tmp_path / "a"), "--expert-dir", str(tmp_path / "experts")) == 0
+    assert len(list((tmp_path / "experts").glob("expert-*.npz"))) == 1
+    assert not (tmp_path / "a" / "results").exists()
+    assert (
+        run(
+            "--out",
+            str(tmp_path / "b"),
+            "--expert-dir",
+            str(tmp_path / "x"),
+            "--set",
+            f"learning.expert_dir={tmp_path / 'y'}",
+        )
+        == 0
+    )
+    assert list((tmp_path / "y").glob("expert-*.npz")) and not (tmp_path / "x").exists()
+    assert load_params(PARAMS)["learning"]["expert_dir"] == "results/expert"  # the documented default

@@ -29,9 +29,9 @@ TINY_PROFILE = {
     "planning.max_iter": 3,
 }
 TINY_SWEEPS = {
-    "fig4_dataset_size": {"expert_pairs": [4, 12]},
+    "fig4_dataset_size": {"expert_pairs": [4, 8, 12], "default_seeds": [0, 1]},
     "fig5_6_elements": {"elements": [50, 100]},
-    "fig7_power": {"p_max_dbm": [20, 30]},
+    "fig7_power": {"p_max_dbm": [20, 30], "default_seeds": [0, 1]},
     "fig8_slots": {"slots": [4, 6]},
     "fig9_start": {"starts": [[0, 0, 100], [500, 500, 100]]},
     "trajectories": {},
@@ -55,6 +55,8 @@ def test_the_default_point_is_one_run_shared_by_the_figures():
     raw = load(PARAMS)
     by_key = {}
     for p in all_points(raw, "paper"):
+        if p.seed != 0:  # the default point's other training seeds: test_the_default_point_runs_every_default_seed_once
+            continue
         tk, ek = keys(resolve(raw, "paper", p), "code")
         by_key.setdefault((p.scheme, ek), set()).add((p.reading, p.figure, json.dumps(p.x)))
     for scheme in ("aisle", "upper_bound", "planned"):
@@ -71,7 +73,7 @@ def test_the_default_point_is_one_run_shared_by_the_figures():
     train = {
         keys(resolve(raw, "paper", p), "code")[0]
         for p in figure_points(raw, "paper", "fig8_slots") + figure_points(raw, "paper", "fig9_start")
-        if p.scheme == "aisle"
+        if p.scheme == "aisle" and p.seed == 0
     }
     default = [p for p in figure_points(raw, "paper", "fig7_power") if p.scheme == "aisle" and p.x == 20][0]
     assert train == {keys(resolve(raw, "paper", default), "code")[0]}
@@ -122,7 +124,7 @@ def test_a_second_run_computes_nothing_and_a_new_point_only_itself(tiny_run, tmp
     shutil.copytree(root / "runs", store)
     again = runner.runs_stage(params, "quick", root / "expert", store, workers=1)
     assert again["trainings"] == again["evaluations"] == again["pruned"] == 0
-    more = tiny_params(tmp_path / "params.yaml", {"fig7_power": {"p_max_dbm": [20, 30, 25]}})
+    more = tiny_params(tmp_path / "params.yaml", {"fig7_power": {"p_max_dbm": [20, 30, 25], "default_seeds": [0, 1]}})
     runner.expert_stage(more, "quick", root / "expert", workers=1)
     grown = runner.runs_stage(more, "quick", root / "expert", store, workers=1)
     schemes = yaml.safe_load(more.read_text())["figures"]["fig7_power"]["schemes"]
@@ -235,6 +237,20 @@ def test_pipeline_files_are_what_the_description_writes():
     assert proc.returncode == 0, proc.stderr
 
 
+def test_every_committed_figure_is_in_the_figure_index():
+    """No figure is orphaned: each PNG under figures/ (the paper profile's) is a row of the index
+    that ``aisle experiments pipeline`` writes, linked to an existing notebook."""
+    index = (ROOT / "figures" / "README.md").read_text()
+    for png in (ROOT / "figures").rglob("*.png"):
+        rel = png.relative_to(ROOT / "figures").as_posix()
+        if rel.startswith("quick/"):
+            continue
+        row = next((line for line in index.splitlines() if line.startswith(f"| [{rel}]({rel})")), None)
+        assert row is not None, rel
+        notebook = row.split("](../", 2)[1].split(")")[0]
+        assert (ROOT / notebook).is_file(), (rel, notebook)
+
+
 _RUNTIME = """
 import json, sys
 sys.argv = ["x"]
@@ -287,3 +303,31 @@ def test_dependency_files_are_transitive():
     files = dependency_files(["aisle.experiments.figures"])
     assert "aisle/results.py" in files and "aisle/model/verify.py" in files  # figures -> results -> episode -> verify
     assert "aisle/schemes.py" not in files  # figures never import a solver run
+
+
+def test_the_default_point_runs_every_default_seed_once():
+    """``default_seeds``: at each figure's default point the schemes a seed changes (trained, random)
+    run every default seed, the deterministic ones (upper bound, planned) one; elsewhere the sweep's
+    seeds. The extra seeds are one run each for all figures (shared keys)."""
+    raw = load(PARAMS)
+    figs = [f for f in raw["figures"] if "default_seeds" in raw["figures"][f].get("quick", {})]
+    assert figs
+    by_key = {}
+    for fig in figs:
+        want = raw["figures"][fig]["quick"]["default_seeds"]
+        points = figure_points(raw, "quick", fig)
+        for p in points:
+            tk, ek = keys(resolve(raw, "quick", p), "c")
+            by_key.setdefault((p.scheme, p.seed, ek), set()).add(fig)
+        seeds = {}
+        for p in points:
+            seeds.setdefault((p.scheme, json.dumps(p.x)), set()).add(p.seed)
+        many = {k for k, v in seeds.items() if len(v) > 1}
+        assert {s for s, _ in many} == {"aisle", "fsd", "tdq", "tps", "random"} & set(raw["figures"][fig]["schemes"]), (
+            fig
+        )
+        assert len({x for _, x in many}) == 1, fig  # one sweep value: the default
+        assert all(seeds[k] == set(want) for k in many)
+    for seed in (1, 2):  # each extra seed of a trained scheme: one run shared by every figure
+        runs = [figs_ for (s, sd, _), figs_ in by_key.items() if s == "aisle" and sd == seed]
+        assert len(runs) == 1 and runs[0] == set(figs)

@@ -190,6 +190,9 @@ def test_figure_notebook_writes_png_csv_metrics(name, reading, figure_outputs):
     table = pd.read_csv(out / f"{name}.csv")
     col, schemes = FIGURES[name]
     assert set(table.scheme) == schemes
+    if name == "fig7_power":  # default_seeds [0, 1] at the default power (20 dBm): a row per seed
+        seeds = table.groupby(["scheme", "x"]).seed.apply(set)
+        assert seeds["aisle", 20] == {0, 1} and seeds["aisle", 30] == {0} and seeds["upper_bound", 20] == {0}
     raw = yaml.safe_load(params.read_text())
     sweep = {
         "fig4_dataset_size": "expert_pairs",

@@ -310,12 +310,18 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
     for k, size in enumerate(sizes):
         ax = axes[k]
         for scheme, g in curves[curves.expert_pairs == size].groupby("scheme", sort=False):
-            g = g.groupby("episode").total_ee.mean()
+            seeds = g.seed.nunique()
+            g = g.groupby("episode").total_ee
             st = _style(scheme)
-            ax.plot(g.index, g.values, color=st["color"], lw=1.1, label=st["label"])
+            ax.plot(g.mean().index, g.mean().values, color=st["color"], lw=1.1, label=st["label"])
+            if seeds > 1:  # the band: min to max over the training seeds
+                ax.fill_between(g.min().index, g.min().values, g.max().values, color=st["color"], alpha=0.18, lw=0)
+                ax.set_title(f"({chr(97 + k)}) {size} expert pairs, {seeds} seeds (band: min-max)", fontsize=9)
         if line_ee is not None:
             ax.axhline(line_ee, color="k", ls="--", lw=1.0, label=SCHEME_LABEL.get(line, line))
-        ax.set(title=f"({chr(97 + k)}) {size} expert pairs", xlabel="training episode", ylabel="total EE (bit/J/Hz)")
+        if not ax.get_title():
+            ax.set_title(f"({chr(97 + k)}) {size} expert pairs")
+        ax.set(xlabel="training episode", ylabel="total EE (bit/J/Hz)")
         if k == 0:
             ax.legend(fontsize=7)
     ax = axes[len(sizes)]
@@ -363,26 +369,35 @@ def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),)
         if categorical:
             width = 0.8 / max(1, len(schemes))
             for k, scheme in enumerate(schemes):
-                g = df[df.scheme == scheme].groupby("x_label", sort=False)[col].mean().reindex(labels)
+                grp = df[df.scheme == scheme].groupby("x_label", sort=False)[col]
+                g, lo, hi, n = (f().reindex(labels) for f in (grp.mean, grp.min, grp.max, grp.count))
                 st = _style(scheme)
-                ax.bar(
-                    np.arange(len(labels)) + (k - (len(schemes) - 1) / 2) * width,
-                    g.values,
-                    width,
-                    color=st["color"],
-                    label=st["label"],
-                )
+                pos = np.arange(len(labels)) + (k - (len(schemes) - 1) / 2) * width
+                ax.bar(pos, g.values, width, color=st["color"], label=st["label"])
+                many = (n > 1).to_numpy()
+                if many.any():  # min to max over the training seeds (the default point)
+                    err = np.vstack([(g - lo).to_numpy()[many], (hi - g).to_numpy()[many]])
+                    ax.errorbar(pos[many], g.to_numpy()[many], yerr=err, fmt="none", ecolor="k", capsize=2, lw=0.8)
             ax.set_xticks(np.arange(len(labels)), labels)
         else:
             for scheme in schemes:
-                g = df[df.scheme == scheme].groupby("x")[col].mean()
+                grp = df[df.scheme == scheme].groupby("x")[col]
+                g, lo, hi, n = grp.mean(), grp.min(), grp.max(), grp.count()
                 st = _style(scheme)
                 ax.plot(g.index.astype(float), g.values, **st)
+                many = (n > 1).to_numpy()
+                if many.any():  # min to max over the training seeds (the default point)
+                    x = g.index.astype(float).to_numpy()[many]
+                    err = np.vstack([(g - lo).to_numpy()[many], (hi - g).to_numpy()[many]])
+                    ax.errorbar(x, g.to_numpy()[many], yerr=err, fmt="none", ecolor=st["color"], capsize=3, lw=1)
         ax.set(xlabel=x_label, ylabel=ylabel)
         ax.grid(alpha=0.3)
     axes.ravel()[0].legend(fontsize=7)
     if title:
         fig.suptitle(title)
+    seeds = int(df.groupby(["scheme", "x_label"]).seed.nunique().max()) if len(df) else 1
+    if seeds > 1:
+        fig.text(0.002, 0.002, f"bars: min to max over {seeds} training seeds", fontsize=7, color="0.35", va="bottom")
     return fig
 
 

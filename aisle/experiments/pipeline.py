@@ -30,7 +30,7 @@ import yaml
 from ..sources import ROOT, dependency_files
 from .points import load, readings
 
-__all__ = ["FIGURE_NOTEBOOKS", "pipeline", "render", "write", "notebook_modules"]
+__all__ = ["FIGURE_NOTEBOOKS", "GENERATED", "pipeline", "render", "figure_index", "write", "notebook_modules"]
 
 #: The figure notebooks (notebooks/<name>.py), in stage order; claims comes last.
 FIGURE_NOTEBOOKS = (
@@ -258,12 +258,52 @@ def render(profile: str) -> str:
     return head + yaml.safe_dump(pipeline(profile), sort_keys=False, width=120)
 
 
+def figure_index() -> str:
+    """``figures/README.md``: every figure of the paper profile with the notebook, the params
+    sections, the reading and the tables behind it (the quick profile's sit at the same names
+    under ``figures/quick/``)."""
+    lines = [
+        "# The figures",
+        "",
+        "Written by `aisle experiments pipeline` from the pipeline's description (aisle/experiments/pipeline.py).",
+        "Every figure of the paper profile (`dvc repro`), with the notebook that draws it, the params.yaml",
+        "sections it depends on (beside every model section, through the run store), its reading, and the",
+        "tables that hold every number it plots. The quick profile's (`make quick`) have the same names",
+        "under `quick/`. A PNG's and a PDF's Title metadata name the figure and its reading. A figure the",
+        "paper profile has not made yet (a reading added since the last `make repro`) links nowhere until then.",
+        "",
+        "| figure | reading | notebook | params | tables |",
+        "|---|---|---|---|---|",
+    ]
+    for name, st in pipeline("paper")["stages"].items():
+        outs = [next(iter(o)) for o in st.get("outs", [])]
+        png = [o for o in outs if o.endswith(".png")]
+        if not png:
+            continue
+        rel = lambda path: path.removeprefix("figures/")  # noqa: E731
+        notebook = next(d for d in st["deps"] if d.startswith("notebooks/"))
+        reading = name.split(".", 1)[1] if "." in name else "-"
+        params = ", ".join(f"`{p}`" for p in st.get("params", [])) or "the model sections"
+        tables = ", ".join(f"[{rel(o).rsplit('/', 1)[-1]}]({rel(o)})" for o in outs if o.endswith(".csv"))
+        image = rel(png[0])
+        lines.append(f"| [{image}]({image}) | {reading} | [{notebook}](../{notebook}) | {params} | {tables or '-'} |")
+    return "\n".join(lines) + "\n"
+
+
+#: Every file ``aisle experiments pipeline`` writes (relative to the checkout) and its text.
+GENERATED = {
+    "dvc.yaml": lambda: render("paper"),
+    "quick/dvc.yaml": lambda: render("quick"),
+    "figures/README.md": figure_index,
+}
+
+
 def write() -> list[Path]:
-    """Write dvc.yaml and quick/dvc.yaml."""
+    """Write every file of :data:`GENERATED`."""
     out = []
-    for profile, rel in (("paper", "dvc.yaml"), ("quick", "quick/dvc.yaml")):
+    for rel, text in GENERATED.items():
         path = ROOT / rel
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(render(profile))
+        path.write_text(text())
         out.append(path)
     return out

@@ -110,12 +110,16 @@ class FigureSpec:
     line: str | None
     sweeps: dict  # profile -> tuple of sweep values (None: the default point)
     seeds: dict  # profile -> tuple of seeds
+    default_seeds: dict  # profile -> tuple of seeds at the default point (None: ``seeds``)
 
     @classmethod
     def parse(cls, name: str, body: Any) -> FigureSpec:
         key = f"figures.{name}"
         sweep, kind = FIGURES[name]
-        block_fields = [("seeds", tuple, param(Integers(0)))]
+        block_fields = [
+            ("seeds", tuple, param(Integers(0))),
+            ("default_seeds", tuple, param(Optional(Integers(0)))),
+        ]
         if sweep is not None:
             block_fields.append((sweep, tuple, param(kind)))
         block = dataclasses.make_dataclass(f"{name}_block", block_fields, bases=(Section,), frozen=True)
@@ -133,6 +137,7 @@ class FigureSpec:
             line,
             {p: getattr(getattr(spec, p), sweep) if sweep else (None,) for p in PROFILES},
             {p: getattr(spec, p).seeds for p in PROFILES},
+            {p: getattr(spec, p).default_seeds for p in PROFILES},
         )
 
 
@@ -280,6 +285,14 @@ def _sweep_overrides(figure: str, x, base: Configs) -> dict:
     return {}
 
 
+def _is_default(raw: dict, profile: str, figure: str, scheme: str, x, ov: tuple, reading: str) -> bool:
+    """Whether sweep value ``x`` is the default point: its run is the one without the sweep's
+    overrides (the same evaluation key; Fig. 8's and Fig. 9's overrides restate the training
+    defaults, so a comparison of values would miss them)."""
+    here = keys(resolve(raw, profile, Point(figure, x, scheme, 0, ov, reading)), "")
+    return here == keys(resolve(raw, profile, Point(figure, None, scheme, 0, (), reading)), "")
+
+
 def figure_points(raw: dict, profile: str, figure: str, reading: str | None = None) -> list[Point]:
     """The points of one figure under one reading (default: the first) -- its schemes x sweep x
     seeds; Fig. 4 adds its line scheme."""
@@ -290,9 +303,12 @@ def figure_points(raw: dict, profile: str, figure: str, reading: str | None = No
     for x in spec.sweeps[profile]:
         x = list(x) if isinstance(x, tuple) else x
         ov = tuple(sorted(_sweep_overrides(figure, x, base).items(), key=lambda kv: kv[0])) if x is not None else ()
-        out += [
-            Point(figure, x, scheme, int(seed), ov, reading) for scheme in spec.schemes for seed in spec.seeds[profile]
-        ]
+        extra = bool(spec.default_seeds[profile]) and _is_default(raw, profile, figure, spec.schemes[0], x, ov, reading)
+        for scheme in spec.schemes:
+            # at the default point, the schemes a seed changes (training, a random draw) run every default seed
+            seeded = SCHEMES[scheme].trained or SCHEMES[scheme].policy == "random"
+            seeds = spec.default_seeds[profile] if extra and seeded else spec.seeds[profile]
+            out += [Point(figure, x, scheme, int(seed), ov, reading) for seed in seeds]
     if spec.line:
         out += [Point(figure, None, spec.line, int(seed), (), reading) for seed in spec.seeds[profile]]
     return out
