@@ -5,10 +5,11 @@
 #   make test-all  the same with every test (CI runs this)
 #   make push    send the run stores and expert data of both profiles to the DVC remote (.dvc/config)
 #   make pull    fetch them: `dvc repro` then redraws a figure without recomputing its runs
+#   make metrics every figure's headline numbers as small tables (both profiles)
 VENV ?= .venv
 BIN := $(VENV)/bin
 
-.PHONY: install repro quick test test-all lint push pull
+.PHONY: install repro quick test test-all lint push pull metrics
 
 install: $(VENV)/.installed
 
@@ -40,3 +41,7 @@ push: install
 pull: install
 	$(BIN)/dvc pull --allow-missing
 	$(BIN)/dvc pull --allow-missing quick/dvc.yaml
+
+metrics: install
+	$(BIN)/aisle experiments metrics --profile paper
+	$(BIN)/aisle experiments metrics --profile quick

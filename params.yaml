@@ -56,7 +56,10 @@ learning:
   expert_seed: 0                # random starts of the expert (traversal) episodes
   expert_dir: results/expert    # one expert file per scenario variant (aisle/learning/expert.py)
   workers: 2                    # processes for expert generation; its numbers do not depend on it
-  episodes: 100                 # training episodes of every trained scheme
+  episodes: 100                 # training episodes of every trained scheme (with settle_window: the least)
+  settle_window: null           # train on until the last N episodes' total EE lie within settle_tol of their mean
+  settle_tol: 0.01              #   (relative), or max_episodes; null: exactly `episodes` (docs/model.md)
+  max_episodes: 1000            # the cap when settling
   train_slots: null             # slots per training / expert episode (null: scenario.slots)
   train_start_xyz_m: null       # where training episodes start (null: scenario.start_xyz_m)
   time_feature: false           # append t/T to the state
@@ -67,7 +70,7 @@ learning:
   reward_scale: 2.0             # reward = slot EE (bit/J/Hz) x this; TPS: sum rate x this / P_min
   checkpoint_every: 5           # episodes between checkpoints
   iq:                           # IQ-Learn (AISLE, FSD)
-    loss: value_expert          # value_expert (expert half only) | value (over the mixed batch)
+    loss: value_expert          # value_expert (expert half only) | value (over the mixed batch) | initial (eq. 18: (1-gamma) V(s0))
     temperature: 0.01           # soft-Q temperature alpha, fixed
     chi_c: 0.5                  # C of phi(x) = x - x^2/(4C), eq. (18)
     lr: 1.0e-4                  # Adam

@@ -8,9 +8,13 @@
     trajectory) and write ``DIR/slots.csv``,
     ``DIR/training.csv`` and ``DIR/summary.json`` (schema: :mod:`aisle.results`; its wall times in
     ``DIR/summary.timing.json``).
-``aisle expert [--params PATH] [--reading NAME] [--set key=value ...] [--pairs N] [--quiet]``
+``aisle expert [--params PATH] [--reading NAME] [--set key=value ...] [--expert-dir DIR] [--pairs N] [--quiet]``
     Make (or extend) the expert file of a scenario so that it holds N pairs (default: the largest
     of ``learning.expert_sizes``) and print its path.
+
+``aisle experiments expert|runs|metrics|compare|pipeline ...``
+    The figure pipeline's stages (``runs --study calibration``: the calibration study's store),
+    the figures' headline numbers as tables, two stores compared, the pipeline files written.
 
 ``--set`` values are read as YAML: numbers, strings, lists (``scenario.irs_xyz_m=[[250,250,30]]``).
 Exit codes: 0 success; 2 bad input (one line on stderr naming it, no traceback, nothing written);
@@ -69,6 +73,10 @@ def _build_parser() -> argparse.ArgumentParser:
     cmp_.add_argument("a", help="a run store (results/<profile>/runs), or a figures directory")
     cmp_.add_argument("b", help="another run store, or figures directory")
     cmp_.add_argument("--rtol", type=float, default=1e-9, help="largest relative difference allowed (default 1e-9)")
+    mt = exsub.add_parser("metrics", help="print every figure's headline numbers as small tables")
+    mt.add_argument("--profile", default="paper", help="paper or quick (default: paper)")
+    mt.add_argument("--figures", default=None, help="the figures directory (default: figures/ or figures/quick/)")
+    mt.add_argument("--params", default="params.yaml", help="params file (default: params.yaml)")
     pl = exsub.add_parser(
         "pipeline", help="write dvc.yaml, quick/dvc.yaml and figures/README.md from aisle/experiments/pipeline.py"
     )
@@ -228,7 +236,9 @@ def _write_run(out: Path, args, configs, result, train_key, eval_key) -> None:
             result.planning,
             train_key=train_key,
             eval_key=eval_key,
-            params=recorded_params(configs.raw),
+            params=recorded_params(
+                configs.raw, SCHEMES[result.scheme].trained, SCHEMES[result.scheme].policy == "plan"
+            ),
             overrides=list(args.overrides),
             aisle_version=__version__,
         ),
@@ -306,6 +316,21 @@ def _compare_figures(args) -> int:
 def _cmd_experiments(args) -> int:
     if args.action == "compare":
         return _cmd_compare(args)
+    if args.action == "metrics":
+        from .experiments.metrics import metrics_tables, render_metrics
+        from .experiments.points import PROFILES, load, readings
+
+        if args.profile not in PROFILES:
+            return _fail(f"--profile: unknown profile {args.profile!r}; choose one of {list(PROFILES)}")
+        try:
+            names = list(readings(load(args.params)))
+        except ParamError as err:
+            return _fail(str(err))
+        root = Path(args.figures or ("figures" if args.profile == "paper" else f"figures/{args.profile}"))
+        if not root.is_dir():
+            return _fail(f"--figures: no directory {root}")
+        print(render_metrics(metrics_tables(root, names)), end="")
+        return 0
     if args.action == "pipeline":
         from .experiments.pipeline import GENERATED, write
         from .sources import ROOT

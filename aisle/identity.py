@@ -71,13 +71,24 @@ RUN_SECTIONS = ("scenario", "channel", "energy", "noma", "metrics", "learning", 
 HOW_LEARNING = ("workers", "expert_dir", "expert_sizes", "checkpoint_every")
 
 
-def recorded_params(raw: dict) -> dict:
+def recorded_params(raw: dict, trained: bool = True, planned: bool = False) -> dict:
     """The parameters a run's ``summary.json`` records: the sections its numbers come from
-    (:data:`RUN_SECTIONS`) without those that say only how it was computed (:data:`HOW_LEARNING`),
-    so a run reused from the store carries the same record as one computed afresh."""
+    (:data:`RUN_SECTIONS`), and of those only what its keys hash, so that every point sharing a
+    key (and a store grown point by point) writes the same record: ``learning`` without what says
+    only how a run is computed (:data:`HOW_LEARNING`), its training slots and start written out
+    (null and the scenario's value are the same run), and for an untrained scheme only its warm
+    start; ``planning`` for the trajectory-level scheme only."""
     out = {k: raw[k] for k in RUN_SECTIONS if k in raw}
     if "learning" in out:
-        out["learning"] = {k: v for k, v in out["learning"].items() if k not in HOW_LEARNING}
+        learning = {k: v for k, v in out["learning"].items() if k not in HOW_LEARNING}
+        if learning.get("train_slots") is None:
+            learning["train_slots"] = raw["scenario"]["slots"]
+        if learning.get("train_start_xyz_m") is None:
+            learning["train_start_xyz_m"] = raw["scenario"]["start_xyz_m"]
+        learning["train_start_xyz_m"] = [float(v) for v in learning["train_start_xyz_m"]]
+        out["learning"] = learning if trained else {"warm_start": learning["warm_start"]}
+    if not planned:
+        out.pop("planning", None)
     return out
 
 

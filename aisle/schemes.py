@@ -37,7 +37,7 @@ from .config import SCHEMES, LearningConfig, PlanningConfig, Scenario, SchemeSpe
 from .learning.agents import DQN, GreedyQ, IQLearn
 from .learning.env import UavEnv, move_set
 from .learning.expert import joint_transitions, load_or_generate
-from .learning.log import time_to_converge
+from .learning.log import settled, time_to_converge
 from .learning.loop import greedy_episode, train
 from .model.episode import Episode
 from .planning.planner import plan_trajectory
@@ -210,6 +210,8 @@ def train_scheme(
         log_path=None if out is None else out / "training.csv",
         progress=progress,
         on_episode=on_episode,
+        until=None if lcfg.settle_window is None else lambda log: settled(log, lcfg.settle_window, lcfg.settle_tol),
+        max_episodes=lcfg.max_episodes,
     )
     return Trained(
         scheme=name,

@@ -34,6 +34,8 @@ runs_dir = None  # default: ../results/<profile>/calibration
 out_dir = None  # where to write calibration.png/.pdf/.csv/.json; None: write nothing
 
 # %%
+import numpy as np
+
 from aisle.analysis import plots
 from aisle.config import load_configs
 from aisle.experiments import calibration as C
@@ -67,7 +69,7 @@ fig = plots.calibration_figure(claims, trap, C.PAPER, {n: r["beta"] for n, r in 
 metrics = {
     "rule": "distance = RMS over the claims of (ours - paper) / paper",
     "paper": C.PAPER,
-    "nearest_cell": {k: (bool(v) if isinstance(v, (bool,)) else float(v)) for k, v in best.items()},
+    "nearest_cell": {k: (bool(v) if isinstance(v, (bool, np.bool_)) else float(v)) for k, v in best.items()},
     "readings": ranked["readings"],
     "nearest_reading": ranked["best"],
     "trap": [{k: float(v) for k, v in r.items()} for r in trap.to_dict("records")],

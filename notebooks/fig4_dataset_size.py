@@ -49,7 +49,9 @@ line = raw["figures"]["fig4_dataset_size"]["line"]
 fig = plots.fig4_figure(curves, points, line)
 ub = points[points.scheme == line].total_ee.mean()
 metrics = {"upper_bound_total_ee": float(ub), "by_size": {}}
-for (scheme, size), g in points[points.expert_pairs.notna()].groupby(["scheme", "expert_pairs"]):
+# the headline numbers on the seeds every size has (the default size's extra seeds are its band)
+for (scheme, size), g in plots.common_seeds(points[points.expert_pairs.notna()], "expert_pairs").groupby(
+        ["scheme", "expert_pairs"]):
     metrics["by_size"].setdefault(scheme, {})[str(int(size))] = {
         "total_ee": float(g.total_ee.mean()), "gap_to_upper_bound_pct": float(100 * (ub - g.total_ee.mean()) / ub),
         "converge_episode": None if g.converge_episode.isna().all() else float(g.converge_episode.mean()),

@@ -19,6 +19,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/compare.py
     - aisle/experiments/executor.py
+    - aisle/experiments/metrics.py
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
     - aisle/experiments/runner.py
@@ -85,6 +86,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/compare.py
     - aisle/experiments/executor.py
+    - aisle/experiments/metrics.py
     - aisle/experiments/pipeline.py
     - aisle/experiments/points.py
     - aisle/experiments/runner.py
@@ -1121,6 +1123,9 @@ stages:
     deps:
     - notebooks/claims.py
     - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -1133,6 +1138,11 @@ stages:
     - aisle/experiments/claims.py
     - aisle/experiments/points.py
     - aisle/identity.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/noma.py
     - aisle/sources.py
     - figures/quick/as-printed/fig4_dataset_size.csv
     - figures/quick/as-printed/fig4_dataset_size.json

@@ -57,11 +57,13 @@ def test_a_bad_grid_is_refused_naming_its_key(change, key):
     assert err.value.key == key
 
 
-def test_a_trained_scheme_cannot_be_calibrated():
+@pytest.mark.parametrize("field, value", [("schemes", ["aisle"]), ("trap", "tdq"), ("trap", "greedy")])
+def test_a_trained_or_unknown_scheme_cannot_be_calibrated(field, value):
     bad = copy.deepcopy(load(PARAMS))
-    bad["figures"]["calibration"]["schemes"] = ["aisle"]
-    with pytest.raises(ParamError, match="figures.calibration.schemes"):
+    bad["figures"]["calibration"][field] = value
+    with pytest.raises(ParamError) as err:
         experiments_config(bad)
+    assert err.value.key == f"figures.calibration.{field}" and "aisle" not in err.value.rule.split("one of")[1]
 
 
 def test_the_distance_is_the_rms_relative_error():

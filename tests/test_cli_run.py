@@ -247,7 +247,7 @@ def test_experiments_commands_refuse_bad_input(tmp_path, capsys, write_params):
     assert "expert stage" in capsys.readouterr().err
 
 
-def test_a_reading_sets_its_constants_before_the_overrides(tmp_path, expert_dir, raw_params):
+def test_a_reading_sets_its_constants_before_the_overrides(tmp_path, expert_dir, raw_params, capsys):
     """``--reading free-space`` runs under that reading's beta (params.yaml: 1e-4 against the
     printed 1e-5); a ``--set`` of the same key wins; a reading whose override breaks a rule is
     refused naming the reading's key, with nothing written."""
@@ -282,7 +282,10 @@ def test_a_reading_sets_its_constants_before_the_overrides(tmp_path, expert_dir,
     bad = copy.deepcopy(raw_params)
     bad["experiments"]["readings"]["free-space"] = {"channel.beta": -1.0}
     (tmp_path / "bad.yaml").write_text(yaml.safe_dump(bad, sort_keys=False))
+    capsys.readouterr()
     assert run("--reading", "as-printed", params=tmp_path / "bad.yaml", out="o3") == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "experiments.readings.free-space.channel.beta" in err[0]
     assert not (tmp_path / "o3").exists()
 
 
@@ -311,3 +314,22 @@ def test_expert_data_go_where_expert_dir_says(tmp_path, capsys):
     )
     assert list((tmp_path / "y").glob("expert-*.npz")) and not (tmp_path / "x").exists()
     assert load_params(PARAMS)["learning"]["expert_dir"] == "results/expert"  # the documented default
+
+
+def test_metrics_prints_each_figures_numbers_from_its_json(capsys):
+    """``aisle experiments metrics``: a table per figure, numbers from the committed JSON (4
+    significant digits), sweep values in numeric order, a column block per reading."""
+    import json
+
+    from aisle.sources import ROOT
+
+    assert main(["experiments", "metrics", "--profile", "quick", "--figures", str(ROOT / "figures" / "quick")]) == 0
+    out = capsys.readouterr().out
+    fig7 = json.loads((ROOT / "figures" / "quick" / "free-space" / "fig7_power.json").read_text())["total_ee"]
+    block = out.split("## fig7_power: total EE\n", 1)[1].split("\n## ", 1)[0].splitlines()
+    assert "as-printed" in block[0] and "free-space" in block[0]
+    row = next(line for line in block if line.startswith("aisle "))
+    assert f"{fig7['aisle']['30']:.4g}" in row.split()[-2:]
+    fig5 = out.split("## fig5_6_elements: total EE\n", 1)[1].splitlines()[1].split()
+    assert fig5 == ["50", "100", "50", "100"]
+    assert main(["experiments", "metrics", "--profile", "quick", "--figures", "/nonexistent"]) == 2

@@ -138,9 +138,10 @@ def test_a_second_run_computes_nothing_and_a_new_point_only_itself(tiny_run, tmp
 
 @pytest.mark.slow
 def test_a_grown_store_holds_the_bytes_of_a_fresh_one(tiny_run, tmp_path):
-    """History does not reach the store: a store grown by a new sweep point, with the figures,
-    the experiments section and the worker counts changed meanwhile, holds byte for byte the files
-    a store made afresh from the final params holds (the records keep only what decides a run)."""
+    """History does not reach the store: a store grown by a new sweep point, with the figures, the
+    experiments section, the worker counts, a planning and a learning parameter changed meanwhile,
+    holds byte for byte the files a store made afresh from the final params holds (a record keeps
+    only what its run's keys hash; identity.recorded_params)."""
     import shutil
 
     params, root, _ = tiny_run
@@ -151,6 +152,8 @@ def test_a_grown_store_holds_the_bytes_of_a_fresh_one(tiny_run, tmp_path):
     raw["experiments"]["workers"] = 1
     raw["learning"]["checkpoint_every"] = 7
     raw["figures"]["qos"]["schemes"] = ["upper_bound", "aisle"]
+    raw["planning"]["rounds"] = 2  # planned's runs change; the records of the others must not
+    raw["learning"]["gamma"] = 0.95  # the trained runs change; the untrained ones' records must not
     more.write_text(yaml.safe_dump(raw, sort_keys=False))
     runner.expert_stage(more, "quick", root / "expert", workers=1)
     runner.runs_stage(more, "quick", root / "expert", grown, workers=1)

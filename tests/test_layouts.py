@@ -70,3 +70,18 @@ def test_a_layout_is_the_default_point_with_other_users():
         sc = resolve(raw, "quick", p).scenario
         assert scenario_inputs(sc, ignore=("users_xyz",)) == scenario_inputs(default, ignore=("users_xyz",))
         assert (sc.users_xyz == default.users_xyz).all() == (p.x == raw["scenario"]["users_seed"])
+
+
+def test_lines_and_claims_compare_points_on_their_common_seeds():
+    """A default point with three seeds beside single-seed points: the common seeds are the one
+    every point has (a mean of three beside one draw would bias every gain); a scheme with the
+    same seeds everywhere keeps them all."""
+    from aisle.analysis.plots import common_seeds
+
+    rows = [("aisle", x, s, 1.0 + s) for x in ("20", "30") for s in ((0, 1, 2) if x == "20" else (0,))]
+    rows += [("random", x, s, 2.0) for x in ("20", "30") for s in (0, 1)]
+    df = pd.DataFrame(rows, columns=["scheme", "x_label", "seed", "total_ee"])
+    kept = common_seeds(df)
+    assert sorted(kept[kept.scheme == "aisle"].seed) == [0, 0]
+    assert sorted(kept[kept.scheme == "random"].seed) == [0, 0, 1, 1]
+    assert common_seeds(df.iloc[:0]).empty

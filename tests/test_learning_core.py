@@ -402,6 +402,10 @@ def test_iq_learn_gradients_are_autograds_of_iq_loss(loss, target):
     )
     for k in range(6):
         a.observe(np.array([0.1 * k], np.float32), k % 2, 0.0, np.array([0.1 * k + 0.05], np.float32), float(k == 5))
+    if target:  # a target network unlike the online one, so that V(s') from the wrong one shows
+        with torch.no_grad():
+            for p in a.target.parameters():
+                p.add_(0.3 * torch.randn(p.shape, generator=torch.Generator().manual_seed(7)))
     net = copy.deepcopy(a.q)
     tgt = copy.deepcopy(a.target) if target else None
     batch_rng = np.random.default_rng(3)

@@ -318,7 +318,6 @@ def test_calibration_notebook_ranks_the_cells_of_its_own_store(tmp_path):
     expert data at all (it trains nothing), then the notebook: one row per cell, the distance of
     each recomputed from its row, the nearest reading among the readings, and the trap's ratio the
     stored planned run over the stored upper-bound run."""
-    from aisle.experiments import calibration as C
     from aisle.experiments.runner import runs_stage
 
     from .test_experiments import tiny_params
@@ -342,9 +341,16 @@ def test_calibration_notebook_ranks_the_cells_of_its_own_store(tmp_path):
     _run("calibration", tmp_path, params_path=str(params), profile="quick", runs_dir=str(store), out_dir=str(out))
     table = pd.read_csv(out / "calibration.csv")
     assert sorted(table.beta) == [1.0e-5, 1.0e-4]
-    for row in table.to_dict("records"):
-        claims = {k: row[k] for k in C.PAPER if k in row and pd.notna(row[k])}
-        assert row["distance"] == pytest.approx(C.distance(claims))
+    paper = {
+        "power_gain_pct": 55.6,
+        "elements_gain_pct": 49.9,
+        "throughput_step_first": 1.4,
+        "throughput_step_last": 0.9,
+    }
+    paper["settled_slot_ee"] = 7 / 200  # the paper: +7 bit/J/Hz per 200 slots
+    for row in table.to_dict("records"):  # by hand: the RMS of the relative errors of the claims the cell has
+        errs = [(row[k] - v) / v for k, v in paper.items() if k in row and pd.notna(row[k])]
+        assert row["distance"] == pytest.approx(float(np.sqrt(np.mean(np.square(errs)))))
     metrics = json.loads((out / "calibration.json").read_text())
     assert metrics["nearest_reading"] in raw["experiments"]["readings"]
     assert metrics["nearest_cell"]["distance"] == pytest.approx(table.distance.min())

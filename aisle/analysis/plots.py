@@ -287,6 +287,19 @@ SCHEME_LABEL = {
 }
 
 
+def common_seeds(df, x: str = "x_label"):
+    """The rows of the seeds every sweep value of a scheme has (``default_seeds`` give the default
+    point more): lines, metrics and claims compare points on the same seeds, the spread shows the
+    rest."""
+    if df.empty or "seed" not in df:
+        return df
+    keep = []
+    for _, g in df.groupby("scheme", sort=False):
+        seeds = set.intersection(*(set(s) for _, s in g.groupby(x, sort=False).seed))
+        keep.append(g[g.seed.isin(seeds)])
+    return df.loc[sorted(i for part in keep for i in part.index)] if keep else df
+
+
 def _style(scheme):
     colour, marker = SCHEME_STYLE.get(scheme, ("tab:cyan", "."))
     return dict(color=colour, marker=marker, label=SCHEME_LABEL.get(scheme, scheme))
@@ -370,7 +383,8 @@ def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),)
             width = 0.8 / max(1, len(schemes))
             for k, scheme in enumerate(schemes):
                 grp = df[df.scheme == scheme].groupby("x_label", sort=False)[col]
-                g, lo, hi, n = (f().reindex(labels) for f in (grp.mean, grp.min, grp.max, grp.count))
+                lo, hi, n = (f().reindex(labels) for f in (grp.min, grp.max, grp.count))
+                g = common_seeds(df[df.scheme == scheme]).groupby("x_label", sort=False)[col].mean().reindex(labels)
                 st = _style(scheme)
                 pos = np.arange(len(labels)) + (k - (len(schemes) - 1) / 2) * width
                 ax.bar(pos, g.values, width, color=st["color"], label=st["label"])
@@ -382,7 +396,8 @@ def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),)
         else:
             for scheme in schemes:
                 grp = df[df.scheme == scheme].groupby("x")[col]
-                g, lo, hi, n = grp.mean(), grp.min(), grp.max(), grp.count()
+                lo, hi, n = grp.min(), grp.max(), grp.count()
+                g = common_seeds(df[df.scheme == scheme]).groupby("x")[col].mean()
                 st = _style(scheme)
                 ax.plot(g.index.astype(float), g.values, **st)
                 many = (n > 1).to_numpy()
@@ -397,7 +412,14 @@ def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),)
         fig.suptitle(title)
     seeds = int(df.groupby(["scheme", "x_label"]).seed.nunique().max()) if len(df) else 1
     if seeds > 1:
-        fig.text(0.002, 0.002, f"bars: min to max over {seeds} training seeds", fontsize=7, color="0.35", va="bottom")
+        fig.text(
+            0.002,
+            0.002,
+            f"lines: the seeds every point has; bars: min to max over {seeds} training seeds",
+            fontsize=7,
+            color="0.35",
+            va="bottom",
+        )
     return fig
 
 

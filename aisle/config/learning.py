@@ -140,6 +140,11 @@ class LearningConfig(Section):
         same size.
     checkpoint_every : int
         Episodes between checkpoints.
+    settle_window, settle_tol, max_episodes :
+        With ``settle_window`` set, training goes on past ``episodes`` until the last
+        ``settle_window`` episodes' total EE lie within ``settle_tol`` (relative) of their mean
+        (:func:`aisle.learning.log.settled`), or ``max_episodes`` episodes; the exploration
+        schedule keeps the length of ``episodes``. None: exactly ``episodes``.
     iq : IQConfig
     dqn : DQNConfig
     """
@@ -150,6 +155,9 @@ class LearningConfig(Section):
     expert_dir: str = param(Text())
     workers: int = param(Integer(1))
     episodes: int = param(Integer(1))
+    settle_window: int | None = param(Optional(Integer(2)))
+    settle_tol: float = param(POSITIVE)
+    max_episodes: int = param(Integer(1))
     train_slots: int | None = param(Optional(Integer(1)))
     train_start_xyz_m: tuple | None = param(Optional(Point()))
     time_feature: bool = param(Flag())
@@ -165,6 +173,10 @@ class LearningConfig(Section):
     def check(self, key: str) -> None:
         if self.batch < 2:
             raise ParamError(f"{key}.batch", f"must be >= 2 (half expert, half online; got {self.batch})")
+        if self.max_episodes < self.episodes:
+            raise ParamError(
+                f"{key}.max_episodes", f"must be >= learning.episodes ({self.max_episodes} < {self.episodes})"
+            )
 
     @classmethod
     def from_dict(cls, raw: Mapping[str, Any], scenario: Scenario | None = None) -> LearningConfig:

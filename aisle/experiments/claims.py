@@ -16,6 +16,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..analysis.plots import common_seeds
+
 __all__ = ["claims_table", "claims_markdown", "write_claims", "readings_table", "readings_markdown", "write_readings"]
 
 _PAPER_ORDER = ["aisle", "fsd", "tdq", "tps"]
@@ -32,7 +34,10 @@ _NAMES = {
 
 
 def _sweep(figures_dir: Path, name: str) -> pd.DataFrame:
-    return pd.read_csv(figures_dir / f"{name}.csv")
+    """A sweep figure's table, on the seeds every point has (the default point's extra seeds are
+    its spread, not a better-sampled point: :func:`aisle.analysis.plots.common_seeds`)."""
+    df = pd.read_csv(figures_dir / f"{name}.csv")
+    return common_seeds(df) if "x_label" in df else df
 
 
 def _mean(df, scheme, col="total_ee", by="x"):

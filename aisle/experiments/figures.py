@@ -307,15 +307,16 @@ def sweep_outputs(
     df = sweep_data(runs_dir, figure, reading)
     fig = plots.sweep_figure(df, X_LABEL[figure], tuple((c, SWEEP_PANELS[c][0]) for c in panels))
     metrics = {c: figure_metrics(df, c) for c in SWEEP_PANELS}
-    tables = {SWEEP_PANELS[c][1]: wide(df, "x", c) for c in panels} if plot_tables else None
+    tables = {SWEEP_PANELS[c][1]: wide(plots.common_seeds(df), "x", c) for c in panels} if plot_tables else None
     write_outputs(out_dir, figure, fig, df, metrics, tables, reading=df.reading.iloc[0] if len(df) else reading)
     return df
 
 
 def figure_metrics(df: pd.DataFrame, value: str = "total_ee") -> dict:
-    """Headline numbers of a sweep: every scheme's mean ``value`` at every x (over seeds)."""
+    """Headline numbers of a sweep: every scheme's mean ``value`` at every x over the seeds every
+    x has (:func:`aisle.analysis.plots.common_seeds`)."""
     out = {}
-    for (scheme, xl), g in df.groupby(["scheme", "x_label"], sort=False):
+    for (scheme, xl), g in plots.common_seeds(df).groupby(["scheme", "x_label"], sort=False):
         out.setdefault(scheme, {})[xl] = float(g[value].mean())
     return out
 

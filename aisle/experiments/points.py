@@ -175,11 +175,13 @@ class CalibrationSpec(Section):
     quick: CalibrationBlock = param(CalibrationBlock)
 
     def check(self, key: str) -> None:
-        for s in (*self.schemes, self.trap):
-            if s not in SCHEMES or SCHEMES[s].trained:
-                raise ParamError(
-                    f"{key}.schemes", f"{s!r}: the calibration runs untrained schemes of {sorted(SCHEMES)}"
-                )
+        untrained = sorted(s for s, spec in SCHEMES.items() if not spec.trained)
+        for field, names in (("schemes", self.schemes), ("trap", (self.trap,))):
+            for s in names:
+                if s not in untrained:
+                    raise ParamError(
+                        f"{key}.{field}", f"{s!r}: the calibration runs untrained schemes, one of {untrained}"
+                    )
 
 
 @dataclasses.dataclass(frozen=True)
@@ -267,17 +269,17 @@ def _sweep_overrides(figure: str, x, base: Configs) -> dict:
         return {"learning.expert_pairs": x}
     if figure == "fig5_6_elements":
         return {"scenario.rows": x, "scenario.cols": x}
-    if figure == "fig7_power":
-        return {"scenario.p_max_dbm": x}
+    if figure == "fig7_power":  # real-valued parameters as floats, as params.yaml holds them
+        return {"scenario.p_max_dbm": float(x)}
     if figure == "fig8_slots":
         return {"scenario.slots": x, "learning.train_slots": base.raw["scenario"]["slots"]}
     if figure == "fig9_start":
         return {
-            "scenario.start_xyz_m": list(x),
-            "learning.train_start_xyz_m": list(base.raw["scenario"]["start_xyz_m"]),
+            "scenario.start_xyz_m": [float(v) for v in x],
+            "learning.train_start_xyz_m": [float(v) for v in base.raw["scenario"]["start_xyz_m"]],
         }
     if figure == "qos":
-        return {"noma.min_rate_bps_hz": x}
+        return {"noma.min_rate_bps_hz": float(x)}
     if figure == "layouts":
         if base.raw["scenario"].get("users_xyz_m") is not None:
             raise ParamError("figures.layouts", "scenario.users_xyz_m lists the users: users_seed draws none")

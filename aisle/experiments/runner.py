@@ -6,7 +6,8 @@ rate floor, ...), the expert file holding the most pairs any point asks for of i
 sizes read prefixes. The directory is a DVC ``persist`` output too: a file whose key
 (scenario, seed, code) still matches is kept, files no point needs are removed.
 
-``runs``: every point of every figure (:mod:`aisle.experiments.points`), each computed once:
+``runs``: every point of every figure under every reading (:mod:`aisle.experiments.points`; with
+``study="calibration"`` the calibration study's points, in a store of their own), each computed once:
 trainings first (one per training key), then evaluations (one per evaluation key), both in parallel
 (:func:`aisle.experiments.executor.parallel_map`). The store, ``results/<profile>/runs/``:
 
@@ -288,6 +289,6 @@ def _save_eval(store: Store, ek, tk, r, trained, episode, eval_wall, plan_info) 
             plan_info,
             train_key=tk,
             eval_key=ek,
-            params=recorded_params(r.raw),
+            params=recorded_params(r.raw, SCHEMES[r.point.scheme].trained, SCHEMES[r.point.scheme].policy == "plan"),
         ),
     )

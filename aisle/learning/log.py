@@ -9,7 +9,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-__all__ = ["LOG_COLUMNS", "format_row", "time_to_converge"]
+__all__ = ["LOG_COLUMNS", "format_row", "settled", "time_to_converge"]
 
 #: Columns of training.csv.
 LOG_COLUMNS = ("episode", "total_ee", "total_reward", "wall_s", "updates", "loss", "epsilon", "solver_failures")
@@ -18,6 +18,17 @@ LOG_COLUMNS = ("episode", "total_ee", "total_reward", "wall_s", "updates", "loss
 def format_row(values) -> str:
     """One CSV line; floats in their shortest exact form (``repr``)."""
     return ",".join(repr(float(v)) if isinstance(v, (float, np.floating)) else str(v) for v in values)
+
+
+def settled(log: Sequence[dict], window: int, tol: float) -> bool:
+    """Whether training has settled: the last ``window`` episodes' total EE all lie within ``tol``
+    (relative) of their mean (the on-line stopping rule of ``learning.settle_window``; its
+    retrospective counterpart is :func:`time_to_converge`)."""
+    if len(log) < window:
+        return False
+    ee = np.array([row["total_ee"] for row in log[-window:]])
+    ref = float(np.mean(ee))
+    return bool(np.all(np.abs(ee - ref) <= tol * abs(ref)))
 
 
 def time_to_converge(log: Sequence[dict], tol: float = 0.01, last: int = 5) -> tuple[int | None, float | None]:

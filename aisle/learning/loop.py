@@ -73,8 +73,11 @@ def train(
     log_path: str | Path | None = None,
     progress: bool = False,
     on_episode: Callable[[int, dict], None] | None = None,
+    until: Callable[[list[dict]], bool] | None = None,
+    max_episodes: int | None = None,
 ) -> list[dict]:
-    """Train ``agent`` online in ``env`` for ``episodes`` episodes.
+    """Train ``agent`` online in ``env`` for ``episodes`` episodes (with ``until``: at least
+    ``episodes``, then until ``until(log)`` holds or ``max_episodes`` episodes are done).
 
     Each step: the agent acts (its exploration policy), the transition is stored, and once the
     agent is ready it makes one update. An episode's line records its total EE (the behaviour
@@ -102,6 +105,10 @@ def train(
         Show a tqdm bar.
     on_episode : callable(episode, row), optional
         Called after each episode's line and checkpoint.
+    until : callable(log) -> bool, optional
+        The stopping rule past ``episodes`` (e.g. :func:`aisle.learning.log.settled`).
+    max_episodes : int, optional
+        The cap with ``until`` (default: ``episodes``).
 
     Returns
     -------
@@ -126,10 +133,17 @@ def train(
         log_file.flush()
     t0 = time.perf_counter()
     options = None if start_xyz is None else {"start_xyz": start_xyz}
-    bar = tqdm(total=episodes, initial=first, desc="train", unit="ep", disable=not progress, leave=False)
+    cap = episodes if until is None else max(episodes, max_episodes or episodes)
+
+    def stop_after(done_eps: int) -> bool:
+        return done_eps >= cap or (until is not None and done_eps >= episodes and until(log))
+
+    if resume and first >= episodes and stop_after(first):  # a checkpoint of a finished training
+        return log
+    bar = tqdm(total=cap, initial=first, desc="train", unit="ep", disable=not progress, leave=False)
     try:
         with single_thread():
-            for episode in range(first, episodes):
+            for episode in range(first, cap):
                 obs, _ = env.reset(options=options)
                 total_reward, losses, done = 0.0, [], False
                 while not done:
@@ -154,7 +168,8 @@ def train(
                     log_file.write(format_row(row[c] for c in LOG_COLUMNS) + "\n")
                     log_file.flush()
                 done_eps = episode + 1
-                if checkpoint is not None and (done_eps % checkpoint_every == 0 or done_eps == episodes):
+                stop = stop_after(done_eps)
+                if checkpoint is not None and (done_eps % checkpoint_every == 0 or stop):
                     _save(
                         Path(checkpoint),
                         {
@@ -170,6 +185,8 @@ def train(
                 bar.set_postfix(total_ee=f"{row['total_ee']:.4g}")
                 if on_episode is not None:
                     on_episode(episode, row)
+                if stop:
+                    break
     finally:
         bar.close()
         if log_file is not None:
