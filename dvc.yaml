@@ -12,6 +12,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -45,6 +46,7 @@ stages:
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
     - aisle/analysis/studies.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -87,6 +89,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -285,6 +288,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -321,8 +325,6 @@ stages:
         cache: false
     - figures/as-printed/fig4_dataset_size.csv:
         cache: false
-    - figures/as-printed/fig4_dataset_size_plot.csv:
-        cache: false
     metrics:
     - figures/as-printed/fig4_dataset_size.json:
         cache: false
@@ -337,6 +339,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -370,10 +373,6 @@ stages:
         cache: false
     - figures/as-printed/fig5_6_elements.csv:
         cache: false
-    - figures/as-printed/fig5_6_elements_plot.csv:
-        cache: false
-    - figures/as-printed/fig5_6_elements_throughput_plot.csv:
-        cache: false
     metrics:
     - figures/as-printed/fig5_6_elements.json:
         cache: false
@@ -388,6 +387,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -421,8 +421,6 @@ stages:
         cache: false
     - figures/as-printed/fig7_power.csv:
         cache: false
-    - figures/as-printed/fig7_power_plot.csv:
-        cache: false
     metrics:
     - figures/as-printed/fig7_power.json:
         cache: false
@@ -437,6 +435,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -470,8 +469,6 @@ stages:
         cache: false
     - figures/as-printed/fig8_slots.csv:
         cache: false
-    - figures/as-printed/fig8_slots_plot.csv:
-        cache: false
     metrics:
     - figures/as-printed/fig8_slots.json:
         cache: false
@@ -486,6 +483,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -533,6 +531,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -583,6 +582,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -630,6 +630,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -680,6 +681,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -719,6 +721,57 @@ stages:
     metrics:
     - figures/as-printed/layouts.json:
         cache: false
+  settling.as-printed:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/settling.py -o results/paper/notebooks/settling.as-printed.src.ipynb
+      && papermill results/paper/notebooks/settling.as-printed.src.ipynb results/paper/notebooks/settling.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
+    deps:
+    - notebooks/settling.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/analysis/style.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/paper/runs
+    params:
+    - figures.settling
+    - experiments.readings.as-printed
+    outs:
+    - figures/as-printed/settling.png:
+        cache: false
+    - figures/as-printed/settling.pdf:
+        cache: false
+    - figures/as-printed/settling.csv:
+        cache: false
+    metrics:
+    - figures/as-printed/settling.json:
+        cache: false
   fig4_dataset_size.free-space:
     cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/paper/notebooks/fig4_dataset_size.free-space.src.ipynb
       && papermill results/paper/notebooks/fig4_dataset_size.free-space.src.ipynb results/paper/notebooks/fig4_dataset_size.free-space.ipynb
@@ -730,6 +783,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -766,8 +820,6 @@ stages:
         cache: false
     - figures/free-space/fig4_dataset_size.csv:
         cache: false
-    - figures/free-space/fig4_dataset_size_plot.csv:
-        cache: false
     metrics:
     - figures/free-space/fig4_dataset_size.json:
         cache: false
@@ -782,6 +834,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -815,10 +868,6 @@ stages:
         cache: false
     - figures/free-space/fig5_6_elements.csv:
         cache: false
-    - figures/free-space/fig5_6_elements_plot.csv:
-        cache: false
-    - figures/free-space/fig5_6_elements_throughput_plot.csv:
-        cache: false
     metrics:
     - figures/free-space/fig5_6_elements.json:
         cache: false
@@ -833,6 +882,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -866,8 +916,6 @@ stages:
         cache: false
     - figures/free-space/fig7_power.csv:
         cache: false
-    - figures/free-space/fig7_power_plot.csv:
-        cache: false
     metrics:
     - figures/free-space/fig7_power.json:
         cache: false
@@ -882,6 +930,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -915,8 +964,6 @@ stages:
         cache: false
     - figures/free-space/fig8_slots.csv:
         cache: false
-    - figures/free-space/fig8_slots_plot.csv:
-        cache: false
     metrics:
     - figures/free-space/fig8_slots.json:
         cache: false
@@ -931,6 +978,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -978,6 +1026,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -1028,6 +1077,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -1075,6 +1125,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -1125,6 +1176,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -1164,6 +1216,57 @@ stages:
     metrics:
     - figures/free-space/layouts.json:
         cache: false
+  settling.free-space:
+    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/settling.py -o results/paper/notebooks/settling.free-space.src.ipynb
+      && papermill results/paper/notebooks/settling.free-space.src.ipynb results/paper/notebooks/settling.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
+      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    deps:
+    - notebooks/settling.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/analysis/style.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/paper/runs
+    params:
+    - figures.settling
+    - experiments.readings.free-space
+    outs:
+    - figures/free-space/settling.png:
+        cache: false
+    - figures/free-space/settling.pdf:
+        cache: false
+    - figures/free-space/settling.csv:
+        cache: false
+    metrics:
+    - figures/free-space/settling.json:
+        cache: false
   calibration_runs:
     cmd: aisle experiments runs --profile paper --study calibration --expert results/paper/expert --out results/paper/calibration
       --quiet
@@ -1192,6 +1295,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -1244,6 +1348,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -1280,6 +1385,8 @@ stages:
     - figures/as-printed/fading.json
     - figures/as-printed/layouts.csv
     - figures/as-printed/layouts.json
+    - figures/as-printed/settling.csv
+    - figures/as-printed/settling.json
     - figures/free-space/fig4_dataset_size.csv
     - figures/free-space/fig4_dataset_size.json
     - figures/free-space/fig5_6_elements.csv
@@ -1298,6 +1405,8 @@ stages:
     - figures/free-space/fading.json
     - figures/free-space/layouts.csv
     - figures/free-space/layouts.json
+    - figures/free-space/settling.csv
+    - figures/free-space/settling.json
     params:
     - experiments.readings
     outs:
@@ -1320,43 +1429,27 @@ stages:
     - figures/claims.json:
         cache: false
 plots:
-- figures/as-printed/fig4_dataset_size_plot.csv:
-    x: episode
-    title: 'Fig. 4: total EE per training episode (as-printed)'
-    template: linear
-- figures/as-printed/fig5_6_elements_plot.csv:
-    x: x
-    title: 'Fig. 5: total EE against elements (as-printed)'
-    template: linear
-- figures/as-printed/fig5_6_elements_throughput_plot.csv:
-    x: x
-    title: 'Fig. 6: average effective throughput against elements (as-printed)'
-    template: linear
-- figures/as-printed/fig7_power_plot.csv:
-    x: x
-    title: 'Fig. 7: total EE against p_max (as-printed)'
-    template: linear
-- figures/as-printed/fig8_slots_plot.csv:
-    x: x
-    title: 'Fig. 8: total EE against T (as-printed)'
-    template: linear
-- figures/free-space/fig4_dataset_size_plot.csv:
-    x: episode
-    title: 'Fig. 4: total EE per training episode (free-space)'
-    template: linear
-- figures/free-space/fig5_6_elements_plot.csv:
-    x: x
-    title: 'Fig. 5: total EE against elements (free-space)'
-    template: linear
-- figures/free-space/fig5_6_elements_throughput_plot.csv:
-    x: x
-    title: 'Fig. 6: average effective throughput against elements (free-space)'
-    template: linear
-- figures/free-space/fig7_power_plot.csv:
-    x: x
-    title: 'Fig. 7: total EE against p_max (free-space)'
-    template: linear
-- figures/free-space/fig8_slots_plot.csv:
-    x: x
-    title: 'Fig. 8: total EE against T (free-space)'
-    template: linear
+- figures/scenario.png
+- figures/slot_solvers.png
+- figures/planning.png
+- figures/as-printed/fig4_dataset_size.png
+- figures/as-printed/fig5_6_elements.png
+- figures/as-printed/fig7_power.png
+- figures/as-printed/fig8_slots.png
+- figures/as-printed/fig9_start.png
+- figures/as-printed/trajectories.png
+- figures/as-printed/qos.png
+- figures/as-printed/fading.png
+- figures/as-printed/layouts.png
+- figures/as-printed/settling.png
+- figures/free-space/fig4_dataset_size.png
+- figures/free-space/fig5_6_elements.png
+- figures/free-space/fig7_power.png
+- figures/free-space/fig8_slots.png
+- figures/free-space/fig9_start.png
+- figures/free-space/trajectories.png
+- figures/free-space/qos.png
+- figures/free-space/fading.png
+- figures/free-space/layouts.png
+- figures/free-space/settling.png
+- figures/calibration.png

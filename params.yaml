@@ -110,7 +110,7 @@ experiments:                    # the figure pipeline (aisle/experiments/, docs/
   readings:                     # constants the paper leaves ambiguous: every figure is made under each (docs/model.md)
     as-printed:                 # beta as the paper prints it, "10^-5 W"
       channel.beta: 1.0e-5
-    free-space:                 # the free-space path gain at 1 m at 2.4 GHz, (lambda / 4 pi)^2 = 1.0e-4 (SPEC 1a)
+    free-space:                 # the free-space path gain at 1 m at 2.4 GHz, (lambda / 4 pi)^2 = 1.0e-4 (docs/spec.md §1a)
       channel.beta: 1.0e-4
 
 figures:                        # one section per figure: the schemes drawn, and each profile's sweep and seeds
@@ -148,6 +148,10 @@ figures:                        # one section per figure: the schemes drawn, and
     schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
     paper: {users_seeds: [7, 1, 2, 3, 4, 5, 6, 8, 9, 10], seeds: [0]}
     quick: {users_seeds: [7, 1, 2], seeds: [0]}
+  settling:                     # the default point's trained schemes trained on until they settle (learning.settle_tol,
+    schemes: [aisle, fsd, tdq, tps]   # window 20 or learning.settle_window), or to the cap, beside the fixed count
+    paper: {max_episodes: [1000], seeds: [0]}
+    quick: {max_episodes: [30], seeds: [0]}
   calibration:                  # the upper bound's claims over beta x sigma^2 x Z_min (not per reading: it sets beta)
     schemes: [upper_bound]      # in every cell: at each element count (first power), at each power (default elements)
     trap: planned               # against the upper bound over beta x trap_elements (default sigma^2 and Z_min)

@@ -57,7 +57,5 @@ for (scheme, size), g in plots.common_seeds(points[points.expert_pairs.notna()],
         "converge_episode": None if g.converge_episode.isna().all() else float(g.converge_episode.mean()),
         "training_episodes": int(g.training_episodes.max())}
 table = curves.assign(kind="curve").merge(points.assign(kind="point"), how="outer")
-curves_wide = F.wide(curves.assign(series=curves.scheme + "_" + curves.expert_pairs.astype(int).astype(str)),
-                     "episode", "total_ee", "series")
-F.write_outputs(out_dir, "fig4_dataset_size", fig, table, metrics, {"plot": curves_wide}, reading=reading)
+F.write_outputs(out_dir, "fig4_dataset_size", fig, table, metrics, reading=reading)
 points

@@ -35,5 +35,5 @@ runs = F.runs_path(params_path, profile, runs_dir)
 print(f"profile {profile}, reading {reading}; runs from {runs}")
 
 # %%
-df = F.sweep_outputs(runs, "fig9_start", out_dir, plot_tables=False, reading=reading)   # the starts are not a numeric axis
+df = F.sweep_outputs(runs, "fig9_start", out_dir, reading=reading)
 df.pivot_table(index="scheme", columns="x_label", values="total_ee", sort=False)

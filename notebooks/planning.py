@@ -48,7 +48,7 @@ print(scenario.summary())
 # %%
 greedy = run_scheme("upper_bound", scenario, lcfg)
 planned = run_scheme("planned", scenario, lcfg, planning=pcfg)
-episodes = {"greedy (upper bound)": greedy.episode, "planned": planned.episode}
+episodes = {"upper_bound": greedy.episode, "planned": planned.episode}   # keyed by scheme: one style per scheme
 for name, ep in episodes.items():
     print(f"{name}: C1-C11: {ep.verify(scenario)}")
 starts = pd.DataFrame([{"start": k, "total EE of the start": v[0], "after its first round": v[1]}

@@ -147,6 +147,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -183,8 +184,6 @@ stages:
         cache: false
     - figures/quick/as-printed/fig4_dataset_size.csv:
         cache: false
-    - figures/quick/as-printed/fig4_dataset_size_plot.csv:
-        cache: false
     metrics:
     - figures/quick/as-printed/fig4_dataset_size.json:
         cache: false
@@ -200,6 +199,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -233,10 +233,6 @@ stages:
         cache: false
     - figures/quick/as-printed/fig5_6_elements.csv:
         cache: false
-    - figures/quick/as-printed/fig5_6_elements_plot.csv:
-        cache: false
-    - figures/quick/as-printed/fig5_6_elements_throughput_plot.csv:
-        cache: false
     metrics:
     - figures/quick/as-printed/fig5_6_elements.json:
         cache: false
@@ -252,6 +248,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -285,8 +282,6 @@ stages:
         cache: false
     - figures/quick/as-printed/fig7_power.csv:
         cache: false
-    - figures/quick/as-printed/fig7_power_plot.csv:
-        cache: false
     metrics:
     - figures/quick/as-printed/fig7_power.json:
         cache: false
@@ -302,6 +297,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -335,8 +331,6 @@ stages:
         cache: false
     - figures/quick/as-printed/fig8_slots.csv:
         cache: false
-    - figures/quick/as-printed/fig8_slots_plot.csv:
-        cache: false
     metrics:
     - figures/quick/as-printed/fig8_slots.json:
         cache: false
@@ -352,6 +346,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -400,6 +395,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -451,6 +447,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -499,6 +496,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -550,6 +548,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -590,6 +589,58 @@ stages:
     - figures/quick/as-printed/layouts.json:
         cache: false
     wdir: ..
+  settling.as-printed:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/settling.py -o results/quick/notebooks/settling.as-printed.src.ipynb
+      && papermill results/quick/notebooks/settling.as-printed.src.ipynb results/quick/notebooks/settling.as-printed.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    deps:
+    - notebooks/settling.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/analysis/style.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/quick/runs
+    params:
+    - figures.settling
+    - experiments.readings.as-printed
+    outs:
+    - figures/quick/as-printed/settling.png:
+        cache: false
+    - figures/quick/as-printed/settling.pdf:
+        cache: false
+    - figures/quick/as-printed/settling.csv:
+        cache: false
+    metrics:
+    - figures/quick/as-printed/settling.json:
+        cache: false
+    wdir: ..
   fig4_dataset_size.free-space:
     cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/quick/notebooks/fig4_dataset_size.free-space.src.ipynb
       && papermill results/quick/notebooks/fig4_dataset_size.free-space.src.ipynb results/quick/notebooks/fig4_dataset_size.free-space.ipynb
@@ -601,6 +652,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -637,8 +689,6 @@ stages:
         cache: false
     - figures/quick/free-space/fig4_dataset_size.csv:
         cache: false
-    - figures/quick/free-space/fig4_dataset_size_plot.csv:
-        cache: false
     metrics:
     - figures/quick/free-space/fig4_dataset_size.json:
         cache: false
@@ -654,6 +704,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -687,10 +738,6 @@ stages:
         cache: false
     - figures/quick/free-space/fig5_6_elements.csv:
         cache: false
-    - figures/quick/free-space/fig5_6_elements_plot.csv:
-        cache: false
-    - figures/quick/free-space/fig5_6_elements_throughput_plot.csv:
-        cache: false
     metrics:
     - figures/quick/free-space/fig5_6_elements.json:
         cache: false
@@ -706,6 +753,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -739,8 +787,6 @@ stages:
         cache: false
     - figures/quick/free-space/fig7_power.csv:
         cache: false
-    - figures/quick/free-space/fig7_power_plot.csv:
-        cache: false
     metrics:
     - figures/quick/free-space/fig7_power.json:
         cache: false
@@ -756,6 +802,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -789,8 +836,6 @@ stages:
         cache: false
     - figures/quick/free-space/fig8_slots.csv:
         cache: false
-    - figures/quick/free-space/fig8_slots_plot.csv:
-        cache: false
     metrics:
     - figures/quick/free-space/fig8_slots.json:
         cache: false
@@ -806,6 +851,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -854,6 +900,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -905,6 +952,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -953,6 +1001,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -1004,6 +1053,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -1044,6 +1094,58 @@ stages:
     - figures/quick/free-space/layouts.json:
         cache: false
     wdir: ..
+  settling.free-space:
+    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/settling.py -o results/quick/notebooks/settling.free-space.src.ipynb
+      && papermill results/quick/notebooks/settling.free-space.src.ipynb results/quick/notebooks/settling.free-space.ipynb
+      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
+      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/settling.py
+    - aisle/__init__.py
+    - aisle/analysis/__init__.py
+    - aisle/analysis/maps.py
+    - aisle/analysis/plots.py
+    - aisle/analysis/style.py
+    - aisle/config/__init__.py
+    - aisle/config/fields.py
+    - aisle/config/learning.py
+    - aisle/config/loading.py
+    - aisle/config/planning.py
+    - aisle/config/scenario.py
+    - aisle/config/schemes.py
+    - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/figures.py
+    - aisle/experiments/points.py
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning/__init__.py
+    - aisle/learning/log.py
+    - aisle/model/__init__.py
+    - aisle/model/associations.py
+    - aisle/model/channel.py
+    - aisle/model/energy.py
+    - aisle/model/episode.py
+    - aisle/model/fading.py
+    - aisle/model/noma.py
+    - aisle/model/verify.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/quick/runs
+    params:
+    - figures.settling
+    - experiments.readings.free-space
+    outs:
+    - figures/quick/free-space/settling.png:
+        cache: false
+    - figures/quick/free-space/settling.pdf:
+        cache: false
+    - figures/quick/free-space/settling.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/settling.json:
+        cache: false
+    wdir: ..
   calibration_runs:
     cmd: aisle experiments runs --profile quick --study calibration --expert results/quick/expert --out results/quick/calibration
       --quiet
@@ -1073,6 +1175,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -1126,6 +1229,7 @@ stages:
     - aisle/analysis/__init__.py
     - aisle/analysis/maps.py
     - aisle/analysis/plots.py
+    - aisle/analysis/style.py
     - aisle/config/__init__.py
     - aisle/config/fields.py
     - aisle/config/learning.py
@@ -1162,6 +1266,8 @@ stages:
     - figures/quick/as-printed/fading.json
     - figures/quick/as-printed/layouts.csv
     - figures/quick/as-printed/layouts.json
+    - figures/quick/as-printed/settling.csv
+    - figures/quick/as-printed/settling.json
     - figures/quick/free-space/fig4_dataset_size.csv
     - figures/quick/free-space/fig4_dataset_size.json
     - figures/quick/free-space/fig5_6_elements.csv
@@ -1180,6 +1286,8 @@ stages:
     - figures/quick/free-space/fading.json
     - figures/quick/free-space/layouts.csv
     - figures/quick/free-space/layouts.json
+    - figures/quick/free-space/settling.csv
+    - figures/quick/free-space/settling.json
     params:
     - experiments.readings
     outs:
@@ -1203,43 +1311,24 @@ stages:
         cache: false
     wdir: ..
 plots:
-- ../figures/quick/as-printed/fig4_dataset_size_plot.csv:
-    x: episode
-    title: 'Fig. 4: total EE per training episode (as-printed)'
-    template: linear
-- ../figures/quick/as-printed/fig5_6_elements_plot.csv:
-    x: x
-    title: 'Fig. 5: total EE against elements (as-printed)'
-    template: linear
-- ../figures/quick/as-printed/fig5_6_elements_throughput_plot.csv:
-    x: x
-    title: 'Fig. 6: average effective throughput against elements (as-printed)'
-    template: linear
-- ../figures/quick/as-printed/fig7_power_plot.csv:
-    x: x
-    title: 'Fig. 7: total EE against p_max (as-printed)'
-    template: linear
-- ../figures/quick/as-printed/fig8_slots_plot.csv:
-    x: x
-    title: 'Fig. 8: total EE against T (as-printed)'
-    template: linear
-- ../figures/quick/free-space/fig4_dataset_size_plot.csv:
-    x: episode
-    title: 'Fig. 4: total EE per training episode (free-space)'
-    template: linear
-- ../figures/quick/free-space/fig5_6_elements_plot.csv:
-    x: x
-    title: 'Fig. 5: total EE against elements (free-space)'
-    template: linear
-- ../figures/quick/free-space/fig5_6_elements_throughput_plot.csv:
-    x: x
-    title: 'Fig. 6: average effective throughput against elements (free-space)'
-    template: linear
-- ../figures/quick/free-space/fig7_power_plot.csv:
-    x: x
-    title: 'Fig. 7: total EE against p_max (free-space)'
-    template: linear
-- ../figures/quick/free-space/fig8_slots_plot.csv:
-    x: x
-    title: 'Fig. 8: total EE against T (free-space)'
-    template: linear
+- ../figures/quick/as-printed/fig4_dataset_size.png
+- ../figures/quick/as-printed/fig5_6_elements.png
+- ../figures/quick/as-printed/fig7_power.png
+- ../figures/quick/as-printed/fig8_slots.png
+- ../figures/quick/as-printed/fig9_start.png
+- ../figures/quick/as-printed/trajectories.png
+- ../figures/quick/as-printed/qos.png
+- ../figures/quick/as-printed/fading.png
+- ../figures/quick/as-printed/layouts.png
+- ../figures/quick/as-printed/settling.png
+- ../figures/quick/free-space/fig4_dataset_size.png
+- ../figures/quick/free-space/fig5_6_elements.png
+- ../figures/quick/free-space/fig7_power.png
+- ../figures/quick/free-space/fig8_slots.png
+- ../figures/quick/free-space/fig9_start.png
+- ../figures/quick/free-space/trajectories.png
+- ../figures/quick/free-space/qos.png
+- ../figures/quick/free-space/fading.png
+- ../figures/quick/free-space/layouts.png
+- ../figures/quick/free-space/settling.png
+- ../figures/quick/calibration.png

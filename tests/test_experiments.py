@@ -254,6 +254,27 @@ def test_every_committed_figure_is_in_the_figure_index():
         assert (ROOT / notebook).is_file(), (rel, notebook)
 
 
+def test_dvc_plots_show_draws_every_committed_figure_offline(tmp_path):
+    """``dvc plots show`` (both pipelines) renders one image for each committed figure of both
+    profiles, read from the figures themselves, and the page loads nothing from elsewhere (no
+    script or stylesheet from a network address: no machine here reaches one)."""
+    import re
+
+    dvc = Path(sys.executable).with_name("dvc")
+    proc = subprocess.run(
+        [str(dvc), "plots", "show", "-o", str(tmp_path / "plots")], cwd=ROOT, capture_output=True, text=True
+    )
+    assert proc.returncode == 0, proc.stderr
+    html = (tmp_path / "plots" / "index.html").read_text()
+    images = re.findall(r'<img src="([^"]+)"', html)
+    shown = {(tmp_path / "plots" / src).read_bytes() for src in images}
+    committed = sorted((ROOT / "figures").rglob("*.png"))
+    assert committed
+    for png in committed:  # by content: DVC renames the copies it shows
+        assert png.read_bytes() in shown, png.relative_to(ROOT)
+    assert not re.search(r'<(script|link)[^>]+(src|href)="(https?:)?//', html)
+
+
 _RUNTIME = """
 import json, sys
 sys.argv = ["x"]

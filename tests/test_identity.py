@@ -41,7 +41,7 @@ def test_a_comment_or_docstring_edit_keeps_every_key_a_constant_edit_changes_the
         "    # timing starts here\n    t0 = time.perf_counter()\n",
     )
     assert code_version(RUN_MODULES, root) == base
-    _edit(root, "aisle/analysis/plots.py", '"aisle": ("tab:red", "o")', '"aisle": ("tab:pink", "o")')
+    _edit(root, "aisle/analysis/style.py", 'Style("tab:red", "o"', 'Style("tab:pink", "o"')
     assert code_version(RUN_MODULES, root) == base  # no run imports the plots
     _edit(root, "aisle/slot/position.py", "LENGTH_SCALE_M = 100.0", "LENGTH_SCALE_M = 100.5")
     edited = code_version(RUN_MODULES, root)

@@ -7,6 +7,7 @@ import numpy as np
 from ..config import Scenario
 from ..model.energy import flight_power, min_power_speed
 from .maps import AltitudeMap
+from .style import SCHEME_LABEL, SCHEME_STYLE, legend_outside, notes_below, scheme_style, short_label, sweep_notes
 
 __all__ = [
     "scenario_figure",
@@ -18,6 +19,7 @@ __all__ = [
     "calibration_figure",
     "fading_figure",
     "layouts_figure",
+    "settling_figure",
     "SCHEME_STYLE",
 ]
 
@@ -79,7 +81,7 @@ def scenario_figure(scenario: Scenario, amap: AltitudeMap, speeds_mps: np.ndarra
 
     if speeds_mps is None:
         speeds_mps = np.linspace(0.0, scenario.v_max_mps * 1.5, 301)
-    fig, axes = plt.subplots(2, 2, figsize=(11, 9), constrained_layout=True)
+    fig, axes = plt.subplots(2, 2, figsize=(11.5, 9.5), constrained_layout=True)
     ax = axes[0, 0]
     _draw_sites(ax, scenario, labels=True, irs_altitude=True)
     ax.set(
@@ -90,13 +92,17 @@ def scenario_figure(scenario: Scenario, amap: AltitudeMap, speeds_mps: np.ndarra
         title="Area",
         aspect="equal",
     )
-    ax.legend(loc="upper left", fontsize=8)
 
     extent = (0.0, scenario.area_m[0], 0.0, scenario.area_m[1])
     z = amap.positions[0, 0, 2]
     for ax, data, label, title in (
         (axes[0, 1], amap.sum_rate, "sum rate (bit/s/Hz)", f"Best-association sum rate, equal powers, z = {z:g} m"),
-        (axes[1, 0], amap.irs_share, "IRS share of |Q|^2", f"IRS share of the gain (best association), z = {z:g} m"),
+        (
+            axes[1, 0],
+            amap.irs_share,
+            "IRS paths' share of the channel power gain $|Q|^2$",
+            f"IRS share of the gain (best association), z = {z:g} m",
+        ),
     ):
         im = ax.imshow(data, origin="lower", extent=extent, cmap="viridis", aspect="equal")
         fig.colorbar(im, ax=ax, label=label, shrink=0.85)
@@ -106,15 +112,16 @@ def scenario_figure(scenario: Scenario, amap: AltitudeMap, speeds_mps: np.ndarra
     ax = axes[1, 1]
     v = np.column_stack([speeds_mps, np.zeros_like(speeds_mps)])
     for model, style in (("paper", "-"), ("exact", "--")):
-        label = "eq. (15)" + (f", floor {scenario.v_min_mps:g} m/s" if model == "paper" else "")
+        label = f"paper's flight power, eq. (15), speed floor {scenario.v_min_mps:g} m/s"
         if model == "exact":
-            label = "exact (Zeng et al. 2019)"
+            label = "exact flight power (Zeng et al. 2019)"
         ax.plot(speeds_mps, flight_power(scenario, v, model), style, label=label)
         v_star = min_power_speed(scenario, model)
-        ax.plot([v_star], flight_power(scenario, np.array([v_star, 0.0]), model), "o", color="k", ms=4)
+        p_star = flight_power(scenario, np.array([v_star, 0.0]), model)
+        ax.plot([v_star], p_star, "o", color="k", ms=4, label="minimum-power speed")
     ax.axvline(scenario.v_max_mps, color="gray", lw=0.8, ls=":", label="V_max")
     ax.set(xlabel="horizontal speed (m/s)", ylabel="flight power (W)", title="Flight power", ylim=(100, None))
-    ax.legend(fontsize=8)
+    legend_outside(fig, axes)
     return fig
 
 
@@ -136,14 +143,14 @@ def slot_solvers_figure(traces: dict, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
     ax = axes[0, 0]
     for (model, tr), color in zip(traces.items(), ("tab:blue", "tab:orange"), strict=False):
         h = tr["history"]
-        ax.plot(np.arange(len(h)), h * 1e3, "o-", color=color, ms=3, label=f"P2 ({model} energy model)")
-        ax.axhline(tr["dense_ee"] * 1e3, color=color, ls="--", lw=1, label=f"dense search ({model})")
+        ax.plot(np.arange(len(h)), h * 1e3, "o-", color=color, ms=3, label=f"P2, {model} energy model")
+        ax.axhline(tr["dense_ee"] * 1e3, color=color, ls="--", lw=1, label=f"dense search, {model} energy model")
     ax.set(
         xlabel="convex step (Dinkelbach + SCA)",
-        ylabel="slot EE (mbit/J/Hz)",
+        ylabel="slot EE ($10^{-3}$ bit/J/Hz)",
         title="P2 climbs to the dense-search optimum",
     )
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="lower right")
 
     ax = axes[0, 1]
     h = np.array(p3_run.history) / np.log(2)
@@ -159,20 +166,27 @@ def slot_solvers_figure(traces: dict, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
             color=plt.cm.viridis(k / max(1, len(set(z)) - 1 or 1)),
             label=f"penalised objective, ζ = {zz:g}",
         )
-    ax.axhline(p3_exact.sum_rate, color="k", ls="--", lw=1, label="exact optimum (every order)")
-    ax.axhline(p3_run.sum_rate, color="tab:red", ls=":", lw=1.2, label="SCA result, sum rate")
+    ax.axhline(p3_exact.sum_rate, color="0.6", ls="-", lw=3.5, label="exact optimum (every order)", zorder=1)
+    ax.axhline(p3_run.sum_rate, color="tab:red", ls="--", lw=1.2, label="penalty SCA's result (its sum rate)")
     ax.set(
-        xlabel="convex step (each level restarts its objective)",
-        ylabel="bit/s/Hz",
+        xlabel="convex step (each penalty level restarts its objective)",
+        ylabel="sum rate (bit/s/Hz)",
         title="P3: penalty SCA from the paper's initial point",
     )
-    ax.legend(fontsize=7)
+    from matplotlib.ticker import MaxNLocator
+
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.legend(fontsize=7, loc="lower right")
 
     ax = axes[1, 0]
-    for method, style in (("exact", "k--"), ("penalty_sca", "o-")):
+    names = {"exact": "exact optimum", "penalty_sca": "penalty SCA (the paper's P3)"}
+    for method, kw in (
+        ("exact", dict(color="0.6", ls="-", lw=3.5, zorder=1)),
+        ("penalty_sca", dict(color="tab:blue", ls="--", marker="o", ms=4, lw=1.2)),
+    ):
         d = sweep[sweep.method == method]
         ok = d[d.floor_met]
-        ax.plot(ok.min_rate, ok.sum_rate, style, ms=4, label=f"{method}, floor met")
+        ax.plot(ok.min_rate, ok.sum_rate, label=f"{names.get(method, method)}, floor met", **kw)
         bad = d[~d.floor_met]
         if method == "exact" and len(bad):
             ax.plot(
@@ -184,11 +198,11 @@ def slot_solvers_figure(traces: dict, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
                 label="no split meets the floor: reported, best split without it",
             )
     ax.set(
-        xlabel="rate floor noma.min_rate (bit/s/Hz per user)",
+        xlabel="rate floor R_min per user (bit/s/Hz)",
         ylabel="sum rate (bit/s/Hz)",
         title="What a per-user rate floor costs",
     )
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="center right")
 
     ax = axes[1, 1]
     floor = 1e-10
@@ -203,18 +217,19 @@ def slot_solvers_figure(traces: dict, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
         ylabel="count",
         title="Gaps to the oracles",
     )
+    ax.yaxis.set_major_locator(MaxNLocator(integer=True))
     ax.legend(fontsize=7)
     return fig
 
 
 def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
     """Each scheme's path on the area map with users and IRSs, its altitude, the user it serves
-    (the one with the highest rate) and its slot EE against time.
+    (the one with the highest rate) and its slot EE against time; one legend below the panels.
 
     Parameters
     ----------
     scenario : Scenario
-    episodes : dict of name -> Episode
+    episodes : dict of scheme name (``aisle.schemes.SCHEMES``) -> Episode
     title : str
 
     Returns
@@ -223,29 +238,31 @@ def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
     """
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(2, 2, figsize=(12, 9), constrained_layout=True)
+    fig, axes = plt.subplots(2, 2, figsize=(12, 9.5), constrained_layout=True)
     ax = axes[0, 0]
     _draw_sites(ax, scenario, labels=True)
-    for name, ep in episodes.items():
+    shift = 0.25 / max(1, len(episodes))
+    for k, (name, ep) in enumerate(episodes.items()):
+        st = scheme_style(name, line=False)
+        kw = dict(color=st["color"], lw=1.6 if SCHEME_STYLE.get(name) and SCHEME_STYLE[name].hollow else 1.2)
+        kw["ls"] = "--" if SCHEME_STYLE.get(name) and SCHEME_STYLE[name].hollow else "-"
+        label = f"{st['label']}: {ep.total_ee:.3f} bit/J/Hz"
         p = ep.positions
-        (line,) = ax.plot(p[:, 0], p[:, 1], lw=1.2, label=f"{name} ({ep.total_ee:.3f} bit/J/Hz)")
-        ax.plot(p[-1, 0], p[-1, 1], "s", color=line.get_color(), ms=5)
+        ax.plot(p[:, 0], p[:, 1], label=label, **kw)
+        ax.plot(p[-1, 0], p[-1, 1], ls="none", marker=st["marker"], color=st["color"], ms=7)
+        t = np.arange(1, ep.slots + 1)
+        axes[0, 1].plot(t, ep.positions[1:, 2], label=label, **kw)
+        served = np.argmax(ep.rates_bps_hz, axis=1)
+        axes[1, 0].step(t, served + (k - (len(episodes) - 1) / 2) * shift, where="post", label=label, **kw)
+        axes[1, 1].plot(t, ep.ee, label=label, **kw)
     ax.set(
         xlim=(-10, scenario.area_m[0] + 10),
         ylim=(-10, scenario.area_m[1] + 10),
         xlabel="x (m)",
         ylabel="y (m)",
-        title="Paths (square: last position)",
+        title="Paths (marker: last position)",
         aspect="equal",
     )
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=8)
-    shift = 0.25 / max(1, len(episodes))
-    for k, (name, ep) in enumerate(episodes.items()):
-        t = np.arange(1, ep.slots + 1)
-        axes[0, 1].plot(t, ep.positions[1:, 2], lw=1.2, label=name)
-        served = np.argmax(ep.rates_bps_hz, axis=1)
-        axes[1, 0].step(t, served + (k - (len(episodes) - 1) / 2) * shift, where="post", lw=1.2, label=name)
-        axes[1, 1].plot(t, ep.ee, lw=1.2, label=name)
     axes[0, 1].set(
         xlabel="slot", ylabel="altitude (m)", title="Altitude", ylim=(scenario.z_min_m - 5, scenario.z_max_m + 5)
     )
@@ -257,34 +274,10 @@ def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
         ylim=(-0.5, scenario.n_users - 0.5),
     )
     axes[1, 1].set(xlabel="slot", ylabel="slot EE (bit/J/Hz)", title="Slot energy efficiency")
-    for ax in (axes[0, 1], axes[1, 0], axes[1, 1]):
-        ax.legend(fontsize=8)
+    legend_outside(fig, axes, ncol=3)
     if title:
         fig.suptitle(title)
     return fig
-
-
-#: One colour and marker per scheme, the same in every figure.
-SCHEME_STYLE = {
-    "aisle": ("tab:red", "o"),
-    "upper_bound": ("k", "s"),
-    "fsd": ("tab:blue", "^"),
-    "tdq": ("tab:green", "v"),
-    "tps": ("tab:purple", "D"),
-    "random": ("tab:gray", "x"),
-    "hover": ("tab:brown", "+"),
-    "planned": ("tab:orange", "*"),
-}
-SCHEME_LABEL = {
-    "aisle": "AISLE",
-    "upper_bound": "upper bound (per-slot greedy)",
-    "fsd": "FSD",
-    "tdq": "TDQ",
-    "tps": "TPS",
-    "random": "random association",
-    "hover": "hover",
-    "planned": "planned (whole trajectory)",
-}
 
 
 def common_seeds(df, x: str = "x_label"):
@@ -298,11 +291,6 @@ def common_seeds(df, x: str = "x_label"):
         seeds = set.intersection(*(set(s) for _, s in g.groupby(x, sort=False).seed))
         keep.append(g[g.seed.isin(seeds)])
     return df.loc[sorted(i for part in keep for i in part.index)] if keep else df
-
-
-def _style(scheme):
-    colour, marker = SCHEME_STYLE.get(scheme, ("tab:cyan", "."))
-    return dict(color=colour, marker=marker, label=SCHEME_LABEL.get(scheme, scheme))
 
 
 def fig4_figure(curves, points, line: str = "upper_bound"):
@@ -325,7 +313,7 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
         for scheme, g in curves[curves.expert_pairs == size].groupby("scheme", sort=False):
             seeds = g.seed.nunique()
             g = g.groupby("episode").total_ee
-            st = _style(scheme)
+            st = scheme_style(scheme)
             ax.plot(g.mean().index, g.mean().values, color=st["color"], lw=1.1, label=st["label"])
             if seeds > 1:  # the band: min to max over the training seeds
                 ax.fill_between(g.min().index, g.min().values, g.max().values, color=st["color"], alpha=0.18, lw=0)
@@ -335,15 +323,13 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
         if not ax.get_title():
             ax.set_title(f"({chr(97 + k)}) {size} expert pairs")
         ax.set(xlabel="training episode", ylabel="total EE (bit/J/Hz)")
-        if k == 0:
-            ax.legend(fontsize=7)
     ax = axes[len(sizes)]
     for scheme, g in points[points.expert_pairs.notna()].groupby("scheme", sort=False):
         g = g.astype({"converge_episode": float}).groupby("expert_pairs")
         g = g.agg(conv=("converge_episode", "mean"), episodes=("training_episodes", "mean"))
-        st = _style(scheme)
+        st = scheme_style(scheme)
         conv = g.conv.to_numpy(float)
-        ax.plot(g.index, conv, color=st["color"], marker=st["marker"], label=st["label"])
+        ax.plot(g.index, conv, **st)
         miss = np.isnan(conv)
         if miss.any():  # never settled: drawn hollow at the whole training
             ax.plot(
@@ -363,63 +349,68 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
     from matplotlib.ticker import MaxNLocator
 
     ax.yaxis.set_major_locator(MaxNLocator(integer=True))
-    ax.legend(fontsize=7)
     for ax in axes[n:]:
         ax.set_visible(False)
+    legend_outside(fig, axes[:n])
     return fig
 
 
 def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),), title: str = ""):
     """Each scheme's mean (over seeds) of each panel's column against the sweep value; a
-    categorical sweep (starts) is drawn as grouped bars."""
+    categorical sweep (starts) is drawn as grouped bars. The legend sits beside the panels; under
+    them, what the lines cannot show (:func:`aisle.analysis.style.sweep_notes`, for the first
+    panel) and what the error bars mean."""
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 4.2), constrained_layout=True, squeeze=False)
+    fig, axes = plt.subplots(
+        1, len(panels), figsize=(5.6 * len(panels) + 2.2, 4.4), constrained_layout=True, squeeze=False
+    )
     categorical = bool(df.x.map(lambda v: isinstance(v, (list, tuple))).any())
     labels = list(dict.fromkeys(df.x_label))
     schemes = list(dict.fromkeys(df.scheme))
+    key = "x_label" if categorical else "x"
+    means = {}
     for ax, (col, ylabel) in zip(axes.ravel(), panels, strict=False):
-        if categorical:
-            width = 0.8 / max(1, len(schemes))
-            for k, scheme in enumerate(schemes):
-                grp = df[df.scheme == scheme].groupby("x_label", sort=False)[col]
-                lo, hi, n = (f().reindex(labels) for f in (grp.min, grp.max, grp.count))
-                g = common_seeds(df[df.scheme == scheme]).groupby("x_label", sort=False)[col].mean().reindex(labels)
-                st = _style(scheme)
+        width = 0.8 / max(1, len(schemes))
+        for k, scheme in enumerate(schemes):
+            grp = df[df.scheme == scheme].groupby(key, sort=False)[col]
+            lo, hi, n = grp.min(), grp.max(), grp.count()
+            g = common_seeds(df[df.scheme == scheme]).groupby(key, sort=False)[col].mean()
+            if categorical:
+                lo, hi, n, g = (v.reindex(labels) for v in (lo, hi, n, g))
                 pos = np.arange(len(labels)) + (k - (len(schemes) - 1) / 2) * width
+                st = scheme_style(scheme, line=False)
                 ax.bar(pos, g.values, width, color=st["color"], label=st["label"])
-                many = (n > 1).to_numpy()
-                if many.any():  # min to max over the training seeds (the default point)
-                    err = np.vstack([(g - lo).to_numpy()[many], (hi - g).to_numpy()[many]])
-                    ax.errorbar(pos[many], g.to_numpy()[many], yerr=err, fmt="none", ecolor="k", capsize=2, lw=0.8)
+            else:
+                g = g.sort_index()
+                lo, hi, n = lo.reindex(g.index), hi.reindex(g.index), n.reindex(g.index)
+                pos = g.index.astype(float).to_numpy()
+                st = scheme_style(scheme)
+                ax.plot(pos, g.values, **st)
+            if col == panels[0][0]:
+                means[scheme] = g.astype(float)
+            many = (n > 1).to_numpy()
+            if many.any():  # min to max over the training seeds (the default point)
+                err = np.vstack([(g - lo).to_numpy()[many], (hi - g).to_numpy()[many]])
+                ecolor = "k" if categorical else st["color"]
+                ax.errorbar(pos[many], g.to_numpy()[many], yerr=err, fmt="none", ecolor=ecolor, capsize=3, lw=0.9)
+        if categorical:
             ax.set_xticks(np.arange(len(labels)), labels)
-        else:
-            for scheme in schemes:
-                grp = df[df.scheme == scheme].groupby("x")[col]
-                lo, hi, n = grp.min(), grp.max(), grp.count()
-                g = common_seeds(df[df.scheme == scheme]).groupby("x")[col].mean()
-                st = _style(scheme)
-                ax.plot(g.index.astype(float), g.values, **st)
-                many = (n > 1).to_numpy()
-                if many.any():  # min to max over the training seeds (the default point)
-                    x = g.index.astype(float).to_numpy()[many]
-                    err = np.vstack([(g - lo).to_numpy()[many], (hi - g).to_numpy()[many]])
-                    ax.errorbar(x, g.to_numpy()[many], yerr=err, fmt="none", ecolor=st["color"], capsize=3, lw=1)
         ax.set(xlabel=x_label, ylabel=ylabel)
         ax.grid(alpha=0.3)
-    axes.ravel()[0].legend(fontsize=7)
+    legend_outside(fig, axes, where="right")
     if title:
         fig.suptitle(title)
+    import pandas as pd
+
+    notes = sweep_notes(pd.DataFrame(means)) if means else []
     seeds = int(df.groupby(["scheme", "x_label"]).seed.nunique().max()) if len(df) else 1
     if seeds > 1:
-        fig.text(
-            0.002,
-            0.002,
-            f"lines: the seeds every point has; bars: min to max over {seeds} training seeds",
-            fontsize=7,
-            color="0.35",
-            va="bottom",
+        notes.append(
+            f"{'bars' if categorical else 'lines'}: the seeds every point has; "
+            f"error bars: min to max over {seeds} training seeds"
         )
+    notes_below(fig, notes)
     return fig
 
 
@@ -432,13 +423,15 @@ def qos_figure(df):
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.2), constrained_layout=True)
     for scheme, g in df.groupby("scheme", sort=False):
         g = g.groupby("min_rate_bps_hz")[cols].mean()
-        st = _style(scheme)
+        st = scheme_style(scheme)
         for ax, c in zip(axes, cols, strict=False):
             ax.plot(g.index, g[c], **st)
     floors = np.sort(df.min_rate_bps_hz.unique())
     axes[1].plot(floors, floors, "k:", lw=1, label="the floor")
     axes[0].set(xlabel="rate floor per user (bit/s/Hz)", ylabel="total EE (bit/J/Hz)", title="Total EE")
-    axes[1].set(xlabel="rate floor per user (bit/s/Hz)", ylabel="bit/s/Hz", title="Weakest user's mean rate")
+    axes[1].set(
+        xlabel="rate floor per user (bit/s/Hz)", ylabel="mean rate (bit/s/Hz)", title="Weakest user's mean rate"
+    )
     axes[2].set(
         xlabel="rate floor per user (bit/s/Hz)",
         ylabel="share of slots",
@@ -448,7 +441,7 @@ def qos_figure(df):
     for ax in axes:
         ax.xaxis.set_major_locator(plt.MaxNLocator(5))
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
+    legend_outside(fig, axes)
     return fig
 
 
@@ -486,7 +479,7 @@ def calibration_figure(claims, trap, paper: dict, readings: dict | None = None):
     for name, beta in (readings or {}).items():
         axes[0, 0].axvline(beta, color="0.5", lw=0.8, ls=":")
         axes[0, 0].annotate(name, (beta, 1.0), xycoords=("data", "axes fraction"), rotation=90, va="top", fontsize=7)
-    axes[0, 0].legend(fontsize=7)
+    legend_outside(fig, axes[0, 0])
     ax = axes[1, 2]
     if len(trap):
         pivot = trap.pivot_table(index="elements", columns="beta", values="ratio", aggfunc="mean").sort_index()
@@ -496,7 +489,11 @@ def calibration_figure(claims, trap, paper: dict, readings: dict | None = None):
         for (i, j), v in np.ndenumerate(pivot.values):
             ax.text(j, i, f"{v:.2f}", ha="center", va="center", color="w", fontsize=8)
         fig.colorbar(im, ax=ax, label="planned / upper bound")
-        ax.set(xlabel="β", ylabel="elements", title="the trap: whole-trajectory plan over per-slot greedy")
+        ax.set(
+            xlabel="β (path gain at 1 m)",
+            ylabel="elements (J_b = J_I)",
+            title="the trap: whole-trajectory plan over per-slot greedy",
+        )
     else:
         ax.set_visible(False)
     return fig
@@ -504,25 +501,25 @@ def calibration_figure(claims, trap, paper: dict, readings: dict | None = None):
 
 def fading_figure(df, x_label: str = "reflecting elements (J_b = J_I)"):
     """Each scheme's designed episode under Rician NLoS draws against the sweep value: total EE
-    (the faded mean with its 5-95 % band; the LoS design dashed) and the share of user-slots below
-    R_min (faded, and the design's dashed)."""
+    (the faded mean with its 5-95 % band; the LoS design dotted) and the share of user-slots below
+    R_min (faded, and the design's dotted)."""
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 2, figsize=(11.2, 4.2), constrained_layout=True)
     for scheme, g in df.groupby("scheme", sort=False):
         g = g.groupby("x").mean(numeric_only=True).sort_index()
-        st = _style(scheme)
+        st = scheme_style(scheme)
         x = g.index.astype(float)
         axes[0].plot(x, g.faded_mean_total_ee, **st)
         axes[0].fill_between(x, g.faded_p05_total_ee, g.faded_p95_total_ee, color=st["color"], alpha=0.15, lw=0)
-        axes[0].plot(x, g.los_total_ee, color=st["color"], ls="--", lw=0.9)
+        axes[0].plot(x, g.los_total_ee, color=st["color"], ls=":", lw=1.0)
         axes[1].plot(x, g.faded_outage, **st)
-        axes[1].plot(x, g.los_outage, color=st["color"], ls="--", lw=0.9)
-    axes[0].set(xlabel=x_label, ylabel="total EE (bit/J/Hz)", title="Rician draws: mean, 5-95 % (LoS design dashed)")
+        axes[1].plot(x, g.los_outage, color=st["color"], ls=":", lw=1.0)
+    axes[0].set(xlabel=x_label, ylabel="total EE (bit/J/Hz)", title="Rician draws: mean, 5-95 % (LoS design dotted)")
     axes[1].set(xlabel=x_label, ylabel="share of served user-slots below R_min", ylim=(-0.03, 1.03), title="Outage")
     for ax in axes:
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=7)
+    legend_outside(fig, axes)
     return fig
 
 
@@ -535,7 +532,7 @@ def layouts_figure(df, reference: str = "planned"):
     schemes = [s for s in dict.fromkeys(df.scheme) if s in ee]
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.4), constrained_layout=True)
     for k, scheme in enumerate(schemes):
-        st = _style(scheme)
+        st = scheme_style(scheme)
         vals = ee[scheme].dropna()
         axes[0].plot(np.full(len(vals), k), vals.values, ls="none", marker=st["marker"], color=st["color"], alpha=0.7)
         axes[0].plot([k - 0.3, k + 0.3], [vals.median()] * 2, color="k", lw=1.5)
@@ -546,11 +543,68 @@ def layouts_figure(df, reference: str = "planned"):
             )
             axes[1].plot([k - 0.3, k + 0.3], [ratio.median()] * 2, color="k", lw=1.5)
     for ax in axes:
-        ax.set_xticks(
-            range(len(schemes)), [_style(s)["label"].split(" (")[0] for s in schemes], rotation=30, ha="right"
-        )
+        ax.set_xticks(range(len(schemes)), [short_label(s) for s in schemes], rotation=30, ha="right")
         ax.grid(alpha=0.3, axis="y")
     axes[0].set(ylabel="total EE (bit/J/Hz)", title=f"the default point over {len(ee)} user layouts (bar: median)")
     axes[1].axhline(1.0, color="0.4", lw=0.8, ls="--")
     axes[1].set(ylabel=f"total EE / {reference}'s at the same layout", title=f"against {reference}")
+    return fig
+
+
+def settling_figure(curves, points, fixed_episodes: int):
+    """Trained schemes until they settle: (a) each scheme's training curve under the cap (the fixed
+    count dotted, a marker where each stopped); (b) the greedy evaluation's total EE after the
+    fixed count and after settling, side by side (hatched: the training had not settled).
+    ``curves`` and ``points`` as :func:`aisle.experiments.figures.settling_data` returns them."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(13, 4.6), constrained_layout=True)
+    ax = axes[0]
+    schemes = list(dict.fromkeys(points.scheme))
+    for scheme in schemes:
+        st = scheme_style(scheme, line=False)
+        c = curves[(curves.scheme == scheme) & (curves.run == "settled")]
+        for _seed, g in c.groupby("seed"):
+            ax.plot(g.episode, g.total_ee, color=st["color"], lw=1.0, label=st["label"])
+            ax.plot(g.episode.iloc[-1], g.total_ee.iloc[-1], ls="none", marker=st["marker"], color=st["color"], ms=7)
+    ax.axvline(fixed_episodes - 1, color="0.4", ls=":", lw=1.0, label=f"the figures' fixed count ({fixed_episodes})")
+    ax.set(xlabel="training episode", ylabel="total EE (bit/J/Hz)", title="(a) training until settled (marker: stop)")
+    ax.grid(alpha=0.3)
+    ax = axes[1]
+    width = 0.38
+    for k, scheme in enumerate(schemes):
+        st = scheme_style(scheme, line=False)
+        for j, run in enumerate(("fixed", "settled")):
+            g = points[(points.scheme == scheme) & (points.run == run)]
+            if g.empty:
+                continue
+            ok = bool(g.settled.all())
+            pos = k + (j - 0.5) * width
+            filled = run == "settled"
+            ax.bar(
+                pos,
+                g.total_ee.mean(),
+                width,
+                color=st["color"] if filled else "none",
+                edgecolor=("0.15" if filled else st["color"]) if not ok else st["color"],
+                hatch=None if ok else "//",
+                lw=1.2,
+            )
+            ax.annotate(
+                f"{int(g.training_episodes.max())} ep.",
+                (pos, g.total_ee.mean()),
+                textcoords="offset points",
+                xytext=(0, 3),
+                ha="center",
+                fontsize=7,
+            )
+    ax.set_xticks(range(len(schemes)), [short_label(s) for s in schemes])
+    ax.set(
+        ylabel="total EE, greedy evaluation (bit/J/Hz)", title="(b) after the fixed count (open) and settled (filled)"
+    )
+    ax.grid(alpha=0.3, axis="y")
+    from matplotlib.patches import Patch
+
+    key = Patch(facecolor="none", edgecolor="0.3", hatch="//", label="hatched: training not settled at its end")
+    legend_outside(fig, axes, where="right", extra=[key])
     return fig

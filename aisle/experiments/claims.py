@@ -17,20 +17,12 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.plots import common_seeds
+from ..analysis.style import SCHEME_LABEL, short_label
 
 __all__ = ["claims_table", "claims_markdown", "write_claims", "readings_table", "readings_markdown", "write_readings"]
 
 _PAPER_ORDER = ["aisle", "fsd", "tdq", "tps"]
-_NAMES = {
-    "aisle": "AISLE",
-    "fsd": "FSD",
-    "tdq": "TDQ",
-    "tps": "TPS",
-    "upper_bound": "upper bound",
-    "random": "random",
-    "planned": "planned",
-    "hover": "hover",
-}
+_NAMES = {s: short_label(s) for s in SCHEME_LABEL}
 
 
 def _sweep(figures_dir: Path, name: str) -> pd.DataFrame:
@@ -273,6 +265,26 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             if ratio > 1
             else "The trajectory-level plan does not beat the per-slot greedy run here.",
         )
+    # the ordering once every trained scheme has trained until it settled (the settling figure)
+    if (d / "settling.csv").is_file():
+        st = pd.read_csv(d / "settling.csv")
+        done = st[st.run == "settled"].groupby("scheme", sort=False)
+        ee = done.total_ee.mean()
+        order = [s for s in ee.sort_values(ascending=False).index if s in _PAPER_ORDER]
+        if order:
+            eps = done.training_episodes.max()
+            ok = done.settled.all()
+            how = ", ".join(
+                f"{_NAMES[s]} {ee[s]:.2f} ({eps[s]} episodes{'' if ok[s] else ', not settled'})" for s in order
+            )
+            add(
+                "scheme ordering with every learned scheme trained until it settles (default point)",
+                "settling",
+                "AISLE > FSD ≈ TDQ > TPS",
+                " > ".join(_NAMES[s] for s in order),
+                f"Total EE after training on until the last episodes settle or the cap: {how}. "
+                "One training seed, one layout: the criterion and the cap are in figures.settling and docs/model.md.",
+            )
     # the orderings across user layouts (the layouts figure), k of K with a 95 % interval
     if (d / "layouts_claims.csv").is_file():
         lay = pd.read_csv(d / "layouts_claims.csv")

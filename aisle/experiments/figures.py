@@ -31,11 +31,11 @@ __all__ = [
     "sweep_outputs",
     "trajectories_data",
     "episode_table",
+    "settling_data",
     "qos_data",
     "fading_data",
     "figure_metrics",
     "write_outputs",
-    "wide",
     "X_LABEL",
 ]
 
@@ -45,7 +45,7 @@ X_LABEL = {
     "fig5_6_elements": "reflecting elements (J_b = J_I)",
     "fig7_power": "p_max (dBm)",
     "fig8_slots": "slots T",
-    "fig9_start": "UAV start",
+    "fig9_start": "UAV start (x, y) (m)",
     "qos": "rate floor (bit/s/Hz)",
 }
 
@@ -185,6 +185,49 @@ def fig4_data(runs_dir: str | Path, reading: str | None = None) -> tuple[pd.Data
     return pd.DataFrame(curves), points.reset_index(drop=True)
 
 
+def settling_data(runs_dir: str | Path, window: int, tol: float, reading: str | None = None):
+    """The settling figure: each trained scheme at the default point trained for the fixed count
+    (``learning.episodes``) and until it settled (or the cap), its training curve and its greedy
+    evaluation. ``settled``: the last ``window`` training episodes lie within ``tol`` of their
+    mean (:func:`aisle.learning.log.settled`, the rule that stops the capped training), checked on
+    each run's own curve.
+
+    Returns
+    -------
+    curves : DataFrame
+        scheme, run ("fixed" or "settled"), seed, episode, total_ee.
+    points : DataFrame
+        scheme, run, seed, cap (None for the fixed count), training_episodes, settled, total_ee.
+    """
+    from ..learning.log import settled
+
+    runs_dir = Path(runs_dir)
+    df = load_index(runs_dir, reading)
+    df = df[(df.figure == "settling") & df.train_key.notna()]
+    curves, points = [], []
+    for _, r in df.iterrows():
+        with open(runs_dir / "train" / r.train_key / "training.csv", newline="") as fh:
+            log = [{"episode": int(row["episode"]), "total_ee": float(row["total_ee"])} for row in csv.DictReader(fh)]
+        fixed = r.x is None or (isinstance(r.x, float) and np.isnan(r.x))
+        run = "fixed" if fixed else "settled"
+        curves += [{"scheme": r.scheme, "run": run, "seed": r.seed, **row} for row in log]
+        points.append(
+            {
+                "scheme": r.scheme,
+                "run": run,
+                "seed": r.seed,
+                "cap": None if fixed else int(r.x),
+                "training_episodes": int(r.training_episodes),
+                "settled": settled(log, window, tol),
+                "total_ee": r.total_ee,
+            }
+        )
+    points = pd.DataFrame(points)
+    if len(points):
+        points["cap"] = points["cap"].astype("Int64")  # integers, empty for the fixed count
+    return pd.DataFrame(curves), points
+
+
 def trajectories_data(runs_dir: str | Path, start_xyz, reading: str | None = None) -> dict[str, Episode]:
     """Every scheme's evaluation episode at the default point (seed 0 or the first seed)."""
     runs_dir = Path(runs_dir)
@@ -286,10 +329,10 @@ def fading_data(
     return pd.DataFrame(rows)
 
 
-#: Panels of a sweep figure: column, axis label, and the name of its wide table for ``dvc plots``.
+#: Panels of a sweep figure: column and axis label.
 SWEEP_PANELS = {
-    "total_ee": ("total EE (bit/J/Hz)", "plot"),
-    "avg_effective_throughput": ("average effective throughput (bit/s/Hz)", "throughput_plot"),
+    "total_ee": "total EE (bit/J/Hz)",
+    "avg_effective_throughput": "average effective throughput (bit/s/Hz)",
 }
 
 
@@ -298,17 +341,15 @@ def sweep_outputs(
     figure: str,
     out_dir: str | Path | None,
     panels=("total_ee",),
-    plot_tables: bool = True,
     reading: str | None = None,
 ) -> pd.DataFrame:
     """A sweep figure end to end (Figs. 5-9): its data, one panel per column of ``panels`` against
-    the sweep's x, metrics for total EE and effective throughput, and (``plot_tables``, for a
-    numeric x) a wide table per panel; written by :func:`write_outputs`. Returns the tidy table."""
+    the sweep's x, and metrics for total EE and effective throughput; written by
+    :func:`write_outputs`. Returns the tidy table."""
     df = sweep_data(runs_dir, figure, reading)
-    fig = plots.sweep_figure(df, X_LABEL[figure], tuple((c, SWEEP_PANELS[c][0]) for c in panels))
+    fig = plots.sweep_figure(df, X_LABEL[figure], tuple((c, SWEEP_PANELS[c]) for c in panels))
     metrics = {c: figure_metrics(df, c) for c in SWEEP_PANELS}
-    tables = {SWEEP_PANELS[c][1]: wide(plots.common_seeds(df), "x", c) for c in panels} if plot_tables else None
-    write_outputs(out_dir, figure, fig, df, metrics, tables, reading=df.reading.iloc[0] if len(df) else reading)
+    write_outputs(out_dir, figure, fig, df, metrics, reading=df.reading.iloc[0] if len(df) else reading)
     return df
 
 
@@ -321,23 +362,18 @@ def figure_metrics(df: pd.DataFrame, value: str = "total_ee") -> dict:
     return out
 
 
-def wide(df: pd.DataFrame, index: str, value: str, columns: str = "scheme") -> pd.DataFrame:
-    """Means over seeds, one column per scheme (what ``dvc plots`` draws)."""
-    return df.pivot_table(index=index, columns=columns, values=value, aggfunc="mean", sort=False).reset_index()
-
-
 def write_outputs(
     out_dir: str | Path | None,
     name: str,
     fig,
     table: pd.DataFrame,
     metrics: dict,
-    plot_tables: dict | None = None,
+    tables: dict | None = None,
     reading: str | None = None,
 ) -> list[Path]:
     """``<out_dir>/<name>.png``, ``.pdf``, ``.csv`` (every number plotted, tidy) and ``.json``
-    (the headline numbers: DVC metrics), and ``<name>_<key>.csv`` for each of ``plot_tables`` (wide
-    tables for ``dvc plots``). Nothing when ``out_dir`` is None (an interactive run: the notebook
+    (the headline numbers: DVC metrics), and ``<name>_<key>.csv`` for each of ``tables`` (a
+    figure's second table). Nothing when ``out_dir`` is None (an interactive run: the notebook
     only shows its figure). A ``reading`` is written in the figure's corner and in the PNG's and
     PDF's metadata."""
     if reading is not None:
@@ -352,7 +388,7 @@ def write_outputs(
     fig.savefig(paths[1], metadata={"Creator": None, "Producer": None, "CreationDate": None, "Title": about})
     table.to_csv(paths[2], index=False)
     paths[3].write_text(json.dumps(metrics, indent=2, sort_keys=True, default=float) + "\n")
-    for key, t in (plot_tables or {}).items():
+    for key, t in (tables or {}).items():
         paths.append(out_dir / f"{name}_{key}.csv")
         t.to_csv(paths[-1], index=False)
     return paths

@@ -43,19 +43,13 @@ FIGURE_NOTEBOOKS = (
     "qos",
     "fading",
     "layouts",
+    "settling",
 )
 #: tables a figure notebook writes beside its own CSV
 _TABLES = {"layouts": ("layouts_claims.csv",)}
 #: the params section a figure stage depends on, where it is not ``figures.<name>``
 _FIGURE_PARAMS = {"fading": "notebooks.fading"}
 _MODEL_SECTIONS = ["scenario", "channel", "energy", "noma", "metrics", "learning", "planning"]
-_PLOTS = {  # wide CSV -> (x column, title)
-    "fig4_dataset_size_plot.csv": ("episode", "Fig. 4: total EE per training episode"),
-    "fig5_6_elements_plot.csv": ("x", "Fig. 5: total EE against elements"),
-    "fig5_6_elements_throughput_plot.csv": ("x", "Fig. 6: average effective throughput against elements"),
-    "fig7_power_plot.csv": ("x", "Fig. 7: total EE against p_max"),
-    "fig8_slots_plot.csv": ("x", "Fig. 8: total EE against T"),
-}
 
 
 def notebook_modules(name: str) -> list[str]:
@@ -112,7 +106,6 @@ def _figure_stages(profile: str) -> dict:
         fig_dir = f"{root_dir}/{reading}"
         for name in FIGURE_NOTEBOOKS:
             outs = [{f"{fig_dir}/{name}.{ext}": {"cache": False}} for ext in ("png", "pdf", "csv")]
-            outs += [{f"{fig_dir}/{csv}": {"cache": False}} for csv in _PLOTS if csv.startswith(name + "_")]
             outs += [{f"{fig_dir}/{csv}": {"cache": False}} for csv in _TABLES.get(name, ())]
             stages[f"{name}.{reading}"] = {
                 "cmd": _notebook_cmd(
@@ -234,11 +227,11 @@ def pipeline(profile: str) -> dict:
     if profile == "paper":
         stages.update(_exploration_stages())
     stages.update(_figure_stages(profile))
-    fig_dir = "figures" if profile == "paper" else f"../figures/{profile}"  # plots: relative to the file
+    # `dvc plots show`: every figure the stages draw, as the image itself (all its series, drawn as
+    # the notebook draws them; no Vega, so the page needs no network); paths relative to the file
+    rel = "" if profile == "paper" else "../"
     plots = [
-        {f"{fig_dir}/{reading}/{csv}": {"x": x, "title": f"{title} ({reading})", "template": "linear"}}
-        for reading in readings(load(ROOT / "params.yaml"))
-        for csv, (x, title) in _PLOTS.items()
+        rel + next(iter(o)) for st in stages.values() for o in st.get("outs", []) if next(iter(o)).endswith(".png")
     ]
     doc = {"stages": stages, "plots": plots}
     if profile != "paper":
@@ -258,6 +251,34 @@ def render(profile: str) -> str:
     return head + yaml.safe_dump(pipeline(profile), sort_keys=False, width=120)
 
 
+#: One line under each figure in the index: what it shows, and why a scheme can beat the paper's
+#: "upper bound" where one does (it is the per-slot greedy optimum, not a bound on a trajectory).
+CAPTIONS = {
+    "scenario": "The area (users, IRSs, the UAV's start), the best association's sum rate and the IRS paths' share "
+    "of the gain at 100 m, and the flight power of both energy models.",
+    "slot_solvers": "The per-slot solvers against their oracles: P2 against a dense search, the penalty SCA (P3) "
+    "against the exact optimum over every order, what a rate floor costs, the gaps over random states.",
+    "planning": "The paper's upper bound (per-slot greedy) beside the whole-trajectory plan: the greedy UAV stops "
+    "beside an IRS, the plan flies on to the user; this is why `planned` (and at times random) beats the 'bound'.",
+    "fig4_dataset_size": "Fig. 4: total EE per training episode at each expert dataset size (band: training seeds), "
+    "the upper bound dashed, and the episodes each scheme took to settle (hollow: never).",
+    "fig5_6_elements": "Figs. 5 and 6: total EE and effective throughput against the elements per IRS. Schemes above "
+    "the upper bound: it optimises each slot alone, not the trajectory.",
+    "fig7_power": "Fig. 7: total EE against the UAV's transmit power (error bars: training seeds at the default).",
+    "fig8_slots": "Fig. 8: total EE against the number of slots T (agents trained at T = 200).",
+    "fig9_start": "Fig. 9: total EE from each UAV start (agents trained from the default start).",
+    "trajectories": "Every scheme's path, altitude, served user and slot EE at the default point.",
+    "qos": "What a per-user rate floor costs AISLE and the upper bound (total EE, the weakest user, slots served).",
+    "fading": "Fig. 5's designs under Rician NLoS draws (gamma = 10 dB): mean total EE, 5-95 % band, outage.",
+    "layouts": "The default point over user layouts: each scheme's total EE and its ratio to `planned`; every "
+    "ordering claim in claims.md is counted over these layouts.",
+    "settling": "The trained schemes at the default point trained on until they settle (or the cap), beside the "
+    "fixed count every other figure uses: the episodes each needed and what settling changes.",
+    "calibration": "The upper bound's claims over beta x sigma^2 x Z_min against the paper's numbers, the distance "
+    "that picks the headline reading, and the trap (planned over greedy) over beta x elements.",
+}
+
+
 def figure_index() -> str:
     """``figures/README.md``: every figure of the paper profile with the notebook, the params
     sections, the reading and the tables behind it (the quick profile's sit at the same names
@@ -272,8 +293,8 @@ def figure_index() -> str:
         "under `quick/`. A PNG's and a PDF's Title metadata name the figure and its reading. A figure the",
         "paper profile has not made yet (a reading added since the last `make repro`) links nowhere until then.",
         "",
-        "| figure | reading | notebook | params | tables |",
-        "|---|---|---|---|---|",
+        "| figure | reading | what it shows | notebook | params | tables |",
+        "|---|---|---|---|---|---|",
     ]
     for name, st in pipeline("paper")["stages"].items():
         outs = [next(iter(o)) for o in st.get("outs", [])]
@@ -286,7 +307,10 @@ def figure_index() -> str:
         params = ", ".join(f"`{p}`" for p in st.get("params", [])) or "the model sections"
         tables = ", ".join(f"[{rel(o).rsplit('/', 1)[-1]}]({rel(o)})" for o in outs if o.endswith(".csv"))
         image = rel(png[0])
-        lines.append(f"| [{image}]({image}) | {reading} | [{notebook}](../{notebook}) | {params} | {tables or '-'} |")
+        caption = CAPTIONS[name.split(".", 1)[0]]
+        lines.append(
+            f"| [{image}]({image}) | {reading} | {caption} | [{notebook}](../{notebook}) | {params} | {tables or '-'} |"
+        )
     return "\n".join(lines) + "\n"
 
 

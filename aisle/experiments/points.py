@@ -18,6 +18,8 @@ fig9_start          ``scenario.start_xyz_m = x``, ``learning.train_start_xyz_m``
 trajectories        nothing (the default point)
 qos                 ``noma.min_rate_bps_hz = x``
 layouts             ``scenario.users_seed = x`` (the default point for another draw of the users)
+settling            ``learning.settle_window`` = 20 (or params.yaml's), ``learning.max_episodes = x``:
+                    trained until settled or x episodes, beside the default point (its fixed count)
 calibration         x = {beta, noise_dbm, z_min_m, elements, p_max_dbm}: each its parameter
 ==================  =====================================================================
 
@@ -74,7 +76,12 @@ FIGURES = {
     "trajectories": (None, None),
     "qos": ("min_rate_bps_hz", Numbers()),
     "layouts": ("users_seeds", Integers(0)),
+    "settling": ("max_episodes", Integers(1)),
 }
+#: figures whose points include the default point beside their sweep (the sweep does not hold it)
+WITH_DEFAULT = ("settling",)
+#: the settling figure's window (episodes) where ``learning.settle_window`` is null
+SETTLE_WINDOW = 20
 
 
 @dataclasses.dataclass(frozen=True)
@@ -284,6 +291,11 @@ def _sweep_overrides(figure: str, x, base: Configs) -> dict:
         if base.raw["scenario"].get("users_xyz_m") is not None:
             raise ParamError("figures.layouts", "scenario.users_xyz_m lists the users: users_seed draws none")
         return {"scenario.users_seed": x}
+    if figure == "settling":
+        return {
+            "learning.settle_window": base.raw["learning"].get("settle_window") or SETTLE_WINDOW,
+            "learning.max_episodes": x,
+        }
     return {}
 
 
@@ -302,8 +314,13 @@ def figure_points(raw: dict, profile: str, figure: str, reading: str | None = No
     reading = next(iter(readings(raw))) if reading is None else reading
     base = load_configs(raw, {**(raw["experiments"]["profiles"][profile] or {}), **reading_overrides(raw, reading)})
     out = []
-    for x in spec.sweeps[profile]:
+    for x in ((None,) if figure in WITH_DEFAULT else ()) + tuple(spec.sweeps[profile]):
         x = list(x) if isinstance(x, tuple) else x
+        if figure == "settling" and x is not None and x <= base.learning.episodes:
+            raise ParamError(
+                f"figures.settling.{profile}.max_episodes",
+                f"a cap must exceed learning.episodes ({base.learning.episodes}), the fixed count (got {x})",
+            )
         ov = tuple(sorted(_sweep_overrides(figure, x, base).items(), key=lambda kv: kv[0])) if x is not None else ()
         extra = bool(spec.default_seeds[profile]) and _is_default(raw, profile, figure, spec.schemes[0], x, ov, reading)
         for scheme in spec.schemes:

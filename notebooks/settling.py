@@ -1,0 +1,60 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     notebook_metadata_filter: -jupytext.text_representation.jupytext_version,-jupytext.text_representation.format_version
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Trained until settled
+#
+# Every figure trains each learned scheme for a fixed count (`learning.episodes`, the paper's 100).
+# A comparison with a baseline that has not settled is not a comparison, so here each trained scheme
+# runs the default point again, trained on past the fixed count until its last `settle_window`
+# (20) training episodes lie within `learning.settle_tol` (1 %) of their mean, or to the cap of
+# `figures.settling` (`learning.settle_window` and `max_episodes`; docs/model.md). The figure shows
+# the curves, the episodes each needed, and the greedy evaluation after the fixed count and after
+# settling; a hatched bar marks a training that had not settled when it stopped.
+
+# %% tags=["parameters"]
+# Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
+# shows the results of `profile` and writes nothing. Without that profile's results (a fresh clone
+# has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
+params_path = "../params.yaml"
+profile = "paper"  # whose results: "paper" (make repro) or "quick" (make quick)
+reading = "as-printed"  # which constants (experiments.readings): "as-printed" or "free-space"
+runs_dir = None  # default: ../results/<profile>/runs
+out_dir = None  # where to write settling.png/.pdf/.csv/.json; None: write nothing
+
+# %%
+from aisle.analysis import plots
+from aisle.experiments import figures as F
+from aisle.experiments.points import figure_points, load, resolve
+
+raw = load(params_path)
+runs = F.runs_path(params_path, profile, runs_dir)
+print(f"profile {profile}, reading {reading}; runs from {runs}")
+settled_point = next(p for p in figure_points(raw, profile, "settling", reading) if p.x is not None)
+lcfg = resolve(raw, profile, settled_point).lcfg
+fixed = resolve(raw, profile, figure_points(raw, profile, "settling", reading)[0]).lcfg.episodes
+print(f"fixed count {fixed}; settled: window {lcfg.settle_window}, tolerance {lcfg.settle_tol:g}, cap {lcfg.max_episodes}")
+
+# %%
+curves, points = F.settling_data(runs, lcfg.settle_window, lcfg.settle_tol, reading)
+fig = plots.settling_figure(curves, points, fixed)
+metrics = {
+    f"{r.scheme}.{r.run}": {"total_ee": r.total_ee, "training_episodes": r.training_episodes, "settled": r.settled}
+    for r in points.groupby(["scheme", "run"], sort=False)
+    .agg(total_ee=("total_ee", "mean"), training_episodes=("training_episodes", "max"), settled=("settled", "all"))
+    .reset_index()
+    .itertuples()
+}
+F.write_outputs(out_dir, "settling", fig, points, metrics, reading=reading)
+points

@@ -1,0 +1,90 @@
+"""The figures' one look (aisle/analysis/style.py) and the settling figure's points."""
+
+from __future__ import annotations
+
+import copy
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+import pytest  # noqa: E402
+
+from aisle.analysis.style import SCHEME_STYLE, legend_outside, scheme_style, sweep_notes  # noqa: E402
+from aisle.config import ParamError  # noqa: E402
+from aisle.experiments.points import SETTLE_WINDOW, figure_points, keys, load, resolve  # noqa: E402
+
+from .conftest import PARAMS  # noqa: E402
+
+
+def test_notes_name_the_lines_that_coincide_and_the_schemes_above_the_upper_bound():
+    means = pd.DataFrame(
+        {
+            "aisle": [1.000, 2.000, 3.000],
+            "upper_bound": [1.005, 2.010, 2.990],  # within 1 % of AISLE everywhere
+            "fsd": [0.90, 1.50, 2.00],
+            "planned": [0.95, 2.50, 2.80],  # above the upper bound at the second x only
+            "random": [1.000, 2.000, 3.100],  # within 1 % of AISLE at two x, not the third
+        }
+    )
+    notes = sweep_notes(means, rtol=0.01)
+    coincide = [n for n in notes if "agree within" in n]
+    assert coincide == ["AISLE and upper bound agree within 1% at every point (one line hides the other)"]
+    above = [n for n in notes if n.startswith("above the upper bound")]
+    # AISLE 3.000 against 2.990 at the third x: above by 0.3 %, beyond the 0.1 % margin
+    assert len(above) == 1 and all(s in above[0] for s in ("AISLE", "planned", "random")) and "FSD" not in above[0]
+    assert sweep_notes(means[["fsd", "planned"]]) == []  # no reference, no pair within 1 %
+
+
+def test_every_scheme_has_one_distinct_look():
+    looks = {(s.color, s.marker) for s in SCHEME_STYLE.values()}
+    assert len(looks) == len(SCHEME_STYLE)
+    assert len({s.short for s in SCHEME_STYLE.values()}) == len(SCHEME_STYLE)
+    # a reference drawn hollow and dashed beneath, so a scheme on it stays visible
+    ub, ai = scheme_style("upper_bound"), scheme_style("aisle")
+    assert ub["mfc"] == "none" and ub["ls"] == "--" and ub["zorder"] < ai["zorder"]
+
+
+def test_the_shared_legend_lies_outside_every_panel():
+    fig, axes = plt.subplots(1, 2, figsize=(8, 3), constrained_layout=True)
+    for ax in axes:
+        for s in ("aisle", "fsd"):
+            ax.plot([0, 1, 2], [1, 2, 3], **scheme_style(s))
+    legend_outside(fig, axes, where="right")
+    fig.canvas.draw()
+    (leg,) = fig.legends
+    assert [t.get_text() for t in leg.get_texts()] == ["AISLE", "FSD"]  # each label once
+    box = leg.get_window_extent()
+    for ax in axes:
+        assert not box.overlaps(ax.get_window_extent())
+    plt.close(fig)
+
+
+def test_the_settling_figure_is_the_default_point_and_its_capped_retraining():
+    raw = load(PARAMS)
+    pts = figure_points(raw, "quick", "settling")
+    default = [p for p in pts if p.x is None]
+    capped = [p for p in pts if p.x is not None]
+    assert {p.scheme for p in default} == {p.scheme for p in capped} == set(raw["figures"]["settling"]["schemes"])
+    fig5 = {
+        p.scheme: p
+        for p in figure_points(raw, "quick", "fig5_6_elements")
+        if p.x == raw["scenario"]["rows"] and p.seed == 0
+    }
+    for p in default:  # the fixed count: the very runs every other figure draws at its default
+        assert p.overrides == ()
+        assert keys(resolve(raw, "quick", p), "c") == keys(resolve(raw, "quick", fig5[p.scheme]), "c")
+    cap = raw["figures"]["settling"]["quick"]["max_episodes"][0]
+    for p in capped:
+        lcfg = resolve(raw, "quick", p).lcfg
+        assert (lcfg.settle_window, lcfg.max_episodes) == (SETTLE_WINDOW, cap)
+        assert keys(resolve(raw, "quick", p), "c")[0] != keys(resolve(raw, "quick", fig5[p.scheme]), "c")[0]
+
+
+def test_a_settling_cap_at_or_below_the_fixed_count_is_refused():
+    raw = copy.deepcopy(load(PARAMS))
+    raw["figures"]["settling"]["quick"]["max_episodes"] = [raw["experiments"]["profiles"]["quick"]["learning.episodes"]]
+    with pytest.raises(ParamError, match=r"figures\.settling\.quick\.max_episodes"):
+        figure_points(raw, "quick", "settling")
