@@ -57,6 +57,27 @@ def test_a_bad_grid_is_refused_naming_its_key(change, key):
     assert err.value.key == key
 
 
+@pytest.mark.parametrize(
+    "field, value",
+    [
+        ("beta", [1e-5, 1e-3]),  # the free-space reading's 1e-4 is no cell
+        ("z_min_m", [100.0]),  # the default altitude floor (50 m) is no cell
+        ("noise_dbm", [-90.0]),  # nor the default noise (-80 dBm)
+        ("elements", [50, 250]),  # nor the default 100 x 100 elements
+    ],
+)
+def test_a_grid_without_a_readings_cell_is_refused(field, value):
+    """Each reading's constants (the defaults where it sets none) must be a cell of the grid, else
+    the study could not score it; a grid without it is refused naming the field."""
+    bad = copy.deepcopy(load(PARAMS))
+    bad["figures"]["calibration"]["quick"][field] = value
+    if field == "elements":
+        bad["figures"]["calibration"]["quick"]["trap_elements"] = value
+    with pytest.raises(ParamError) as err:
+        all_points(bad, "quick", CALIBRATION)
+    assert err.value.key == f"figures.calibration.quick.{field}"
+
+
 @pytest.mark.parametrize("field, value", [("schemes", ["aisle"]), ("trap", "tdq"), ("trap", "greedy")])
 def test_a_trained_or_unknown_scheme_cannot_be_calibrated(field, value):
     bad = copy.deepcopy(load(PARAMS))

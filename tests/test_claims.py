@@ -10,8 +10,9 @@ import pytest
 from aisle.experiments.claims import claims_table
 
 FIGURES = Path(__file__).resolve().parents[1] / "figures" / "as-printed"  # the paper profile, beta as printed
+LAYOUTS = "across user layouts"  # the k-of-K rows (test_notebooks checks them against layouts_claims.csv)
 CLAIMS = [
-    "ordering",
+    "ordering (Figs. 5-8)",
     "0.8 %",
     "12,619 s",
     "FSD converges faster",
@@ -35,8 +36,9 @@ def table():
 
 
 def test_every_claim_of_section_iv_has_its_row(table):
+    single = table[~table.claim.str.contains(LAYOUTS, regex=False)]
     for key in CLAIMS:
-        assert table.claim.str.contains(key, regex=False).sum() == 1, key
+        assert single.claim.str.contains(key, regex=False).sum() == 1, key
     assert table.ours.str.len().min() > 0 and table.note.str.len().min() > 40
 
 
@@ -46,7 +48,9 @@ def test_percentages_recompute_from_the_sweep_csvs(table):
         df = pd.read_csv(FIGURES / f"{name}.csv")
         a = df[df.scheme == "aisle"].astype({"x": float}).groupby("x").total_ee.mean()
         want = 100 * (a[hi] / a[lo] - 1)
-        got = table.loc[table.claim.str.contains(claim, regex=False), "ours"].item()
+        got = table.loc[
+            table.claim.str.contains(claim, regex=False) & ~table.claim.str.contains(LAYOUTS), "ours"
+        ].item()
         assert float(got.rstrip(" %")) == pytest.approx(want, abs=0.051)
 
 
@@ -57,7 +61,7 @@ def test_ordering_is_the_mean_over_figs_5_to_8(table):
         {"aisle": "AISLE", "fsd": "FSD", "tdq": "TDQ", "tps": "TPS"}[s]
         for s in m[["aisle", "fsd", "tdq", "tps"]].sort_values(ascending=False).index
     )
-    assert table.loc[table.claim.str.contains("ordering"), "ours"].item() == want
+    assert table.loc[table.claim.str.contains("ordering (Figs", regex=False), "ours"].item() == want
 
 
 def test_a_figure_without_a_scheme_or_with_float_points_drops_only_its_claims(table, tmp_path):
@@ -94,3 +98,14 @@ def test_fsd_against_aisle_from_each_start_recomputes_from_fig9(table):
     for start in starts:
         want = 100 * (mean["fsd", start] - mean["aisle", start]) / mean["aisle", start]
         assert parts[start] == pytest.approx(want, abs=0.51), start
+
+
+def test_the_settled_ordering_is_read_from_the_settling_figure(table):
+    """Oracle: settling.csv's settled runs read directly, and the episodes each took."""
+    st = pd.read_csv(FIGURES / "settling.csv")
+    done = st[st.run == "settled"].set_index("scheme")
+    want = " > ".join(s.upper() for s in done.total_ee.sort_values(ascending=False).index)
+    row = table[table.claim.str.contains("trained until it settles", regex=False)]
+    assert row.ours.item() == want
+    for scheme, r in done.iterrows():
+        assert f"{scheme.upper()} {r.total_ee:.2f} ({r.training_episodes} episodes" in row.note.item()

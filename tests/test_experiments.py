@@ -37,6 +37,7 @@ TINY_SWEEPS = {
     "trajectories": {},
     "qos": {"min_rate_bps_hz": [0.0, 0.1]},
     "layouts": {"users_seeds": [7, 1]},
+    "settling": {"max_episodes": [4]},
 }
 
 

@@ -113,10 +113,10 @@ def test_planning_notebook_writes_figure_and_numbers(tmp_path):
     )
     assert out_png.read_bytes().startswith(PNG_MAGIC)
     table = pd.read_csv(out_csv)
-    assert sorted(table.scheme.unique()) == ["greedy (upper bound)", "planned"]
+    assert sorted(table.scheme.unique()) == ["planned", "upper_bound"]
     assert (table.scheme == "planned").sum() == 8
     totals = table.groupby("scheme").ee.sum()
-    assert totals["planned"] >= totals["greedy (upper bound)"] * (1 - 1e-12)
+    assert totals["planned"] >= totals["upper_bound"] * (1 - 1e-12)
 
 
 @pytest.fixture(scope="module")
@@ -143,6 +143,7 @@ FIGURES = {
     "qos": ("min_rate_bps_hz", {"aisle", "upper_bound"}),
     "fading": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
     "layouts": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
+    "settling": ("cap", {"aisle", "fsd", "tdq", "tps"}),
 }
 
 
@@ -211,6 +212,16 @@ def test_figure_notebook_writes_png_csv_metrics(name, reading, figure_outputs):
             assert sorted(got) == sorted(f"({s[0]:g}, {s[1]:g})" for s in want)
         else:
             assert sorted(float(v) for v in got) == sorted(float(v) for v in want)
+    if name == "settling":  # tiny: 2 fixed episodes; the window (20) never fills, so each runs to its cap
+        cap = raw["figures"]["settling"]["quick"]["max_episodes"][0]
+        by = table.set_index(["scheme", "run"])
+        for scheme in schemes:
+            assert (
+                by.loc[(scheme, "fixed"), "training_episodes"]
+                == raw["experiments"]["profiles"]["quick"]["learning.episodes"]
+            )
+            assert by.loc[(scheme, "settled"), "training_episodes"] == cap
+            assert not by.loc[(scheme, "settled"), "settled"]
 
 
 @pytest.mark.slow

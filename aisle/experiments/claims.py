@@ -177,8 +177,11 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             "6",
             "1.4 → 0.9",
             " → ".join(f"{s:+.2f}" for s in np.diff(thr.to_numpy())),
-            "Our SNR is far lower than the paper's (about 0 dB at 100 m with all power, docs/model.md), so fewer "
-            "slots clear R_min = 1 bit/s/Hz and the steps follow where the UAV ends up, not a saturating probability.",
+            "The steps shrink at every element count, as in the paper: more slots clear R_min = 1 bit/s/Hz until "
+            "nearly all do."
+            if bool(np.all(np.diff(np.diff(thr.to_numpy())) < 0)) and bool(np.all(np.diff(thr.to_numpy()) > 0))
+            else "The SNR here is lower than the paper's (docs/model.md, readings), so fewer slots clear R_min = 1 "
+            "bit/s/Hz and the steps follow where the UAV ends up, not a saturating probability.",
         )
     # power
     f7 = sweeps["fig7_power"]
@@ -187,10 +190,16 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
         note = ""
         if {20, 30} <= set(up.index):
             off = [f"{_num(k)} dBm" for k in ap.index if k in up.index and abs(_pct(up[k], ap[k])) > 5]
-            note = (
-                f"The upper bound rises {_pct(up[20], up[30]):+.0f} % too: at low SNR the rate grows almost "
-                "linearly with the transmit power, which stays far below the flight power"
-                + (f"; AISLE departs from its expert by more than 5 % at {_where(off)}." if off else ".")
+            gain = _pct(up[20], up[30])
+            why = (
+                "close to the paper's: at this SNR ten times the power buys that much rate, and the transmit "
+                "power stays small beside the flight power"
+                if abs(gain - 55.6) <= 10
+                else "at low SNR the rate grows almost linearly with the transmit power, which stays far below "
+                "the flight power"
+            )
+            note = f"The upper bound rises {gain:+.0f} % too, {why}" + (
+                f"; AISLE departs from its expert by more than 5 % at {_where(off)}." if off else "."
             )
         add(
             "+55.6 % EE from 20 to 30 dBm (AISLE, Fig. 7)",
@@ -210,7 +219,11 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             "+7 per 200 slots",
             f"{per200:+.2f} per 200 slots",
             f"A settled slot gives {per200 / 200:.4f} bit/J/Hz here against the paper's 7/200 = 0.035: "
-            "the paper's printed constants give a far lower SNR (docs/model.md).",
+            + (
+                "these constants give a lower SNR than the paper's (docs/model.md, readings)."
+                if per200 < 7.0
+                else "these constants give a higher per-slot EE than the paper's (docs/model.md, readings)."
+            ),
         )
     if len(a8) > 1 and a8.index.equals(t8.index):
         g = (a8 - t8).to_numpy()

@@ -342,6 +342,17 @@ def calibration_points(raw: dict, profile: str) -> list[Point]:
     base = load_configs(raw, {**(raw["experiments"]["profiles"][profile] or {}), **reading_overrides(raw, reading)})
     sc = base.raw["scenario"]
     default_elements, powers = int(sc["rows"]), list(grid.p_max_dbm)
+    # every reading's constants must be a cell of the grid (its distance names the headline reading)
+    wants = {"elements": [default_elements], "noise_dbm": [sc["noise_dbm"]], "z_min_m": [sc["z_min_m"]]}
+    wants["beta"] = [load_configs(raw, reading_overrides(raw, r)).raw["channel"]["beta"] for r in readings(raw)]
+    for field, values in wants.items():
+        grid_values = [float(v) for v in getattr(grid, field)]
+        missing = [v for v in values if not any(abs(float(v) - g) <= 1e-9 * abs(g) for g in grid_values)]
+        if missing:
+            raise ParamError(
+                f"figures.{CALIBRATION}.{profile}.{field}",
+                f"must hold {missing} (the default's or a reading's value), so that each reading is a cell",
+            )
 
     def point(scheme, seed, beta, noise, zmin, elements, p):
         x = {"beta": beta, "noise_dbm": noise, "z_min_m": zmin, "elements": elements, "p_max_dbm": p}
