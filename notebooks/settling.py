@@ -21,7 +21,9 @@
 # (20) training episodes lie within `learning.settle_tol` (1 %) of their mean, or to the cap of
 # `figures.settling` (`learning.settle_window` and `max_episodes`; docs/model.md). The figure shows
 # the curves, the episodes each needed, and the greedy evaluation after the fixed count and after
-# settling; a hatched bar marks a training that had not settled when it stopped.
+# settling; a hatched bar marks a training that had not settled when it stopped. The rule reads the
+# training episodes themselves: TDQ's and TPS's keep their ε-greedy exploration (ε = 0.05 at the
+# end), so their curves stay noisier than the 1 % band whatever their greedy policy does.
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
@@ -41,7 +43,9 @@ from aisle.experiments.points import figure_points, load, resolve
 raw = load(params_path)
 runs = F.runs_path(params_path, profile, runs_dir)
 print(f"profile {profile}, reading {reading}; runs from {runs}")
-settled_point = next(p for p in figure_points(raw, profile, "settling", reading) if p.x is not None)
+capped = [p for p in figure_points(raw, profile, "settling", reading) if p.x is not None]
+assert capped, "figures.settling: give at least one cap in max_episodes"
+settled_point = capped[0]
 lcfg = resolve(raw, profile, settled_point).lcfg
 fixed = resolve(raw, profile, figure_points(raw, profile, "settling", reading)[0]).lcfg.episodes
 print(f"fixed count {fixed}; settled: window {lcfg.settle_window}, tolerance {lcfg.settle_tol:g}, cap {lcfg.max_episodes}")

@@ -108,4 +108,5 @@ def test_the_settled_ordering_is_read_from_the_settling_figure(table):
     row = table[table.claim.str.contains("trained until it settles", regex=False)]
     assert row.ours.item() == want
     for scheme, r in done.iterrows():
-        assert f"{scheme.upper()} {r.total_ee:.2f} ({r.training_episodes} episodes" in row.note.item()
+        tag = "" if r.settled else ", not settled"
+        assert f"{scheme.upper()} {r.total_ee:.2f} ({r.training_episodes} episodes{tag})" in row.note.item()

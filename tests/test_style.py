@@ -38,6 +38,18 @@ def test_notes_name_the_lines_that_coincide_and_the_schemes_above_the_upper_boun
     assert sweep_notes(means[["fsd", "planned"]]) == []  # no reference, no pair within 1 %
 
 
+def test_lines_agree_only_where_both_are_drawn_at_the_same_points():
+    """Two lines hide each other only if drawn at the same x, at least two of them: a scheme drawn
+    at one x (or at a subset of the other's) is not said to coincide."""
+    nan = float("nan")
+    partial = pd.DataFrame({"aisle": [1.0, 2.0, 3.0], "fsd": [1.0, nan, nan]})
+    assert sweep_notes(partial) == []
+    single = pd.DataFrame({"aisle": [1.0], "fsd": [1.0]})
+    assert sweep_notes(single) == []
+    both = pd.DataFrame({"aisle": [1.0, 2.0], "fsd": [1.0, 2.001]})
+    assert sweep_notes(both) == ["AISLE and FSD agree within 1% at every point (one line hides the other)"]
+
+
 def test_every_scheme_has_one_distinct_look():
     looks = {(s.color, s.marker) for s in SCHEME_STYLE.values()}
     assert len(looks) == len(SCHEME_STYLE)

@@ -81,8 +81,9 @@ def legend_outside(fig, axes, ncol: int | None = None, where: str = "lower cente
 
 def sweep_notes(means, rtol: float = 0.01, reference: str = "upper_bound") -> list[str]:
     """What a reader of a sweep figure cannot see in it: the pairs of schemes whose lines agree
-    within ``rtol`` at every x (one hides the other), and the schemes above ``reference`` (the
-    paper's "upper bound" is the per-slot greedy optimum, not a bound on a trajectory).
+    within ``rtol`` at every x (one hides the other; both drawn at the same x, at least two of
+    them), and the schemes above ``reference`` (the paper's "upper bound" is the per-slot greedy
+    optimum, not a bound on a trajectory).
 
     Parameters
     ----------
@@ -94,7 +95,8 @@ def sweep_notes(means, rtol: float = 0.01, reference: str = "upper_bound") -> li
     for i, a in enumerate(cols):
         for b in cols[i + 1 :]:
             both = means[[a, b]].dropna()
-            if len(both) and np.allclose(both[a], both[b], rtol=rtol, atol=0.0):
+            same_x = len(both) == means[a].notna().sum() == means[b].notna().sum()
+            if same_x and len(both) >= 2 and np.allclose(both[a], both[b], rtol=rtol, atol=0.0):
                 la, lb = short_label(a), short_label(b)
                 notes.append(f"{la} and {lb} agree within {rtol:.0%} at every point (one line hides the other)")
     if reference in cols:

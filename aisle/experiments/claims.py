@@ -177,9 +177,13 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             "6",
             "1.4 → 0.9",
             " → ".join(f"{s:+.2f}" for s in np.diff(thr.to_numpy())),
-            "The steps shrink at every element count, as in the paper: more slots clear R_min = 1 bit/s/Hz until "
-            "nearly all do."
-            if bool(np.all(np.diff(np.diff(thr.to_numpy())) < 0)) and bool(np.all(np.diff(thr.to_numpy()) > 0))
+            "Two element counts give one step: no trend to set beside the paper's."
+            if len(thr) == 2
+            else "The steps shrink at every element count, as in the paper: more slots clear R_min = 1 bit/s/Hz "
+            "until nearly all do."
+            if len(thr) > 2
+            and bool(np.all(np.diff(np.diff(thr.to_numpy())) < 0))
+            and bool(np.all(np.diff(thr.to_numpy()) > 0))
             else "The SNR here is lower than the paper's (docs/model.md, readings), so fewer slots clear R_min = 1 "
             "bit/s/Hz and the steps follow where the UAV ends up, not a saturating probability.",
         )
@@ -296,7 +300,8 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
                 "AISLE > FSD ≈ TDQ > TPS",
                 " > ".join(_NAMES[s] for s in order),
                 f"Total EE after training on until the last episodes settle or the cap: {how}. "
-                "One training seed, one layout: the criterion and the cap are in figures.settling and docs/model.md.",
+                "Settled is judged on the training episodes (window 20, 1 %), which keep TDQ's and TPS's "
+                "exploration; one training seed, one layout (figures.settling, docs/model.md).",
             )
     # the orderings across user layouts (the layouts figure), k of K with a 95 % interval
     if (d / "layouts_claims.csv").is_file():

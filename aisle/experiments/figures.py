@@ -222,9 +222,10 @@ def settling_data(runs_dir: str | Path, window: int, tol: float, reading: str | 
                 "total_ee": r.total_ee,
             }
         )
+    if not points:
+        raise ValueError(f"settling: {runs_dir} holds no trained runs of the settling figure (run its stage first)")
     points = pd.DataFrame(points)
-    if len(points):
-        points["cap"] = points["cap"].astype("Int64")  # integers, empty for the fixed count
+    points["cap"] = points["cap"].astype("Int64")  # integers, empty for the fixed count
     return pd.DataFrame(curves), points
 
 

@@ -343,8 +343,12 @@ def calibration_points(raw: dict, profile: str) -> list[Point]:
     sc = base.raw["scenario"]
     default_elements, powers = int(sc["rows"]), list(grid.p_max_dbm)
     # every reading's constants must be a cell of the grid (its distance names the headline reading)
-    wants = {"elements": [default_elements], "noise_dbm": [sc["noise_dbm"]], "z_min_m": [sc["z_min_m"]]}
-    wants["beta"] = [load_configs(raw, reading_overrides(raw, r)).raw["channel"]["beta"] for r in readings(raw)]
+    wants = {"elements": [default_elements], "beta": [], "noise_dbm": [], "z_min_m": []}
+    for r in readings(raw):  # each reading's cell: its own constants, the defaults where it sets none
+        cell = load_configs(raw, reading_overrides(raw, r)).raw
+        wants["beta"].append(cell["channel"]["beta"])
+        wants["noise_dbm"].append(cell["scenario"]["noise_dbm"])
+        wants["z_min_m"].append(cell["scenario"]["z_min_m"])
     for field, values in wants.items():
         grid_values = [float(v) for v in getattr(grid, field)]
         missing = [v for v in values if not any(abs(float(v) - g) <= 1e-9 * abs(g) for g in grid_values)]
