@@ -43,11 +43,11 @@ from aisle.experiments.points import figure_points, load, resolve
 raw = load(params_path)
 runs = F.runs_path(params_path, profile, runs_dir)
 print(f"profile {profile}, reading {reading}; runs from {runs}")
-capped = [p for p in figure_points(raw, profile, "settling", reading) if p.x is not None]
+points_of = figure_points(raw, profile, "settling", reading)  # the default point's, then each cap's
+capped = [p for p in points_of if p.x is not None]
 assert capped, "figures.settling: give at least one cap in max_episodes"
-settled_point = capped[0]
-lcfg = resolve(raw, profile, settled_point).lcfg
-fixed = resolve(raw, profile, figure_points(raw, profile, "settling", reading)[0]).lcfg.episodes
+lcfg = resolve(raw, profile, capped[0]).lcfg
+fixed = resolve(raw, profile, points_of[0]).lcfg.episodes
 print(f"fixed count {fixed}; settled: window {lcfg.settle_window}, tolerance {lcfg.settle_tol:g}, cap {lcfg.max_episodes}")
 
 # %%

@@ -7,7 +7,7 @@ import numpy as np
 from ..config import Scenario
 from ..model.energy import flight_power, min_power_speed
 from .maps import AltitudeMap
-from .style import SCHEME_LABEL, SCHEME_STYLE, legend_outside, notes_below, scheme_style, short_label, sweep_notes
+from .style import SCHEME_LABEL, legend_outside, notes_below, scheme_style, short_label, sweep_notes
 
 __all__ = [
     "scenario_figure",
@@ -20,7 +20,6 @@ __all__ = [
     "fading_figure",
     "layouts_figure",
     "settling_figure",
-    "SCHEME_STYLE",
 ]
 
 
@@ -243,9 +242,8 @@ def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
     _draw_sites(ax, scenario, labels=True)
     shift = 0.25 / max(1, len(episodes))
     for k, (name, ep) in enumerate(episodes.items()):
-        st = scheme_style(name, line=False)
-        kw = dict(color=st["color"], lw=1.6 if SCHEME_STYLE.get(name) and SCHEME_STYLE[name].hollow else 1.2)
-        kw["ls"] = "--" if SCHEME_STYLE.get(name) and SCHEME_STYLE[name].hollow else "-"
+        st = scheme_style(name)
+        kw = {k: st[k] for k in ("color", "ls", "lw")}  # the scheme's line; its marker only at the end
         label = f"{st['label']}: {ep.total_ee:.3f} bit/J/Hz"
         p = ep.positions
         ax.plot(p[:, 0], p[:, 1], label=label, **kw)

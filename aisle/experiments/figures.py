@@ -150,6 +150,12 @@ def sweep_data(runs_dir: str | Path, figure: str, reading: str | None = None) ->
     return df[cols].reset_index(drop=True)
 
 
+def training_curve(runs_dir: Path, train_key: str) -> list[dict]:
+    """A stored training's curve: one {episode, total_ee} per training episode."""
+    with open(Path(runs_dir) / "train" / train_key / "training.csv", newline="") as fh:
+        return [{"episode": int(row["episode"]), "total_ee": float(row["total_ee"])} for row in csv.DictReader(fh)]
+
+
 def fig4_data(runs_dir: str | Path, reading: str | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Fig. 4: every trained scheme's training curve at every dataset size, and the episode after
     which it settled; the line scheme's (the upper bound's) total EE. No wall times: they differ
@@ -168,17 +174,10 @@ def fig4_data(runs_dir: str | Path, reading: str | None = None) -> tuple[pd.Data
     df = df[df.figure == "fig4_dataset_size"]
     curves = []
     for _, r in df[df.train_key.notna()].iterrows():
-        with open(runs_dir / "train" / r.train_key / "training.csv", newline="") as fh:
-            for row in csv.DictReader(fh):
-                curves.append(
-                    {
-                        "scheme": r.scheme,
-                        "expert_pairs": r.x,
-                        "seed": r.seed,
-                        "episode": int(row["episode"]),
-                        "total_ee": float(row["total_ee"]),
-                    }
-                )
+        curves += [
+            {"scheme": r.scheme, "expert_pairs": r.x, "seed": r.seed, **row}
+            for row in training_curve(runs_dir, r.train_key)
+        ]
     points = df.rename(columns={"x": "expert_pairs"})[
         ["scheme", "expert_pairs", "seed", "total_ee", "converge_episode", "training_episodes"]
     ]
@@ -206,8 +205,7 @@ def settling_data(runs_dir: str | Path, window: int, tol: float, reading: str | 
     df = df[(df.figure == "settling") & df.train_key.notna()]
     curves, points = [], []
     for _, r in df.iterrows():
-        with open(runs_dir / "train" / r.train_key / "training.csv", newline="") as fh:
-            log = [{"episode": int(row["episode"]), "total_ee": float(row["total_ee"])} for row in csv.DictReader(fh)]
+        log = training_curve(runs_dir, r.train_key)
         fixed = r.x is None or (isinstance(r.x, float) and np.isnan(r.x))
         run = "fixed" if fixed else "settled"
         curves += [{"scheme": r.scheme, "run": run, "seed": r.seed, **row} for row in log]
