@@ -2,10 +2,8 @@
 # (aisle/experiments/pipeline.py): edit that, not this file.
 stages:
   scenario:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/scenario.py -o results/paper/notebooks/scenario.src.ipynb
-      && papermill results/paper/notebooks/scenario.src.ipynb results/paper/notebooks/scenario.ipynb -k python3 --cwd notebooks
-      --no-progress-bar -p params_path ../params.yaml -p grid_n ${notebooks.scenario.grid_n} -p altitude_m ${notebooks.scenario.altitude_m}
-      -p out_png ../figures/scenario.png
+    cmd: python -m aisle.experiments.notebook scenario results/paper/notebooks/scenario.ipynb -p params_path ../params.yaml
+      -p grid_n ${notebooks.scenario.grid_n} -p altitude_m ${notebooks.scenario.altitude_m} -p out_png ../figures/scenario.png
     deps:
     - notebooks/scenario.py
     - aisle/__init__.py
@@ -21,11 +19,14 @@ stages:
     - aisle/config/scenario.py
     - aisle/config/schemes.py
     - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/notebook.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
     - aisle/model/energy.py
     - aisle/model/noma.py
+    - aisle/sources.py
     params:
     - scenario
     - channel
@@ -35,10 +36,9 @@ stages:
     - figures/scenario.png:
         cache: false
   slot_solvers:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/slot_solvers.py -o results/paper/notebooks/slot_solvers.src.ipynb
-      && papermill results/paper/notebooks/slot_solvers.src.ipynb results/paper/notebooks/slot_solvers.ipynb -k python3 --cwd
-      notebooks --no-progress-bar -p params_path ../params.yaml -p seed ${notebooks.slot_solvers.seed} -p n_p2_states ${notebooks.slot_solvers.n_p2_states}
-      -p n_p3_states ${notebooks.slot_solvers.n_p3_states} -p out_png ../figures/slot_solvers.png -p out_csv ../figures/slot_solvers.csv
+    cmd: python -m aisle.experiments.notebook slot_solvers results/paper/notebooks/slot_solvers.ipynb -p params_path ../params.yaml
+      -p seed ${notebooks.slot_solvers.seed} -p n_p2_states ${notebooks.slot_solvers.n_p2_states} -p n_p3_states ${notebooks.slot_solvers.n_p3_states}
+      -p out_png ../figures/slot_solvers.png -p out_csv ../figures/slot_solvers.csv
     deps:
     - notebooks/slot_solvers.py
     - aisle/__init__.py
@@ -55,6 +55,8 @@ stages:
     - aisle/config/scenario.py
     - aisle/config/schemes.py
     - aisle/config/solver.py
+    - aisle/experiments/__init__.py
+    - aisle/experiments/notebook.py
     - aisle/model/__init__.py
     - aisle/model/associations.py
     - aisle/model/channel.py
@@ -68,6 +70,7 @@ stages:
     - aisle/slot/traversal.py
     - aisle/solvers/__init__.py
     - aisle/solvers/compiled.py
+    - aisle/sources.py
     params:
     - scenario
     - channel
@@ -80,9 +83,8 @@ stages:
     - figures/slot_solvers.csv:
         cache: false
   planning:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/planning.py -o results/paper/notebooks/planning.src.ipynb
-      && papermill results/paper/notebooks/planning.src.ipynb results/paper/notebooks/planning.ipynb -k python3 --cwd notebooks
-      --no-progress-bar -p params_path ../params.yaml -p out_png ../figures/planning.png -p out_csv ../figures/planning.csv
+    cmd: python -m aisle.experiments.notebook planning results/paper/notebooks/planning.ipynb -p params_path ../params.yaml
+      -p out_png ../figures/planning.png -p out_csv ../figures/planning.csv
     deps:
     - notebooks/planning.py
     - aisle/__init__.py
@@ -100,6 +102,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/identity.py
     - aisle/learning/__init__.py
@@ -278,10 +281,8 @@ stages:
     - results/paper/runs:
         persist: true
   fig4_dataset_size.as-printed:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/paper/notebooks/fig4_dataset_size.as-printed.src.ipynb
-      && papermill results/paper/notebooks/fig4_dataset_size.as-printed.src.ipynb results/paper/notebooks/fig4_dataset_size.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
+    cmd: python -m aisle.experiments.notebook fig4_dataset_size results/paper/notebooks/fig4_dataset_size.as-printed.ipynb
+      -p params_path ../params.yaml -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
@@ -299,6 +300,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -329,10 +331,8 @@ stages:
     - figures/as-printed/fig4_dataset_size.json:
         cache: false
   fig5_6_elements.as-printed:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig5_6_elements.py -o results/paper/notebooks/fig5_6_elements.as-printed.src.ipynb
-      && papermill results/paper/notebooks/fig5_6_elements.as-printed.src.ipynb results/paper/notebooks/fig5_6_elements.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
+    cmd: python -m aisle.experiments.notebook fig5_6_elements results/paper/notebooks/fig5_6_elements.as-printed.ipynb -p
+      params_path ../params.yaml -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
@@ -350,6 +350,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -362,6 +363,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig5_6_elements
@@ -377,10 +379,8 @@ stages:
     - figures/as-printed/fig5_6_elements.json:
         cache: false
   fig7_power.as-printed:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig7_power.py -o results/paper/notebooks/fig7_power.as-printed.src.ipynb
-      && papermill results/paper/notebooks/fig7_power.as-printed.src.ipynb results/paper/notebooks/fig7_power.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
+    cmd: python -m aisle.experiments.notebook fig7_power results/paper/notebooks/fig7_power.as-printed.ipynb -p params_path
+      ../params.yaml -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
@@ -398,6 +398,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -410,6 +411,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig7_power
@@ -425,10 +427,8 @@ stages:
     - figures/as-printed/fig7_power.json:
         cache: false
   fig8_slots.as-printed:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig8_slots.py -o results/paper/notebooks/fig8_slots.as-printed.src.ipynb
-      && papermill results/paper/notebooks/fig8_slots.as-printed.src.ipynb results/paper/notebooks/fig8_slots.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
+    cmd: python -m aisle.experiments.notebook fig8_slots results/paper/notebooks/fig8_slots.as-printed.ipynb -p params_path
+      ../params.yaml -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
@@ -446,6 +446,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -458,6 +459,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig8_slots
@@ -473,10 +475,8 @@ stages:
     - figures/as-printed/fig8_slots.json:
         cache: false
   fig9_start.as-printed:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig9_start.py -o results/paper/notebooks/fig9_start.as-printed.src.ipynb
-      && papermill results/paper/notebooks/fig9_start.as-printed.src.ipynb results/paper/notebooks/fig9_start.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
+    cmd: python -m aisle.experiments.notebook fig9_start results/paper/notebooks/fig9_start.as-printed.ipynb -p params_path
+      ../params.yaml -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
@@ -494,6 +494,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -506,6 +507,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig9_start
@@ -521,10 +523,8 @@ stages:
     - figures/as-printed/fig9_start.json:
         cache: false
   trajectories.as-printed:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/trajectories.py -o results/paper/notebooks/trajectories.as-printed.src.ipynb
-      && papermill results/paper/notebooks/trajectories.as-printed.src.ipynb results/paper/notebooks/trajectories.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
+    cmd: python -m aisle.experiments.notebook trajectories results/paper/notebooks/trajectories.as-printed.ipynb -p params_path
+      ../params.yaml -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
@@ -542,6 +542,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -572,10 +573,8 @@ stages:
     - figures/as-printed/trajectories.json:
         cache: false
   qos.as-printed:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/qos.py -o results/paper/notebooks/qos.as-printed.src.ipynb
-      && papermill results/paper/notebooks/qos.as-printed.src.ipynb results/paper/notebooks/qos.as-printed.ipynb -k python3
-      --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs
-      -p out_dir ../figures/as-printed
+    cmd: python -m aisle.experiments.notebook qos results/paper/notebooks/qos.as-printed.ipynb -p params_path ../params.yaml
+      -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
@@ -593,6 +592,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -605,6 +605,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.qos
@@ -620,10 +621,8 @@ stages:
     - figures/as-printed/qos.json:
         cache: false
   fading.as-printed:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fading.py -o results/paper/notebooks/fading.as-printed.src.ipynb
-      && papermill results/paper/notebooks/fading.as-printed.src.ipynb results/paper/notebooks/fading.as-printed.ipynb -k
-      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p runs_dir
-      ../results/paper/runs -p out_dir ../figures/as-printed
+    cmd: python -m aisle.experiments.notebook fading results/paper/notebooks/fading.as-printed.ipynb -p params_path ../params.yaml
+      -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/fading.py
     - aisle/__init__.py
@@ -641,6 +640,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -671,10 +671,8 @@ stages:
     - figures/as-printed/fading.json:
         cache: false
   layouts.as-printed:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/layouts.py -o results/paper/notebooks/layouts.as-printed.src.ipynb
-      && papermill results/paper/notebooks/layouts.as-printed.src.ipynb results/paper/notebooks/layouts.as-printed.ipynb -k
-      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p runs_dir
-      ../results/paper/runs -p out_dir ../figures/as-printed
+    cmd: python -m aisle.experiments.notebook layouts results/paper/notebooks/layouts.as-printed.ipynb -p params_path ../params.yaml
+      -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/layouts.py
     - aisle/__init__.py
@@ -693,6 +691,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/layouts.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -705,6 +704,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.layouts
@@ -722,10 +722,8 @@ stages:
     - figures/as-printed/layouts.json:
         cache: false
   settling.as-printed:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/settling.py -o results/paper/notebooks/settling.as-printed.src.ipynb
-      && papermill results/paper/notebooks/settling.as-printed.src.ipynb results/paper/notebooks/settling.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading as-printed -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
+    cmd: python -m aisle.experiments.notebook settling results/paper/notebooks/settling.as-printed.ipynb -p params_path ../params.yaml
+      -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
     deps:
     - notebooks/settling.py
     - aisle/__init__.py
@@ -743,6 +741,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -773,10 +772,8 @@ stages:
     - figures/as-printed/settling.json:
         cache: false
   fig4_dataset_size.free-space:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/paper/notebooks/fig4_dataset_size.free-space.src.ipynb
-      && papermill results/paper/notebooks/fig4_dataset_size.free-space.src.ipynb results/paper/notebooks/fig4_dataset_size.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    cmd: python -m aisle.experiments.notebook fig4_dataset_size results/paper/notebooks/fig4_dataset_size.free-space.ipynb
+      -p params_path ../params.yaml -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
@@ -794,6 +791,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -824,10 +822,8 @@ stages:
     - figures/free-space/fig4_dataset_size.json:
         cache: false
   fig5_6_elements.free-space:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig5_6_elements.py -o results/paper/notebooks/fig5_6_elements.free-space.src.ipynb
-      && papermill results/paper/notebooks/fig5_6_elements.free-space.src.ipynb results/paper/notebooks/fig5_6_elements.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    cmd: python -m aisle.experiments.notebook fig5_6_elements results/paper/notebooks/fig5_6_elements.free-space.ipynb -p
+      params_path ../params.yaml -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
@@ -845,6 +841,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -857,6 +854,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig5_6_elements
@@ -872,10 +870,8 @@ stages:
     - figures/free-space/fig5_6_elements.json:
         cache: false
   fig7_power.free-space:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig7_power.py -o results/paper/notebooks/fig7_power.free-space.src.ipynb
-      && papermill results/paper/notebooks/fig7_power.free-space.src.ipynb results/paper/notebooks/fig7_power.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    cmd: python -m aisle.experiments.notebook fig7_power results/paper/notebooks/fig7_power.free-space.ipynb -p params_path
+      ../params.yaml -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
@@ -893,6 +889,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -905,6 +902,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig7_power
@@ -920,10 +918,8 @@ stages:
     - figures/free-space/fig7_power.json:
         cache: false
   fig8_slots.free-space:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig8_slots.py -o results/paper/notebooks/fig8_slots.free-space.src.ipynb
-      && papermill results/paper/notebooks/fig8_slots.free-space.src.ipynb results/paper/notebooks/fig8_slots.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    cmd: python -m aisle.experiments.notebook fig8_slots results/paper/notebooks/fig8_slots.free-space.ipynb -p params_path
+      ../params.yaml -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
@@ -941,6 +937,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -953,6 +950,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig8_slots
@@ -968,10 +966,8 @@ stages:
     - figures/free-space/fig8_slots.json:
         cache: false
   fig9_start.free-space:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fig9_start.py -o results/paper/notebooks/fig9_start.free-space.src.ipynb
-      && papermill results/paper/notebooks/fig9_start.free-space.src.ipynb results/paper/notebooks/fig9_start.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    cmd: python -m aisle.experiments.notebook fig9_start results/paper/notebooks/fig9_start.free-space.ipynb -p params_path
+      ../params.yaml -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
@@ -989,6 +985,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -1001,6 +998,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.fig9_start
@@ -1016,10 +1014,8 @@ stages:
     - figures/free-space/fig9_start.json:
         cache: false
   trajectories.free-space:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/trajectories.py -o results/paper/notebooks/trajectories.free-space.src.ipynb
-      && papermill results/paper/notebooks/trajectories.free-space.src.ipynb results/paper/notebooks/trajectories.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    cmd: python -m aisle.experiments.notebook trajectories results/paper/notebooks/trajectories.free-space.ipynb -p params_path
+      ../params.yaml -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
@@ -1037,6 +1033,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -1067,10 +1064,8 @@ stages:
     - figures/free-space/trajectories.json:
         cache: false
   qos.free-space:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/qos.py -o results/paper/notebooks/qos.free-space.src.ipynb
-      && papermill results/paper/notebooks/qos.free-space.src.ipynb results/paper/notebooks/qos.free-space.ipynb -k python3
-      --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p runs_dir ../results/paper/runs
-      -p out_dir ../figures/free-space
+    cmd: python -m aisle.experiments.notebook qos results/paper/notebooks/qos.free-space.ipynb -p params_path ../params.yaml
+      -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
@@ -1088,6 +1083,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -1100,6 +1096,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.qos
@@ -1115,10 +1112,8 @@ stages:
     - figures/free-space/qos.json:
         cache: false
   fading.free-space:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/fading.py -o results/paper/notebooks/fading.free-space.src.ipynb
-      && papermill results/paper/notebooks/fading.free-space.src.ipynb results/paper/notebooks/fading.free-space.ipynb -k
-      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p runs_dir
-      ../results/paper/runs -p out_dir ../figures/free-space
+    cmd: python -m aisle.experiments.notebook fading results/paper/notebooks/fading.free-space.ipynb -p params_path ../params.yaml
+      -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
     deps:
     - notebooks/fading.py
     - aisle/__init__.py
@@ -1136,6 +1131,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -1166,10 +1162,8 @@ stages:
     - figures/free-space/fading.json:
         cache: false
   layouts.free-space:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/layouts.py -o results/paper/notebooks/layouts.free-space.src.ipynb
-      && papermill results/paper/notebooks/layouts.free-space.src.ipynb results/paper/notebooks/layouts.free-space.ipynb -k
-      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p runs_dir
-      ../results/paper/runs -p out_dir ../figures/free-space
+    cmd: python -m aisle.experiments.notebook layouts results/paper/notebooks/layouts.free-space.ipynb -p params_path ../params.yaml
+      -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
     deps:
     - notebooks/layouts.py
     - aisle/__init__.py
@@ -1188,6 +1182,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/layouts.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -1200,6 +1195,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/paper/runs
     params:
     - figures.layouts
@@ -1217,10 +1213,8 @@ stages:
     - figures/free-space/layouts.json:
         cache: false
   settling.free-space:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/settling.py -o results/paper/notebooks/settling.free-space.src.ipynb
-      && papermill results/paper/notebooks/settling.free-space.src.ipynb results/paper/notebooks/settling.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p reading free-space -p
-      runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    cmd: python -m aisle.experiments.notebook settling results/paper/notebooks/settling.free-space.ipynb -p params_path ../params.yaml
+      -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
     deps:
     - notebooks/settling.py
     - aisle/__init__.py
@@ -1238,6 +1232,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -1285,10 +1280,8 @@ stages:
     - results/paper/calibration:
         persist: true
   calibration:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/calibration.py -o results/paper/notebooks/calibration.src.ipynb
-      && papermill results/paper/notebooks/calibration.src.ipynb results/paper/notebooks/calibration.ipynb -k python3 --cwd
-      notebooks --no-progress-bar -p params_path ../params.yaml -p profile paper -p runs_dir ../results/paper/calibration
-      -p out_dir ../figures
+    cmd: python -m aisle.experiments.notebook calibration results/paper/notebooks/calibration.ipynb -p params_path ../params.yaml
+      -p profile paper -p runs_dir ../results/paper/calibration -p out_dir ../figures
     deps:
     - notebooks/calibration.py
     - aisle/__init__.py
@@ -1307,6 +1300,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/calibration.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -1339,9 +1333,8 @@ stages:
     - figures/calibration.json:
         cache: false
   claims:
-    cmd: mkdir -p results/paper/notebooks && jupytext --quiet --to notebook notebooks/claims.py -o results/paper/notebooks/claims.src.ipynb
-      && papermill results/paper/notebooks/claims.src.ipynb results/paper/notebooks/claims.ipynb -k python3 --cwd notebooks
-      --no-progress-bar -p params_path ../params.yaml -p profile paper -p out_dir ../figures
+    cmd: python -m aisle.experiments.notebook claims results/paper/notebooks/claims.ipynb -p params_path ../params.yaml -p
+      profile paper -p out_dir ../figures
     deps:
     - notebooks/claims.py
     - aisle/__init__.py
@@ -1359,6 +1352,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/identity.py
     - aisle/model/__init__.py

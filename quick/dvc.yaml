@@ -137,10 +137,8 @@ stages:
         persist: true
     wdir: ..
   fig4_dataset_size.as-printed:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/quick/notebooks/fig4_dataset_size.as-printed.src.ipynb
-      && papermill results/quick/notebooks/fig4_dataset_size.as-printed.src.ipynb results/quick/notebooks/fig4_dataset_size.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    cmd: python -m aisle.experiments.notebook fig4_dataset_size results/quick/notebooks/fig4_dataset_size.as-printed.ipynb
+      -p params_path ../params.yaml -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
@@ -158,6 +156,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -189,10 +188,8 @@ stages:
         cache: false
     wdir: ..
   fig5_6_elements.as-printed:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig5_6_elements.py -o results/quick/notebooks/fig5_6_elements.as-printed.src.ipynb
-      && papermill results/quick/notebooks/fig5_6_elements.as-printed.src.ipynb results/quick/notebooks/fig5_6_elements.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    cmd: python -m aisle.experiments.notebook fig5_6_elements results/quick/notebooks/fig5_6_elements.as-printed.ipynb -p
+      params_path ../params.yaml -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
@@ -210,6 +207,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -222,6 +220,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig5_6_elements
@@ -238,10 +237,8 @@ stages:
         cache: false
     wdir: ..
   fig7_power.as-printed:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig7_power.py -o results/quick/notebooks/fig7_power.as-printed.src.ipynb
-      && papermill results/quick/notebooks/fig7_power.as-printed.src.ipynb results/quick/notebooks/fig7_power.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    cmd: python -m aisle.experiments.notebook fig7_power results/quick/notebooks/fig7_power.as-printed.ipynb -p params_path
+      ../params.yaml -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
@@ -259,6 +256,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -271,6 +269,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig7_power
@@ -287,10 +286,8 @@ stages:
         cache: false
     wdir: ..
   fig8_slots.as-printed:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig8_slots.py -o results/quick/notebooks/fig8_slots.as-printed.src.ipynb
-      && papermill results/quick/notebooks/fig8_slots.as-printed.src.ipynb results/quick/notebooks/fig8_slots.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    cmd: python -m aisle.experiments.notebook fig8_slots results/quick/notebooks/fig8_slots.as-printed.ipynb -p params_path
+      ../params.yaml -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
@@ -308,6 +305,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -320,6 +318,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig8_slots
@@ -336,10 +335,8 @@ stages:
         cache: false
     wdir: ..
   fig9_start.as-printed:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig9_start.py -o results/quick/notebooks/fig9_start.as-printed.src.ipynb
-      && papermill results/quick/notebooks/fig9_start.as-printed.src.ipynb results/quick/notebooks/fig9_start.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    cmd: python -m aisle.experiments.notebook fig9_start results/quick/notebooks/fig9_start.as-printed.ipynb -p params_path
+      ../params.yaml -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
@@ -357,6 +354,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -369,6 +367,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig9_start
@@ -385,10 +384,8 @@ stages:
         cache: false
     wdir: ..
   trajectories.as-printed:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/trajectories.py -o results/quick/notebooks/trajectories.as-printed.src.ipynb
-      && papermill results/quick/notebooks/trajectories.as-printed.src.ipynb results/quick/notebooks/trajectories.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    cmd: python -m aisle.experiments.notebook trajectories results/quick/notebooks/trajectories.as-printed.ipynb -p params_path
+      ../params.yaml -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
@@ -406,6 +403,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -437,10 +435,8 @@ stages:
         cache: false
     wdir: ..
   qos.as-printed:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/qos.py -o results/quick/notebooks/qos.as-printed.src.ipynb
-      && papermill results/quick/notebooks/qos.as-printed.src.ipynb results/quick/notebooks/qos.as-printed.ipynb -k python3
-      --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs
-      -p out_dir ../figures/quick/as-printed
+    cmd: python -m aisle.experiments.notebook qos results/quick/notebooks/qos.as-printed.ipynb -p params_path ../params.yaml
+      -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
@@ -458,6 +454,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -470,6 +467,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.qos
@@ -486,10 +484,8 @@ stages:
         cache: false
     wdir: ..
   fading.as-printed:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fading.py -o results/quick/notebooks/fading.as-printed.src.ipynb
-      && papermill results/quick/notebooks/fading.as-printed.src.ipynb results/quick/notebooks/fading.as-printed.ipynb -k
-      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p runs_dir
-      ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    cmd: python -m aisle.experiments.notebook fading results/quick/notebooks/fading.as-printed.ipynb -p params_path ../params.yaml
+      -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/fading.py
     - aisle/__init__.py
@@ -507,6 +503,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -538,10 +535,8 @@ stages:
         cache: false
     wdir: ..
   layouts.as-printed:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/layouts.py -o results/quick/notebooks/layouts.as-printed.src.ipynb
-      && papermill results/quick/notebooks/layouts.as-printed.src.ipynb results/quick/notebooks/layouts.as-printed.ipynb -k
-      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p runs_dir
-      ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    cmd: python -m aisle.experiments.notebook layouts results/quick/notebooks/layouts.as-printed.ipynb -p params_path ../params.yaml
+      -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/layouts.py
     - aisle/__init__.py
@@ -560,6 +555,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/layouts.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -572,6 +568,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.layouts
@@ -590,10 +587,8 @@ stages:
         cache: false
     wdir: ..
   settling.as-printed:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/settling.py -o results/quick/notebooks/settling.as-printed.src.ipynb
-      && papermill results/quick/notebooks/settling.as-printed.src.ipynb results/quick/notebooks/settling.as-printed.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading as-printed -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    cmd: python -m aisle.experiments.notebook settling results/quick/notebooks/settling.as-printed.ipynb -p params_path ../params.yaml
+      -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
     deps:
     - notebooks/settling.py
     - aisle/__init__.py
@@ -611,6 +606,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -642,10 +638,8 @@ stages:
         cache: false
     wdir: ..
   fig4_dataset_size.free-space:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig4_dataset_size.py -o results/quick/notebooks/fig4_dataset_size.free-space.src.ipynb
-      && papermill results/quick/notebooks/fig4_dataset_size.free-space.src.ipynb results/quick/notebooks/fig4_dataset_size.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    cmd: python -m aisle.experiments.notebook fig4_dataset_size results/quick/notebooks/fig4_dataset_size.free-space.ipynb
+      -p params_path ../params.yaml -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
@@ -663,6 +657,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -694,10 +689,8 @@ stages:
         cache: false
     wdir: ..
   fig5_6_elements.free-space:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig5_6_elements.py -o results/quick/notebooks/fig5_6_elements.free-space.src.ipynb
-      && papermill results/quick/notebooks/fig5_6_elements.free-space.src.ipynb results/quick/notebooks/fig5_6_elements.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    cmd: python -m aisle.experiments.notebook fig5_6_elements results/quick/notebooks/fig5_6_elements.free-space.ipynb -p
+      params_path ../params.yaml -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
@@ -715,6 +708,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -727,6 +721,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig5_6_elements
@@ -743,10 +738,8 @@ stages:
         cache: false
     wdir: ..
   fig7_power.free-space:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig7_power.py -o results/quick/notebooks/fig7_power.free-space.src.ipynb
-      && papermill results/quick/notebooks/fig7_power.free-space.src.ipynb results/quick/notebooks/fig7_power.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    cmd: python -m aisle.experiments.notebook fig7_power results/quick/notebooks/fig7_power.free-space.ipynb -p params_path
+      ../params.yaml -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
@@ -764,6 +757,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -776,6 +770,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig7_power
@@ -792,10 +787,8 @@ stages:
         cache: false
     wdir: ..
   fig8_slots.free-space:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig8_slots.py -o results/quick/notebooks/fig8_slots.free-space.src.ipynb
-      && papermill results/quick/notebooks/fig8_slots.free-space.src.ipynb results/quick/notebooks/fig8_slots.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    cmd: python -m aisle.experiments.notebook fig8_slots results/quick/notebooks/fig8_slots.free-space.ipynb -p params_path
+      ../params.yaml -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
@@ -813,6 +806,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -825,6 +819,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig8_slots
@@ -841,10 +836,8 @@ stages:
         cache: false
     wdir: ..
   fig9_start.free-space:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fig9_start.py -o results/quick/notebooks/fig9_start.free-space.src.ipynb
-      && papermill results/quick/notebooks/fig9_start.free-space.src.ipynb results/quick/notebooks/fig9_start.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    cmd: python -m aisle.experiments.notebook fig9_start results/quick/notebooks/fig9_start.free-space.ipynb -p params_path
+      ../params.yaml -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
@@ -862,6 +855,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -874,6 +868,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.fig9_start
@@ -890,10 +885,8 @@ stages:
         cache: false
     wdir: ..
   trajectories.free-space:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/trajectories.py -o results/quick/notebooks/trajectories.free-space.src.ipynb
-      && papermill results/quick/notebooks/trajectories.free-space.src.ipynb results/quick/notebooks/trajectories.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    cmd: python -m aisle.experiments.notebook trajectories results/quick/notebooks/trajectories.free-space.ipynb -p params_path
+      ../params.yaml -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
@@ -911,6 +904,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -942,10 +936,8 @@ stages:
         cache: false
     wdir: ..
   qos.free-space:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/qos.py -o results/quick/notebooks/qos.free-space.src.ipynb
-      && papermill results/quick/notebooks/qos.free-space.src.ipynb results/quick/notebooks/qos.free-space.ipynb -k python3
-      --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p runs_dir ../results/quick/runs
-      -p out_dir ../figures/quick/free-space
+    cmd: python -m aisle.experiments.notebook qos results/quick/notebooks/qos.free-space.ipynb -p params_path ../params.yaml
+      -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
@@ -963,6 +955,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -975,6 +968,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.qos
@@ -991,10 +985,8 @@ stages:
         cache: false
     wdir: ..
   fading.free-space:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/fading.py -o results/quick/notebooks/fading.free-space.src.ipynb
-      && papermill results/quick/notebooks/fading.free-space.src.ipynb results/quick/notebooks/fading.free-space.ipynb -k
-      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p runs_dir
-      ../results/quick/runs -p out_dir ../figures/quick/free-space
+    cmd: python -m aisle.experiments.notebook fading results/quick/notebooks/fading.free-space.ipynb -p params_path ../params.yaml
+      -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
     deps:
     - notebooks/fading.py
     - aisle/__init__.py
@@ -1012,6 +1004,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -1043,10 +1036,8 @@ stages:
         cache: false
     wdir: ..
   layouts.free-space:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/layouts.py -o results/quick/notebooks/layouts.free-space.src.ipynb
-      && papermill results/quick/notebooks/layouts.free-space.src.ipynb results/quick/notebooks/layouts.free-space.ipynb -k
-      python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p runs_dir
-      ../results/quick/runs -p out_dir ../figures/quick/free-space
+    cmd: python -m aisle.experiments.notebook layouts results/quick/notebooks/layouts.free-space.ipynb -p params_path ../params.yaml
+      -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
     deps:
     - notebooks/layouts.py
     - aisle/__init__.py
@@ -1065,6 +1056,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
     - aisle/experiments/layouts.py
+    - aisle/experiments/notebook.py
     - aisle/files.py
     - aisle/learning/__init__.py
     - aisle/learning/log.py
@@ -1077,6 +1069,7 @@ stages:
     - aisle/model/noma.py
     - aisle/model/verify.py
     - aisle/results.py
+    - aisle/sources.py
     - results/quick/runs
     params:
     - figures.layouts
@@ -1095,10 +1088,8 @@ stages:
         cache: false
     wdir: ..
   settling.free-space:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/settling.py -o results/quick/notebooks/settling.free-space.src.ipynb
-      && papermill results/quick/notebooks/settling.free-space.src.ipynb results/quick/notebooks/settling.free-space.ipynb
-      -k python3 --cwd notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p reading free-space -p
-      runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    cmd: python -m aisle.experiments.notebook settling results/quick/notebooks/settling.free-space.ipynb -p params_path ../params.yaml
+      -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
     deps:
     - notebooks/settling.py
     - aisle/__init__.py
@@ -1116,6 +1107,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -1165,10 +1157,8 @@ stages:
         persist: true
     wdir: ..
   calibration:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/calibration.py -o results/quick/notebooks/calibration.src.ipynb
-      && papermill results/quick/notebooks/calibration.src.ipynb results/quick/notebooks/calibration.ipynb -k python3 --cwd
-      notebooks --no-progress-bar -p params_path ../params.yaml -p profile quick -p runs_dir ../results/quick/calibration
-      -p out_dir ../figures/quick
+    cmd: python -m aisle.experiments.notebook calibration results/quick/notebooks/calibration.ipynb -p params_path ../params.yaml
+      -p profile quick -p runs_dir ../results/quick/calibration -p out_dir ../figures/quick
     deps:
     - notebooks/calibration.py
     - aisle/__init__.py
@@ -1187,6 +1177,7 @@ stages:
     - aisle/experiments/__init__.py
     - aisle/experiments/calibration.py
     - aisle/experiments/figures.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/files.py
     - aisle/identity.py
@@ -1220,9 +1211,8 @@ stages:
         cache: false
     wdir: ..
   claims:
-    cmd: mkdir -p results/quick/notebooks && jupytext --quiet --to notebook notebooks/claims.py -o results/quick/notebooks/claims.src.ipynb
-      && papermill results/quick/notebooks/claims.src.ipynb results/quick/notebooks/claims.ipynb -k python3 --cwd notebooks
-      --no-progress-bar -p params_path ../params.yaml -p profile quick -p out_dir ../figures/quick
+    cmd: python -m aisle.experiments.notebook claims results/quick/notebooks/claims.ipynb -p params_path ../params.yaml -p
+      profile quick -p out_dir ../figures/quick
     deps:
     - notebooks/claims.py
     - aisle/__init__.py
@@ -1240,6 +1230,7 @@ stages:
     - aisle/config/solver.py
     - aisle/experiments/__init__.py
     - aisle/experiments/claims.py
+    - aisle/experiments/notebook.py
     - aisle/experiments/points.py
     - aisle/identity.py
     - aisle/model/__init__.py

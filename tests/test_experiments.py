@@ -314,7 +314,7 @@ def test_every_stage_depends_on_every_module_it_imports(tiny_run):
         ) - {d for d in stages[stage]["deps"] if d.startswith("results/")}
     loaded_by = {}  # notebook -> what its imports load (the same for each reading and profile)
     for name, st in list(stages.items()) + list(quick.items()):
-        if "jupytext" in st["cmd"]:
+        if "aisle.experiments.notebook" in st["cmd"]:
             notebook = name.split(".")[0]  # <figure>.<reading>
             if notebook not in loaded_by:
                 src = (ROOT / "notebooks" / f"{notebook}.py").read_text()

@@ -9,9 +9,10 @@ import subprocess
 import jupytext
 import numpy as np
 import pandas as pd
-import papermill as pm
 import pytest
 import yaml
+
+from aisle.experiments.notebook import execute, main
 
 from .conftest import PARAMS, ROOT
 
@@ -49,16 +50,26 @@ def test_every_notebook_is_a_dvc_stage():
 
 
 def _run(name, tmp_path, **parameters):
-    src = tmp_path / f"{name}.src.ipynb"
-    jupytext.write(jupytext.read(ROOT / "notebooks" / f"{name}.py"), src)
-    pm.execute_notebook(
-        str(src),
-        str(tmp_path / f"{name}.ipynb"),
-        parameters=parameters,
-        kernel_name="python3",
-        cwd=str(ROOT / "notebooks"),
-        progress_bar=False,
-    )
+    """The figure stages' own command (aisle.experiments.notebook), the executed copy in tmp_path."""
+    execute(name, tmp_path / f"{name}.ipynb", parameters)
+
+
+def test_the_stage_command_refuses_an_unknown_notebook_and_types_values_as_papermill(tmp_path, capsys):
+    """One line, exit 2, nothing written; "5" and "1e-4" reach the notebook as numbers, a path as text
+    (papermill's own ``-p``)."""
+    assert main(["no_such_notebook", str(tmp_path / "log" / "x.ipynb"), "-p", "a", "1"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "no_such_notebook" in err and "\n" not in err and not (tmp_path / "log").exists()
+    from aisle.experiments.notebook import _value
+
+    assert [_value(v) for v in ("5", "1e-4", "-3.5", "../params.yaml", "as-printed")] == [
+        5,
+        1e-4,
+        -3.5,
+        "../params.yaml",
+        "as-printed",
+    ]
+    assert isinstance(_value("5"), int)
 
 
 @pytest.mark.slow
@@ -67,7 +78,7 @@ def test_a_notebook_run_by_hand_writes_nothing(tmp_path):
     before = sorted(p.name for p in (ROOT / "figures").iterdir()) if (ROOT / "figures").is_dir() else []
     _run("scenario", tmp_path, params_path=str(PARAMS), grid_n=5)
     after = sorted(p.name for p in (ROOT / "figures").iterdir()) if (ROOT / "figures").is_dir() else []
-    assert before == after and sorted(p.name for p in tmp_path.iterdir()) == ["scenario.ipynb", "scenario.src.ipynb"]
+    assert before == after and sorted(p.name for p in tmp_path.iterdir()) == ["scenario.ipynb"]
     code = [c for c in json.loads((tmp_path / "scenario.ipynb").read_text())["cells"] if c["cell_type"] == "code"]
     printed = "".join("".join(o.get("text", "")) for c in code for o in c.get("outputs", []))
     assert "N=3 users" in printed

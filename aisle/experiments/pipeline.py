@@ -70,17 +70,13 @@ def notebook_modules(name: str) -> list[str]:
 
 
 def _notebook_cmd(name: str, profile: str, params: dict, suffix: str = "") -> str:
-    nbdir = f"results/{profile}/notebooks"
     args = " ".join(f"-p {k} {v}" for k, v in params.items())
-    src, log = f"{nbdir}/{name}{suffix}.src.ipynb", f"{nbdir}/{name}{suffix}.ipynb"
-    return (
-        f"mkdir -p {nbdir} && jupytext --quiet --to notebook notebooks/{name}.py -o {src}"
-        f" && papermill {src} {log} -k python3 --cwd notebooks --no-progress-bar {args}"
-    )
+    return f"python -m aisle.experiments.notebook {name} results/{profile}/notebooks/{name}{suffix}.ipynb {args}"
 
 
 def _notebook_deps(name: str) -> list[str]:
-    return [f"notebooks/{name}.py"] + dependency_files(notebook_modules(name))
+    runner = dependency_files(["aisle.experiments", "aisle.experiments.notebook"])
+    return [f"notebooks/{name}.py"] + sorted(set(runner) | set(dependency_files(notebook_modules(name))))
 
 
 def _figure_stages(profile: str) -> dict:
