@@ -7,25 +7,10 @@ stages:
     deps:
     - notebooks/scenario.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/notebook.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/noma.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
+    - aisle/model
     - aisle/sources.py
     params:
     - scenario
@@ -42,34 +27,12 @@ stages:
     deps:
     - notebooks/slot_solvers.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/studies.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/notebook.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/noma.py
-    - aisle/slot/__init__.py
-    - aisle/slot/kernels.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/slot/traversal.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/compiled.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
+    - aisle/model
+    - aisle/slot
+    - aisle/solvers
     - aisle/sources.py
     params:
     - scenario
@@ -88,53 +51,18 @@ stages:
     deps:
     - notebooks/planning.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/log.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
-    - aisle/planning/__init__.py
-    - aisle/planning/kernels.py
-    - aisle/planning/planner.py
+    - aisle/learning
+    - aisle/model
+    - aisle/planning
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot/__init__.py
-    - aisle/slot/kernels.py
-    - aisle/slot/pool.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/chain.py
-    - aisle/solvers/compiled.py
+    - aisle/slot
+    - aisle/solvers
     - aisle/sources.py
     params:
     - scenario
@@ -154,52 +82,17 @@ stages:
     deps: &id001
     - aisle/__init__.py
     - aisle/cli.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/compare.py
-    - aisle/experiments/executor.py
-    - aisle/experiments/metrics.py
-    - aisle/experiments/pipeline.py
-    - aisle/experiments/points.py
-    - aisle/experiments/runner.py
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/log.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
-    - aisle/planning/__init__.py
-    - aisle/planning/kernels.py
-    - aisle/planning/planner.py
+    - aisle/learning
+    - aisle/model
+    - aisle/planning
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot/__init__.py
-    - aisle/slot/kernels.py
-    - aisle/slot/pool.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/chain.py
-    - aisle/solvers/compiled.py
+    - aisle/slot
+    - aisle/solvers
     - aisle/sources.py
     params:
     - scenario
@@ -220,52 +113,17 @@ stages:
     - results/paper/expert
     - aisle/__init__.py
     - aisle/cli.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/compare.py
-    - aisle/experiments/executor.py
-    - aisle/experiments/metrics.py
-    - aisle/experiments/pipeline.py
-    - aisle/experiments/points.py
-    - aisle/experiments/runner.py
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/log.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
-    - aisle/planning/__init__.py
-    - aisle/planning/kernels.py
-    - aisle/planning/planner.py
+    - aisle/learning
+    - aisle/model
+    - aisle/planning
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot/__init__.py
-    - aisle/slot/kernels.py
-    - aisle/slot/pool.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/chain.py
-    - aisle/solvers/compiled.py
+    - aisle/slot
+    - aisle/solvers
     - aisle/sources.py
     params:
     - scenario
@@ -286,34 +144,13 @@ stages:
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -336,32 +173,12 @@ stages:
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -384,32 +201,12 @@ stages:
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -432,32 +229,12 @@ stages:
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -480,32 +257,12 @@ stages:
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -528,34 +285,13 @@ stages:
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -578,32 +314,12 @@ stages:
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -626,34 +342,13 @@ stages:
     deps:
     - notebooks/fading.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -676,33 +371,12 @@ stages:
     deps:
     - notebooks/layouts.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/layouts.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -727,34 +401,13 @@ stages:
     deps:
     - notebooks/settling.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -777,34 +430,13 @@ stages:
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -827,32 +459,12 @@ stages:
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -875,32 +487,12 @@ stages:
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -923,32 +515,12 @@ stages:
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -971,32 +543,12 @@ stages:
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -1019,34 +571,13 @@ stages:
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -1069,32 +600,12 @@ stages:
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -1117,34 +628,13 @@ stages:
     deps:
     - notebooks/fading.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -1167,33 +657,12 @@ stages:
     deps:
     - notebooks/layouts.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/layouts.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -1218,34 +687,13 @@ stages:
     deps:
     - notebooks/settling.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -1285,35 +733,13 @@ stages:
     deps:
     - notebooks/calibration.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/calibration.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/paper/calibration
@@ -1338,28 +764,11 @@ stages:
     deps:
     - notebooks/claims.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/claims.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/identity.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/noma.py
+    - aisle/model
     - aisle/sources.py
     - figures/as-printed/fig4_dataset_size.csv
     - figures/as-printed/fig4_dataset_size.json

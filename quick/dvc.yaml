@@ -8,52 +8,17 @@ stages:
     deps: &id001
     - aisle/__init__.py
     - aisle/cli.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/compare.py
-    - aisle/experiments/executor.py
-    - aisle/experiments/metrics.py
-    - aisle/experiments/pipeline.py
-    - aisle/experiments/points.py
-    - aisle/experiments/runner.py
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/log.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
-    - aisle/planning/__init__.py
-    - aisle/planning/kernels.py
-    - aisle/planning/planner.py
+    - aisle/learning
+    - aisle/model
+    - aisle/planning
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot/__init__.py
-    - aisle/slot/kernels.py
-    - aisle/slot/pool.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/chain.py
-    - aisle/solvers/compiled.py
+    - aisle/slot
+    - aisle/solvers
     - aisle/sources.py
     params:
     - scenario
@@ -75,52 +40,17 @@ stages:
     - results/quick/expert
     - aisle/__init__.py
     - aisle/cli.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/compare.py
-    - aisle/experiments/executor.py
-    - aisle/experiments/metrics.py
-    - aisle/experiments/pipeline.py
-    - aisle/experiments/points.py
-    - aisle/experiments/runner.py
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/agents.py
-    - aisle/learning/env.py
-    - aisle/learning/expert.py
-    - aisle/learning/log.py
-    - aisle/learning/loop.py
-    - aisle/learning/networks.py
-    - aisle/learning/replay.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
-    - aisle/planning/__init__.py
-    - aisle/planning/kernels.py
-    - aisle/planning/planner.py
+    - aisle/learning
+    - aisle/model
+    - aisle/planning
     - aisle/results.py
     - aisle/schemes.py
-    - aisle/slot/__init__.py
-    - aisle/slot/kernels.py
-    - aisle/slot/pool.py
-    - aisle/slot/position.py
-    - aisle/slot/power.py
-    - aisle/slot/run.py
-    - aisle/solvers/__init__.py
-    - aisle/solvers/chain.py
-    - aisle/solvers/compiled.py
+    - aisle/slot
+    - aisle/solvers
     - aisle/sources.py
     params:
     - scenario
@@ -142,34 +72,13 @@ stages:
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -193,32 +102,12 @@ stages:
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -242,32 +131,12 @@ stages:
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -291,32 +160,12 @@ stages:
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -340,32 +189,12 @@ stages:
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -389,34 +218,13 @@ stages:
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -440,32 +248,12 @@ stages:
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -489,34 +277,13 @@ stages:
     deps:
     - notebooks/fading.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -540,33 +307,12 @@ stages:
     deps:
     - notebooks/layouts.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/layouts.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -592,34 +338,13 @@ stages:
     deps:
     - notebooks/settling.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -643,34 +368,13 @@ stages:
     deps:
     - notebooks/fig4_dataset_size.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -694,32 +398,12 @@ stages:
     deps:
     - notebooks/fig5_6_elements.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -743,32 +427,12 @@ stages:
     deps:
     - notebooks/fig7_power.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -792,32 +456,12 @@ stages:
     deps:
     - notebooks/fig8_slots.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -841,32 +485,12 @@ stages:
     deps:
     - notebooks/fig9_start.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -890,34 +514,13 @@ stages:
     deps:
     - notebooks/trajectories.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -941,32 +544,12 @@ stages:
     deps:
     - notebooks/qos.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -990,34 +573,13 @@ stages:
     deps:
     - notebooks/fading.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -1041,33 +603,12 @@ stages:
     deps:
     - notebooks/layouts.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/layouts.py
-    - aisle/experiments/notebook.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -1093,34 +634,13 @@ stages:
     deps:
     - notebooks/settling.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -1162,35 +682,13 @@ stages:
     deps:
     - notebooks/calibration.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/calibration.py
-    - aisle/experiments/figures.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/files.py
     - aisle/identity.py
-    - aisle/learning/__init__.py
-    - aisle/learning/log.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/episode.py
-    - aisle/model/fading.py
-    - aisle/model/noma.py
-    - aisle/model/verify.py
+    - aisle/learning
+    - aisle/model
     - aisle/results.py
     - aisle/sources.py
     - results/quick/calibration
@@ -1216,28 +714,11 @@ stages:
     deps:
     - notebooks/claims.py
     - aisle/__init__.py
-    - aisle/analysis/__init__.py
-    - aisle/analysis/maps.py
-    - aisle/analysis/plots.py
-    - aisle/analysis/style.py
-    - aisle/config/__init__.py
-    - aisle/config/fields.py
-    - aisle/config/learning.py
-    - aisle/config/loading.py
-    - aisle/config/planning.py
-    - aisle/config/scenario.py
-    - aisle/config/schemes.py
-    - aisle/config/solver.py
-    - aisle/experiments/__init__.py
-    - aisle/experiments/claims.py
-    - aisle/experiments/notebook.py
-    - aisle/experiments/points.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
     - aisle/identity.py
-    - aisle/model/__init__.py
-    - aisle/model/associations.py
-    - aisle/model/channel.py
-    - aisle/model/energy.py
-    - aisle/model/noma.py
+    - aisle/model
     - aisle/sources.py
     - figures/quick/as-printed/fig4_dataset_size.csv
     - figures/quick/as-printed/fig4_dataset_size.json

@@ -293,6 +293,11 @@ def _runtime_files(body: str) -> set:
     return {str(Path(f).resolve().relative_to(ROOT)) for f in json.loads(out.strip().splitlines()[-1])}
 
 
+def _uncovered(files: set, deps: list) -> set:
+    """The files neither listed in ``deps`` nor inside a folder listed there."""
+    return {f for f in files if f not in deps and not any(f.startswith(d.rstrip("/") + "/") for d in deps)}
+
+
 @pytest.mark.slow
 def test_every_stage_depends_on_every_module_it_imports(tiny_run):
     """Independent of the source reading that writes the deps: what a fresh interpreter really
@@ -305,23 +310,49 @@ def test_every_stage_depends_on_every_module_it_imports(tiny_run):
     body = f"from aisle.cli import main\nmain({expert!r})\nmain({runs!r})"
     loaded = _runtime_files(body)
     for stage in ("expert", "runs"):
-        missing = loaded - set(stages[stage]["deps"])
+        missing = _uncovered(loaded, stages[stage]["deps"])
         assert not missing, (stage, missing)
     quick = yaml.safe_load((ROOT / "quick" / "dvc.yaml").read_text())["stages"]
     for stage in ("expert", "runs"):
         assert set(quick[stage]["deps"]) - {d for d in quick[stage]["deps"] if d.startswith("results/")} == set(
             stages[stage]["deps"]
         ) - {d for d in stages[stage]["deps"] if d.startswith("results/")}
-    loaded_by = {}  # notebook -> what its imports load (the same for each reading and profile)
-    for name, st in list(stages.items()) + list(quick.items()):
-        if "aisle.experiments.notebook" in st["cmd"]:
-            notebook = name.split(".")[0]  # <figure>.<reading>
-            if notebook not in loaded_by:
-                src = (ROOT / "notebooks" / f"{notebook}.py").read_text()
-                imports = "\n".join(line for line in src.splitlines() if line.startswith(("import ", "from ")))
-                loaded_by[notebook] = _runtime_files(imports)
-            missing = loaded_by[notebook] - set(st["deps"])
-            assert not missing, (name, missing)
+    # notebook -> what the stage's runner and the notebook's imports load (the same for each
+    # reading and profile); two interpreters at a time
+    notebook_stages = [
+        (name, st)
+        for name, st in list(stages.items()) + list(quick.items())
+        if "aisle.experiments.notebook" in st["cmd"]
+    ]
+    assert len(notebook_stages) == sum(
+        1 for st in list(stages.values()) + list(quick.values()) if "notebook" in st["cmd"]
+    )
+
+    def loads(notebook):
+        src = (ROOT / "notebooks" / f"{notebook}.py").read_text()
+        imports = [line for line in src.splitlines() if line.startswith(("import ", "from "))]
+        return _runtime_files("\n".join(["import aisle.experiments.notebook", *imports]))
+
+    from concurrent.futures import ThreadPoolExecutor
+
+    names = sorted({name.split(".")[0] for name, _ in notebook_stages})  # <figure>.<reading>
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        loaded_by = dict(zip(names, pool.map(loads, names), strict=True))
+    for name, st in notebook_stages:
+        missing = _uncovered(loaded_by[name.split(".")[0]], st["deps"])
+        assert not missing, (name, missing)
+
+
+def test_a_layer_folder_dep_covers_the_files_of_that_folder_and_no_other():
+    from aisle.experiments.pipeline import code_deps
+
+    deps = code_deps(["aisle.model.episode", "aisle.results"])
+    assert "aisle/model" in deps and "aisle/results.py" in deps and "aisle/model/episode.py" not in deps
+    assert not _uncovered(set(dependency_files(["aisle.model.episode", "aisle.results"])), deps)
+    assert _uncovered({"aisle/model/verify.py", "aisle/modelling/a.py", "aisle/cli.py"}, deps) == {
+        "aisle/modelling/a.py",
+        "aisle/cli.py",
+    }
 
 
 def test_dependency_files_are_transitive():

@@ -3,8 +3,9 @@ scenario, solver and planning notebooks) and ``quick/dvc.yaml`` (the figure pipe
 profile's sizes, into ``figures/quick/``). ``aisle experiments pipeline`` rewrites both;
 ``tests/test_experiments.py`` checks that the committed files are what it writes.
 
-Every stage's code deps are the files its commands import, transitively
-(:func:`aisle.sources.dependency_files`), so a hand-kept list cannot miss one. The stages:
+Every stage's code deps cover the files its commands import, transitively
+(:func:`aisle.sources.dependency_files`, by layer folder: :func:`code_deps`), so a hand-kept list
+cannot miss one. The stages:
 
 ``calibration_runs`` -> ``calibration`` (the calibration study: the upper bound over β x σ² x
 Z_min, its own run store; :mod:`aisle.experiments.calibration`), and ``expert`` -> ``runs`` -> one
@@ -30,7 +31,16 @@ import yaml
 from ..sources import ROOT, dependency_files
 from .points import load, readings
 
-__all__ = ["FIGURE_NOTEBOOKS", "GENERATED", "pipeline", "render", "figure_index", "write", "notebook_modules"]
+__all__ = [
+    "FIGURE_NOTEBOOKS",
+    "GENERATED",
+    "code_deps",
+    "pipeline",
+    "render",
+    "figure_index",
+    "write",
+    "notebook_modules",
+]
 
 #: The figure notebooks (notebooks/<name>.py), in stage order; claims comes last.
 FIGURE_NOTEBOOKS = (
@@ -74,16 +84,31 @@ def _notebook_cmd(name: str, profile: str, params: dict, suffix: str = "") -> st
     return f"python -m aisle.experiments.notebook {name} results/{profile}/notebooks/{name}{suffix}.ipynb {args}"
 
 
+def code_deps(modules) -> list[str]:
+    """The DVC deps covering the source files ``modules`` load (:func:`dependency_files`): a file
+    of a layer's folder (``aisle/model/episode.py``) counts as the folder (``aisle/model``), a file
+    at the package's top stays a file. A stage then reruns when any file of a layer it uses
+    changes, a little more often than it must, and its entry in dvc.lock is a few lines instead of
+    one per file: DVC reads and rewrites the whole lock file around every stage it runs, so the
+    lock's length is paid per stage (docs/benchmarks.md)."""
+    out = set()
+    for f in dependency_files(modules):
+        parts = f.split("/")
+        out.add("/".join(parts[:2]) if len(parts) > 2 else f)
+    return sorted(out)
+
+
 def _notebook_deps(name: str) -> list[str]:
-    runner = dependency_files(["aisle.experiments", "aisle.experiments.notebook"])
-    return [f"notebooks/{name}.py"] + sorted(set(runner) | set(dependency_files(notebook_modules(name))))
+    return [f"notebooks/{name}.py"] + code_deps(
+        ["aisle.experiments", "aisle.experiments.notebook", *notebook_modules(name)]
+    )
 
 
 def _figure_stages(profile: str) -> dict:
     root_dir = "figures" if profile == "paper" else f"figures/{profile}"
     res = f"results/{profile}"
     names = list(readings(load(ROOT / "params.yaml")))
-    run_deps = dependency_files(["aisle.experiments.runner", "aisle.cli"])
+    run_deps = code_deps(["aisle.experiments.runner", "aisle.cli"])
     stages = {
         "expert": {
             "cmd": f"aisle experiments expert --profile {profile} --out {res}/expert --quiet",
