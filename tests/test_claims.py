@@ -110,3 +110,48 @@ def test_the_settled_ordering_is_read_from_the_settling_figure(table):
     for scheme, r in done.iterrows():
         tag = "" if r.settled else ", not settled"
         assert f"{scheme.upper()} {r.total_ee:.2f} ({r.training_episodes} episodes{tag})" in row.note.item()
+
+
+def _readme_claims_rows():
+    """The README's table of claims: its header's readings and each row's cells."""
+    lines = (FIGURES.parents[1] / "README.md").read_text().splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("| claim (paper) |"))
+    rows = []
+    for line in lines[start:]:
+        if not line.startswith("|"):
+            break
+        rows.append([c.strip() for c in line.strip("|").split("|")])
+    return rows[0], rows[2:]
+
+
+def test_the_readme_claims_table_quotes_the_generated_numbers():
+    """Each number of two or more digits in the README's table under a reading is, to the digits it
+    shows, a number of the generated claims (figures/claims.md and the reading's notes) or of the
+    reading's settling CSV (the episodes each training took): the README's table is written by
+    hand, so it must not drift from what `make repro` wrote."""
+    import re
+
+    header, rows = _readme_claims_rows()
+    root = FIGURES.parent
+    assert len(rows) >= 10
+    checked = 0
+    for col, name in enumerate(header):
+        reading = next((r for r in ("free-space", "as-printed") if name.startswith(r)), None)
+        if reading is None:
+            continue
+        corpus = (root / "claims.md").read_text() + (root / reading / "claims.md").read_text()
+        corpus += (root / reading / "settling.csv").read_text()
+        # the README rounds ("9.4" for 9.44, "2.4x" for 2.42 ×): a number matches a generated one
+        # that rounds to it at its digits; a range ("60-98") matches as written
+        generated = re.findall(r"\d+(?:\.\d+)?", corpus)
+        tokens = [t for r in rows for t in re.findall(r"\d+(?:\.\d+)?(?:-\d+)?", r[col].replace("²", ""))]
+        for t in tokens:
+            if len(t.replace(".", "")) < 2 or t in ("10", "1000"):  # one digit, "of 10", the cap
+                continue
+            if "-" in t:
+                assert re.search(r"(?<![\d.])" + re.escape(t) + r"(?!\d)", corpus), (reading, t)
+            else:
+                digits = len(t.split(".")[1]) if "." in t else 0
+                assert any(f"{float(g):.{digits}f}" == t for g in generated), (reading, t)
+            checked += 1
+    assert checked >= 25
