@@ -52,6 +52,15 @@ def _cost(r) -> float:
     return r.scenario.slots * (40.0 if spec.policy == "plan" else 1.0)
 
 
+def _train_cost(r) -> float:
+    """A rough cost of a training: its slots times the episodes it may run (the cap when it trains
+    until settled), so the longest start first and no core idles behind one long training at the
+    end of the stage."""
+    lc = r.lcfg
+    episodes = lc.max_episodes if lc.settle_window is not None else lc.episodes
+    return r.lcfg.train_scenario(r.scenario).slots * episodes
+
+
 class Store:
     """The run store under ``root`` (see the module docstring)."""
 
@@ -228,10 +237,11 @@ def runs_stage(
             warm_start=r.lcfg.warm_start,
             allow_generate=False,
         )
-        todo_train.append((tk, (r.point.scheme, r.scenario, r.lcfg, r.point.seed, expert)))
+        todo_train.append((tk, (r.point.scheme, r.scenario, r.lcfg, r.point.seed, expert), _train_cost(r)))
+    todo_train.sort(key=lambda t: -t[2])  # the longest first (a stable sort: ties keep point order)
     parallel_map(
         _train_task,
-        [t for _, t in todo_train],
+        [t for _, t, _ in todo_train],
         workers,
         scheduler,
         progress,
