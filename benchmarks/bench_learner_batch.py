@@ -1,6 +1,6 @@
 """Would training several agents in lock step pay? (issue 13's remaining lever; run by hand.)
 
-An IQ-Learn update of the project's 64-64 Q-network costs about 0.4 ms, nearly all of it torch's
+An IQ-Learn update of the project's 64-64 Q-network costs 0.3-0.4 ms, nearly all of it torch's
 per-operation overhead on tensors of a few thousand numbers. K trainings stepped together could
 share each operation: their K networks as stacked weights (K, out, in), one batched matmul
 (``torch.baddbmm`` / ``torch.bmm``) per layer and one fused Adam call over the stacked tensors.

@@ -324,9 +324,13 @@ def test_every_stage_depends_on_every_module_it_imports(tiny_run):
         for name, st in list(stages.items()) + list(quick.items())
         if "aisle.experiments.notebook" in st["cmd"]
     ]
-    assert len(notebook_stages) == sum(
-        1 for st in list(stages.values()) + list(quick.values()) if "notebook" in st["cmd"]
-    )
+    # every stage that depends on a notebook runs it through the runner
+    with_notebook = {
+        name
+        for name, st in list(stages.items()) + list(quick.items())
+        if any(d.startswith("notebooks/") for d in st["deps"])
+    }
+    assert notebook_stages and with_notebook == {name for name, _ in notebook_stages}
 
     def loads(notebook):
         src = (ROOT / "notebooks" / f"{notebook}.py").read_text()
