@@ -43,12 +43,11 @@ def test_circle_start_flies_there_and_circles(scenario):
     np.testing.assert_allclose(speed[-40:], 10.37, atol=0.05)  # about v*
 
 
-@pytest.mark.slow
 def test_the_whole_trajectory_restriction_is_a_lower_bound(scenario):
     """One position step: the true total (sum_t R_t / P_t, nats per P0 + Pi) at the new positions
     is at least the convex surrogate's value there (quadratic transform of the lower bounds), and
     the step raises the true total."""
-    sc = scenario.replace(slots=30)
+    sc = scenario.replace(slots=10)
     stats = SolveStats()
     start = initial_allocation(sc, circle_start(sc, 1, 32.0), stats)
     p_ref = sc.p0_w + sc.pi_w
@@ -56,7 +55,7 @@ def test_the_whole_trajectory_restriction_is_a_lower_bound(scenario):
     y = np.sqrt(ev.sum_rate * LN2) / ((ev.flight_power_w + ev.transmit_power_w) / p_ref)
     new = position_step(sc, start, stats, max_iter=1, tol=0.0, chained=False)
     assert stats.rejected == 0 and new.total_ee > start.total_ee * 1.001
-    surrogate = whole_trajectory_problem(30, 3, "paper").problem.value
+    surrogate = whole_trajectory_problem(10, 3, "paper").problem.value
     # the surrogate leaves out the constant parts of the power: P0 and P_M
     lower = surrogate - np.sum(y**2 * (sc.p0_w + ev.transmit_power_w) / p_ref)
     nev = Episode.evaluate(sc, new.positions, new.assoc, new.order, new.powers_w)
