@@ -98,6 +98,8 @@ planning:                       # the trajectory-level scheme `planned` (aisle/p
 experiments:                    # the figure pipeline (aisle/experiments/, docs/pipeline.md)
   workers: 2                    # independent runs in parallel (joblib, loky processes)
   scheduler: null               # or a Dask scheduler address (also $AISLE_DASK_SCHEDULER): run on that cluster
+  lockstep: 4                   # trainings of one scheme and size a worker steps together, their updates batched
+                                #   (1: each alone); a training's numbers do not depend on it (docs/pipeline.md)
   profiles:                     # overrides of the parameters above, per profile
     paper: {}                   # the paper's sizes: dvc repro, make repro
     quick:                      # the whole pipeline in minutes: make quick (figures/quick/)

@@ -38,12 +38,22 @@ from .learning.agents import DQN, GreedyQ, IQLearn
 from .learning.env import UavEnv, move_set
 from .learning.expert import joint_transitions, load_or_generate
 from .learning.log import settled, time_to_converge
-from .learning.loop import greedy_episode, train
+from .learning.loop import Training, greedy_episode, train, train_group
 from .model.episode import Episode
 from .planning.planner import plan_trajectory
 from .slot.pool import SlotPool
 
-__all__ = ["SCHEMES", "SchemeSpec", "RunResult", "Trained", "make_env", "run_scheme", "train_scheme", "evaluate_scheme"]
+__all__ = [
+    "SCHEMES",
+    "SchemeSpec",
+    "RunResult",
+    "Trained",
+    "make_env",
+    "run_scheme",
+    "train_scheme",
+    "train_schemes",
+    "evaluate_scheme",
+]
 
 
 def make_env(spec: SchemeSpec, scenario: Scenario, lcfg: LearningConfig, cache=None) -> UavEnv:
@@ -109,39 +119,23 @@ class Trained:
         return GreedyQ.from_state(self.obs_dim, self.n_actions, self.hidden, self.q_state)
 
 
-def train_scheme(
-    name: str,
-    scenario: Scenario,
-    lcfg: LearningConfig,
-    seed: int = 0,
-    *,
-    expert=None,
-    out_dir: str | Path | None = None,
-    resume: bool = False,
-    run_key: str | None = None,
-    progress: bool = False,
-    on_episode=None,
-    cache=None,
-) -> Trained:
-    """Train a learning scheme (``learning.episodes`` episodes from the training start).
+@dataclasses.dataclass
+class _Prepared:
+    """A training made ready: its env, agent and Generator, and what :class:`Trained` records."""
 
-    Parameters
-    ----------
-    name : str
-        A trained scheme of :data:`SCHEMES` (aisle, fsd, tdq, tps).
-    scenario : Scenario
-        The run's scenario; training uses ``lcfg.train_scenario(scenario)``.
-    expert : ExpertData, optional
-        The expert transitions to use (default: read or made in ``learning.expert_dir``).
-    out_dir, resume, run_key, progress, on_episode :
-        As for :func:`run_scheme`.
-    cache : OrderedDict, optional
-        A slot memo to share with the evaluation env.
+    name: str
+    seed: int
+    env: UavEnv
+    agent: object
+    rng: np.random.Generator
+    expert_info: dict
+    obs_dim: int
+    n_actions: int
 
-    Returns
-    -------
-    Trained
-    """
+
+def _prepare(name, scenario, lcfg, seed, expert=None, progress=False, cache=None) -> _Prepared:
+    """The training environment, the agent (its weights from the run's seed, its replay from the
+    expert data) and the run's Generator."""
     spec = SCHEMES[name]
     if not spec.trained:
         raise ValueError(f"scheme {name!r} does not train")
@@ -197,12 +191,71 @@ def train_scheme(
             total_steps=lcfg.episodes * train_sc.slots,
             generator=torch_gen,
         )
+    return _Prepared(name, seed, train_env, agent, rng, expert_info, obs_dim, n_actions)
+
+
+def _until(lcfg: LearningConfig):
+    """The stopping rule past ``learning.episodes`` (None: exactly that many)."""
+    if lcfg.settle_window is None:
+        return None
+    return lambda log: settled(log, lcfg.settle_window, lcfg.settle_tol)
+
+
+def _trained(prep: _Prepared, lcfg: LearningConfig, log: list) -> Trained:
+    return Trained(
+        scheme=prep.name,
+        seed=prep.seed,
+        q_state={k: v.clone() for k, v in prep.agent.q.state_dict().items()},
+        obs_dim=prep.obs_dim,
+        n_actions=prep.n_actions,
+        hidden=tuple(lcfg.hidden),
+        log=log,
+        train_wall_s=float(log[-1]["wall_s"]) if log else 0.0,
+        expert=prep.expert_info,
+        training_solver_failures=int(sum(row["solver_failures"] for row in log)),
+    )
+
+
+def train_scheme(
+    name: str,
+    scenario: Scenario,
+    lcfg: LearningConfig,
+    seed: int = 0,
+    *,
+    expert=None,
+    out_dir: str | Path | None = None,
+    resume: bool = False,
+    run_key: str | None = None,
+    progress: bool = False,
+    on_episode=None,
+    cache=None,
+) -> Trained:
+    """Train a learning scheme (``learning.episodes`` episodes from the training start).
+
+    Parameters
+    ----------
+    name : str
+        A trained scheme of :data:`SCHEMES` (aisle, fsd, tdq, tps).
+    scenario : Scenario
+        The run's scenario; training uses ``lcfg.train_scenario(scenario)``.
+    expert : ExpertData, optional
+        The expert transitions to use (default: read or made in ``learning.expert_dir``).
+    out_dir, resume, run_key, progress, on_episode :
+        As for :func:`run_scheme`.
+    cache : OrderedDict, optional
+        A slot memo to share with the evaluation env.
+
+    Returns
+    -------
+    Trained
+    """
+    prep = _prepare(name, scenario, lcfg, seed, expert, progress, cache)
     out = None if out_dir is None else Path(out_dir)
     log = train(
-        train_env,
-        agent,
+        prep.env,
+        prep.agent,
         lcfg.episodes,
-        rng,
+        prep.rng,
         checkpoint=None if out is None else out / "checkpoint.pt",
         checkpoint_every=lcfg.checkpoint_every,
         resume=resume,
@@ -210,21 +263,31 @@ def train_scheme(
         log_path=None if out is None else out / "training.csv",
         progress=progress,
         on_episode=on_episode,
-        until=None if lcfg.settle_window is None else lambda log: settled(log, lcfg.settle_window, lcfg.settle_tol),
+        until=_until(lcfg),
         max_episodes=lcfg.max_episodes,
     )
-    return Trained(
-        scheme=name,
-        seed=seed,
-        q_state={k: v.clone() for k, v in agent.q.state_dict().items()},
-        obs_dim=obs_dim,
-        n_actions=n_actions,
-        hidden=tuple(lcfg.hidden),
-        log=log,
-        train_wall_s=float(log[-1]["wall_s"]) if log else 0.0,
-        expert=expert_info,
-        training_solver_failures=int(sum(row["solver_failures"] for row in log)),
+    return _trained(prep, lcfg, log)
+
+
+def train_schemes(tasks: list) -> list[Trained]:
+    """Train several learning schemes in lock step (:func:`aisle.learning.loop.train_group`):
+    each task ``(name, scenario, lcfg, seed, expert)`` gets the numbers :func:`train_scheme` gives
+    it alone; the agents of one kind and shape update as one batch.
+
+    Returns
+    -------
+    list of Trained
+        In the tasks' order.
+    """
+    preps = [_prepare(name, scenario, lcfg, seed, expert) for name, scenario, lcfg, seed, expert in tasks]
+    lcfgs = [task[2] for task in tasks]
+    logs = train_group(
+        [
+            Training(p.env, p.agent, lc.episodes, p.rng, until=_until(lc), max_episodes=lc.max_episodes)
+            for p, lc in zip(preps, lcfgs, strict=True)
+        ]
     )
+    return [_trained(p, lc, log) for p, lc, log in zip(preps, lcfgs, logs, strict=True)]
 
 
 def evaluate_scheme(

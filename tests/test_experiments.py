@@ -14,6 +14,7 @@ import yaml
 
 from aisle.experiments import runner
 from aisle.experiments.points import all_points, figure_points, keys, load, readings, resolve
+from aisle.identity import runs_code
 from aisle.sources import ROOT, dependency_files
 
 from .conftest import PARAMS
@@ -165,6 +166,22 @@ def test_a_grown_store_holds_the_bytes_of_a_fresh_one(tiny_run, tmp_path):
     assert [n for n in a if a[n] != b[n]] == []
 
 
+def _lockstep_group_of(params, train_key) -> list:
+    """The training keys the runs stage steps together with ``train_key``."""
+    from aisle.experiments.runner import _lockstep_groups, _train_cost
+
+    raw, code = load(params), runs_code()
+    todo, seen = [], set()
+    for p in all_points(raw, "quick"):
+        r = resolve(raw, "quick", p)
+        tk, _ = keys(r, code)
+        if tk is not None and tk not in seen:
+            seen.add(tk)
+            todo.append((tk, None, _train_cost(r), r))
+    groups = _lockstep_groups(todo, raw["experiments"]["lockstep"])
+    return next([item[0] for item in g] for g in groups if train_key in {item[0] for item in g})
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("scheme", ["tdq", "tps", "aisle", "fsd"])
 def test_a_point_run_alone_gives_the_bytes_the_pipeline_stored(tiny_run, tmp_path, scheme):
@@ -184,6 +201,8 @@ def test_a_point_run_alone_gives_the_bytes_the_pipeline_stored(tiny_run, tmp_pat
     alone_params.write_text(yaml.safe_dump(tree, sort_keys=False))
     # the pipeline's expert file holds Fig. 4's largest set; the default point read a prefix of it
     assert summary["expert"]["pairs"] == TINY_PROFILE["learning.expert_pairs"] < 12
+    # the pipeline trained it in lock step with others (experiments.lockstep), alone here
+    assert len(_lockstep_group_of(params, point["train_key"])) > 1
     out = tmp_path / "alone"
     cmd = [str(Path(sys.executable).parent / "aisle"), "run", "--params", str(alone_params), "--scheme", scheme]
     cmd += ["--seed", "0", "--out", str(out), "--quiet", "--set", f"learning.expert_dir={root / 'expert'}"]

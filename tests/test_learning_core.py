@@ -361,13 +361,14 @@ def test_adam_is_torchs_adam(steps, fused):
 def _captured_gradients(agent, rng):
     """The gradients an update hands the optimiser (computed by hand), and the batch it drew."""
     seen = {}
-    real = agent._apply
+    group = agent._solo_group()
+    real = group.apply
 
     def capture(grads, grad_clip=None):
-        seen["grads"] = [g.clone() for g in grads]
+        seen["grads"] = [g[0].clone() for g in grads]  # the group of one's slice
         real(grads, grad_clip)
 
-    agent._apply = capture
+    group.apply = capture
     agent.update(rng)
     return seen["grads"]
 
@@ -490,7 +491,7 @@ def test_gradient_clipping_is_torchs():
     torch.nn.utils.clip_grad_norm_(ref.parameters(), 1e-3)
     opt = Adam(ref.parameters(), lr=1e-3)
     opt.step()
-    agent._apply([g.clone() for g in grads], 1e-3)
+    agent._solo_group().apply([g.clone()[None] for g in grads], 1e-3)  # a group of one: (1, ...)
     for p, q in zip(agent.q.parameters(), ref.parameters(), strict=True):
         np.testing.assert_allclose(p.detach().numpy(), q.detach().numpy(), rtol=1e-6)
 
@@ -562,3 +563,85 @@ def test_target_network_copies_every_k_updates():
         pairs = zip(agent.q.parameters(), agent.target.parameters(), strict=True)
         same.append(all(torch.equal(p, q) for p, q in pairs))
     assert same == [False, False, True, False, False, True, False]
+
+
+def _agent(kind: str, seed: int):
+    """An agent of ``kind`` on the chain (``iq``, ``iq-late``: learns from a later step,
+    ``iq-target-initial``, ``dqn-clip``: every gradient clipped, ``ddqn``)."""
+    gen = torch.Generator().manual_seed(seed)
+    if kind.startswith("iq"):
+        target = "target" in kind
+        iq = IQConfig(
+            loss="initial" if "initial" in kind else "value",
+            temperature=0.05,
+            chi_c=0.5,
+            lr=3e-3,
+            target=target,
+            target_update=3,
+            learn_start=8,
+            online_capacity=500,
+        )
+        start = 20 if kind == "iq-late" else 8
+        return IQLearn(1, 2, _chain_expert(), 0.9, 16, (16,), iq, 500, start, gen, np.zeros(1, np.float32))
+    cfg = DQNConfig(
+        lr=1e-2,
+        eps_start=1.0,
+        eps_end=0.05,
+        eps_fraction=0.5,
+        target_update=7,
+        learn_start=0,
+        grad_clip=1e-3 if kind == "dqn-clip" else 10.0,
+        climb_mps=0.0,
+    )
+    return DQN(1, 2, _chain_expert(), 0.9, 16, (16,), cfg, 2000, kind == "ddqn", 15 * 12, gen)
+
+
+LOCKSTEP = [  # kind, seed, episodes, stop at 3 settled episodes (each agent its own rule)
+    ("iq", 0, 15, False),
+    ("iq", 1, 15, False),
+    ("iq", 2, 6, True),
+    ("iq-late", 3, 15, False),
+    ("iq-target-initial", 4, 15, False),
+    ("iq-target-initial", 5, 15, False),
+    ("dqn-clip", 6, 15, False),
+    ("dqn-clip", 7, 15, False),
+    ("ddqn", 8, 15, False),
+    ("ddqn", 9, 15, False),
+]
+
+
+def test_trainings_in_lock_step_get_the_bits_each_gets_alone():
+    """Stepped together (one batched update for each kind, episodes ending at different steps,
+    agents that become ready at other steps, one that stops early), every training ends with the
+    weights, Adam moments and log (but its wall times) it gets trained alone."""
+    from aisle.learning.log import settled
+    from aisle.learning.loop import Training, train_group
+
+    def options(settle):
+        return {"until": (lambda log: settled(log, 3, 0.5)), "max_episodes": 40} if settle else {}
+
+    alone = []
+    for kind, seed, episodes, settle in LOCKSTEP:
+        agent = _agent(kind, seed)
+        log = train(Chain(), agent, episodes, np.random.default_rng(seed), **options(settle))
+        alone.append((agent, log))
+    together = [_agent(kind, seed) for kind, seed, _, _ in LOCKSTEP]
+    logs = train_group(
+        [
+            Training(Chain(), a, episodes, np.random.default_rng(seed), **options(settle))
+            for a, (_, seed, episodes, settle) in zip(together, LOCKSTEP, strict=True)
+        ]
+    )
+    assert len(logs[2]) < 15  # the settling one stopped before the others
+    for (ref, ref_log), agent, log in zip(alone, together, logs, strict=True):
+        assert [{k: v for k, v in r.items() if k != "wall_s"} for r in log] == [
+            {k: v for k, v in r.items() if k != "wall_s"} for r in ref_log
+        ]
+        assert ref.updates == agent.updates > 0
+        for x, y in zip(ref.state_dict()["q"].values(), agent.state_dict()["q"].values(), strict=True):
+            assert torch.equal(x, y)
+        for x, y in zip(ref.opt.m + ref.opt.v, agent.opt.m + agent.opt.v, strict=True):
+            assert torch.equal(x, y)
+    # the batched updates did run: the last group of the two clipped DQNs holds both networks
+    storage = {a.q._linear[0].weight.untyped_storage().data_ptr() for a in together[6:8]}
+    assert len(storage) == 1

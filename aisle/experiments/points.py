@@ -86,11 +86,12 @@ SETTLE_WINDOW = 20
 
 @dataclasses.dataclass(frozen=True)
 class ExperimentsSection(Section):
-    """``experiments:``: local workers, an optional Dask scheduler, each profile's overrides and
-    each reading's."""
+    """``experiments:``: local workers, an optional Dask scheduler, the trainings a worker steps in
+    lock step, each profile's overrides and each reading's."""
 
     workers: int = param(Integer(1))
     scheduler: str | None = param(Optional(Text()))
+    lockstep: int = param(Integer(1))
     profiles: dict = param(AnyMapping())
     readings: dict = param(AnyMapping())
 

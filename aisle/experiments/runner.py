@@ -8,7 +8,9 @@ sizes read prefixes. The directory is a DVC ``persist`` output too: a file whose
 
 ``runs``: every point of every figure under every reading (:mod:`aisle.experiments.points`; with
 ``study="calibration"`` the calibration study's points, in a store of their own), each computed once:
-trainings first (one per training key), then evaluations (one per evaluation key), both in parallel
+trainings first (one per training key; up to ``experiments.lockstep`` of one scheme and size stepped
+together in one worker, :func:`aisle.schemes.train_schemes`, which changes no training's numbers),
+then evaluations (one per evaluation key), both in parallel
 (:func:`aisle.experiments.executor.parallel_map`). The store, ``results/<profile>/runs/``:
 
 - ``train/<key>/``: ``q.pt`` (the Q-network), ``training.csv``, ``trained.json``;
@@ -38,7 +40,7 @@ from ..identity import expert_key, recorded_params, runs_code
 from ..learning.expert import load_or_generate
 from ..learning.log import LOG_COLUMNS, format_row, time_to_converge
 from ..results import run_summary, write_slots_csv
-from ..schemes import SCHEMES, Trained, evaluate_scheme, train_scheme
+from ..schemes import SCHEMES, Trained, evaluate_scheme, train_schemes
 from .executor import parallel_map, scheduler_address
 from .points import all_points, keys, load, resolve
 
@@ -58,7 +60,21 @@ def _train_cost(r) -> float:
     end of the stage."""
     lc = r.lcfg
     episodes = lc.max_episodes if lc.settle_window is not None else lc.episodes
-    return r.lcfg.train_scenario(r.scenario).slots * episodes
+    return lc.train_scenario(r.scenario).slots * episodes
+
+
+def _lockstep_groups(todo: list, size: int) -> list[list]:
+    """The trainings ``(key, task, cost, r)`` in groups of at most ``size`` that step together
+    (:func:`aisle.schemes.train_schemes`): one scheme, slot count, episode count, stopping rule
+    and expert size (which sets when IQ-Learn starts to learn), so their agents update as one
+    batch from first step to last; the groups longest first."""
+    by: dict = {}
+    for item in todo:
+        r, lc = item[3], item[3].lcfg
+        shape = (r.point.scheme, lc.train_scenario(r.scenario).slots, lc.episodes, lc.settle_window, lc.max_episodes)
+        by.setdefault((*shape, lc.expert_pairs), []).append(item)
+    groups = [members[i : i + size] for members in by.values() for i in range(0, len(members), size)]
+    return sorted(groups, key=lambda g: -sum(item[2] for item in g))  # a stable sort: ties keep point order
 
 
 class Store:
@@ -184,9 +200,8 @@ def expert_stage(
     return out
 
 
-def _train_task(task):
-    scheme, scenario, lcfg, seed, expert = task
-    return train_scheme(scheme, scenario, lcfg, seed, expert=expert)
+def _train_task(tasks):
+    return train_schemes(tasks)
 
 
 def _eval_task(task):
@@ -237,16 +252,21 @@ def runs_stage(
             warm_start=r.lcfg.warm_start,
             allow_generate=False,
         )
-        todo_train.append((tk, (r.point.scheme, r.scenario, r.lcfg, r.point.seed, expert), _train_cost(r)))
-    todo_train.sort(key=lambda t: -t[2])  # the longest first (a stable sort: ties keep point order)
+        todo_train.append((tk, (r.point.scheme, r.scenario, r.lcfg, r.point.seed, expert), _train_cost(r), r))
+    groups = _lockstep_groups(todo_train, max(1, ex.get("lockstep", 1)))
+
+    def save_group(i, trained):
+        for item, tr in zip(groups[i], trained, strict=True):
+            store.save_trained(item[0], tr)
+
     parallel_map(
         _train_task,
-        [t for _, t, _ in todo_train],
+        [[item[1] for item in g] for g in groups],
         workers,
         scheduler,
         progress,
         "train",
-        on_result=lambda i, tr: store.save_trained(todo_train[i][0], tr),
+        on_result=save_group,
     )  # saved as they come
     t1 = time.perf_counter()
     # evaluations, one per key

@@ -32,10 +32,10 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from .networks import QNetwork
+from .networks import QNetwork, QStack
 from .replay import ReplayBuffer
 
-__all__ = ["soft_value", "iq_loss", "td_loss", "IQLearn", "DQN", "GreedyQ", "epsilon_at", "Adam"]
+__all__ = ["soft_value", "iq_loss", "td_loss", "IQLearn", "DQN", "GreedyQ", "epsilon_at", "Adam", "update_agents"]
 
 
 # ------------------------------------------------------------------------------------------
@@ -189,33 +189,7 @@ class Adam:
     @torch.no_grad()
     def step(self) -> None:
         self.t += 1
-        grads = [p.grad for p in self.params]
-        if self._fused is not None:  # torch's one-kernel Adam (what fused=True runs)
-            self._steps.fill_(float(self.t))
-            self._fused(
-                self.params,
-                grads,
-                self.m,
-                self.v,
-                [],
-                self._step_list,
-                amsgrad=False,
-                lr=self.lr,
-                beta1=self.beta1,
-                beta2=self.beta2,
-                weight_decay=0.0,
-                eps=self.eps,
-                maximize=False,
-            )
-            return
-        torch._foreach_lerp_(self.m, grads, 1.0 - self.beta1)
-        torch._foreach_mul_(self.v, self.beta2)
-        torch._foreach_addcmul_(self.v, grads, grads, value=1.0 - self.beta2)
-        c1, c2 = 1.0 - self.beta1**self.t, 1.0 - self.beta2**self.t
-        denom = torch._foreach_sqrt(self.v)
-        torch._foreach_div_(denom, math.sqrt(c2))
-        torch._foreach_add_(denom, self.eps)
-        torch._foreach_addcdiv_(self.params, self.m, denom, value=-self.lr / c1)
+        _adam_step(self, self.params, [p.grad for p in self.params], self.m, self.v, self.t, self._step_list)
 
     def state_dict(self) -> dict:
         return {"m": [x.clone() for x in self.m], "v": [x.clone() for x in self.v], "t": self.t}
@@ -224,6 +198,38 @@ class Adam:
         for dst, src in zip(self.m + self.v, state["m"] + state["v"], strict=True):
             dst.copy_(src)
         self.t = int(state["t"])
+
+
+@torch.no_grad()
+def _adam_step(opt: Adam, params: list, grads: list, m: list, v: list, t: int, step_list: list) -> None:
+    """Adam's step ``t`` with ``opt``'s settings on tensors of any shape (a network's, or K
+    networks' stacked: the update is elementwise, so each slice gets the bits of its own step)."""
+    if opt._fused is not None:  # torch's one-kernel Adam (what fused=True runs)
+        step_list[0].fill_(float(t))
+        opt._fused(
+            params,
+            grads,
+            m,
+            v,
+            [],
+            step_list,
+            amsgrad=False,
+            lr=opt.lr,
+            beta1=opt.beta1,
+            beta2=opt.beta2,
+            weight_decay=0.0,
+            eps=opt.eps,
+            maximize=False,
+        )
+        return
+    torch._foreach_lerp_(m, grads, 1.0 - opt.beta1)
+    torch._foreach_mul_(v, opt.beta2)
+    torch._foreach_addcmul_(v, grads, grads, value=1.0 - opt.beta2)
+    c1, c2 = 1.0 - opt.beta1**t, 1.0 - opt.beta2**t
+    denom = torch._foreach_sqrt(v)
+    torch._foreach_div_(denom, math.sqrt(c2))
+    torch._foreach_add_(denom, opt.eps)
+    torch._foreach_addcdiv_(params, m, denom, value=-opt.lr / c1)
 
 
 # ------------------------------------------------------------------------------------------
@@ -238,6 +244,7 @@ class _QAgent:
         self.target: QNetwork | None = None
         self.opt = Adam(self.q.parameters(), lr=lr)
         self.updates = 0
+        self._solo: _Group | None = None
 
     def q_values(self, obs: np.ndarray) -> np.ndarray:
         """Q(s, .) of one state (obs_dim,) or a batch (B, obs_dim), float64."""
@@ -250,26 +257,24 @@ class _QAgent:
     def greedy(self, obs: np.ndarray) -> int:
         return int(np.argmax(self.q_values(obs)))
 
-    def _apply(self, grads: list, grad_clip: float | None = None) -> None:
-        """One optimiser step with gradients computed by hand (in :meth:`parameters` order),
-        clipped as ``torch.nn.utils.clip_grad_norm_`` clips them."""
-        if grad_clip is not None:
-            total = torch.linalg.vector_norm(torch.stack([torch.linalg.vector_norm(g) for g in grads]))
-            coef = torch.clamp(grad_clip / (total + 1e-6), max=1.0)
-            torch._foreach_mul_(grads, coef)
-        for param, grad in zip(self.opt.params, grads, strict=True):
-            param.grad = grad
-        self.opt.step()
-        self.updates += 1
+    def _solo_group(self) -> _Group:
+        """This agent as a group of one (views of its own tensors, made again after it joins a
+        group of several, whose stacked tensors then hold its parameters)."""
+        if self._solo is None:
+            self._solo = _Group([self])
+        return self._solo
 
     def _sync_target(self, every: int) -> None:
         if self.target is not None and self.updates % every == 0:
             self.target.load_state_dict(self.q.state_dict())
 
     def state_dict(self) -> dict:
+        def own(net):  # copies: in a group a parameter is a view of the stacked tensor
+            return {k: v.clone() for k, v in net.state_dict().items()}
+
         return {
-            "q": self.q.state_dict(),
-            "target": None if self.target is None else self.target.state_dict(),
+            "q": own(self.q),
+            "target": None if self.target is None else own(self.target),
             "opt": self.opt.state_dict(),
             "updates": self.updates,
         }
@@ -280,6 +285,82 @@ class _QAgent:
             self.target.load_state_dict(state["target"])
         self.opt.load_state_dict(state["opt"])
         self.updates = int(state["updates"])
+
+
+class _Group:
+    """Agents of one kind and shape updated together: their Q-networks (and target networks) as
+    :class:`~aisle.learning.networks.QStack`, so one pass serves them all (:func:`update_agents`),
+    and one Adam call steps every agent's own tensors. A group of one is views of the agent's own
+    tensors; a group of several makes stacked tensors that then hold the agents' values."""
+
+    def __init__(self, agents: list):
+        self.agents = list(agents)
+        self.q = QStack([a.q for a in agents])
+        self.target = None if agents[0].target is None else QStack([a.target for a in agents])
+        self.opt = agents[0].opt  # lr, betas, eps: one config (the group's key)
+        self._step_list = [torch.zeros(())] * (len(agents) * len(self.opt.params))
+        if len(agents) > 1:
+            for a in agents:
+                a._solo = None  # its tensors moved into the stack
+                a._group = self
+
+    def valid(self) -> bool:
+        """Whether every agent's tensors are still this group's (no later group took one)."""
+        return all(getattr(a, "_group", None) is self for a in self.agents)
+
+    def apply(self, grads: list, grad_clip: float | None = None) -> None:
+        """One Adam step of every agent with gradients (K, ...) computed by hand (in
+        :attr:`QStack.params` order), each agent's clipped as ``torch.nn.utils.clip_grad_norm_``
+        clips them."""
+        k = len(self.agents)
+        per = [[g[i] for g in grads] for i in range(k)]  # agent i's gradients: views of slice i
+        if grad_clip is not None:  # each agent's norm and scaling its own (QStack: bits)
+            for g in per:
+                total = torch.linalg.vector_norm(torch.stack([torch.linalg.vector_norm(x) for x in g]))
+                torch._foreach_mul_(g, torch.clamp(grad_clip / (total + 1e-6), max=1.0))
+        t = {a.opt.t for a in self.agents}
+        if len(t) != 1:
+            raise ValueError(f"a group's agents have made {sorted(t)} updates: they must step together")
+        step = t.pop() + 1
+        # one Adam call over every agent's own tensors (its slices): each gets its own step's bits
+        params = [p for a in self.agents for p in a.opt.params]
+        moments_m = [m for a in self.agents for m in a.opt.m]
+        moments_v = [v for a in self.agents for v in a.opt.v]
+        _adam_step(self.opt, params, [x for g in per for x in g], moments_m, moments_v, step, self._step_list)
+        for a in self.agents:
+            a.opt.t = step
+            a.updates += 1
+
+
+def update_agents(agents: list, rngs: list) -> list[dict]:
+    """One update of every agent (each drawing its batch from its own Generator): the agents of
+    one kind, config, shape and update count together as one :class:`_Group`, the rest alone.
+
+    Each agent's numbers are those of its own ``update(rng)`` (``tests/test_learning_core.py``
+    checks it): grouping changes only the cost.
+
+    Returns
+    -------
+    list of dict
+        Each agent's ``update`` result, in order.
+    """
+    by_key: dict = {}
+    out: list = [None] * len(agents)
+    for i, a in enumerate(agents):
+        if hasattr(a, "_stack_key"):
+            by_key.setdefault(a._stack_key(), []).append(i)
+        else:  # any other agent with update(rng)
+            out[i] = a.update(rngs[i])
+    for idx in by_key.values():
+        members = [agents[i] for i in idx]
+        group = getattr(members[0], "_group", None)
+        if len(members) == 1:
+            group = members[0]._solo_group()
+        elif group is None or group.agents != members or not group.valid():
+            group = _Group(members)
+        for i, res in zip(idx, type(members[0])._update_group(group, [rngs[i] for i in idx]), strict=True):
+            out[i] = res
+    return out
 
 
 class IQLearn(_QAgent):
@@ -348,58 +429,94 @@ class IQLearn(_QAgent):
     def ready(self) -> bool:
         return len(self.online) >= max(1, self.learn_start)
 
-    def update(self, rng: np.random.Generator, offline: bool = False) -> dict:
-        """One gradient step on a batch half expert, half online (all expert if ``offline``).
-
-        :func:`iq_loss` on that batch, computed with one forward pass over its states and next
-        states together (``tests/test_learning_core.py`` checks the two agree)."""
+    def _sizes(self, offline: bool = False) -> tuple[int, int]:
+        """Expert rows and all rows of the next batch."""
         n_exp = self.batch if offline else self.batch // 2
-        e = self.expert.indices(rng, n_exp)
-        o = self.online.indices(rng, self.batch - n_exp) if not offline else np.zeros(0, np.int64)
+        ne = min(n_exp, len(self.expert))
+        return ne, ne + (0 if offline else min(self.batch - n_exp, len(self.online)))
+
+    def _stack_key(self) -> tuple:
+        """What agents updated together must share (config, shape, batch, update count)."""
+        shape = tuple(tuple(m.weight.shape) for m in self.q._linear)
+        return (IQLearn, self.cfg, self.gamma, shape, self._sizes(), self.opt.t, self.target is None)
+
+    def update(self, rng: np.random.Generator, offline: bool = False) -> dict:
+        """One gradient step on a batch half expert, half online (all expert if ``offline``)."""
+        return IQLearn._update_group(self._solo_group(), [rng], offline)[0]
+
+    @staticmethod
+    def _update_group(group: _Group, rngs: list, offline: bool = False) -> list[dict]:
+        """One update of each of the group's agents, agent k drawing its batch from ``rngs[k]``.
+
+        :func:`iq_loss` on each batch, computed with one forward pass over its states and next
+        states together (``tests/test_learning_core.py`` checks the two agree), for all K agents
+        at once (a leading axis)."""
+        agents = group.agents
+        a0 = agents[0]
+        n_exp = a0.batch if offline else a0.batch // 2
+        rows, nexts, actions, dones = [], [], [], []
+        for agent, rng in zip(agents, rngs, strict=True):
+            e = agent.expert.indices(rng, n_exp)
+            o = agent.online.indices(rng, agent.batch - n_exp) if not offline else np.zeros(0, np.int64)
+            ex, on = agent.expert, agent.online
+            rows.append(np.concatenate([ex.obs[e], on.obs[o]]))
+            nexts.append(np.concatenate([ex.next_obs[e], on.next_obs[o]]))
+            actions.append(np.concatenate([ex.action[e], on.action[o]]))
+            dones.append(np.concatenate([ex.done[e], on.done[o]]))
         ne, b = len(e), len(e) + len(o)
-        ex, on = self.expert, self.online
-        obs = np.concatenate([ex.obs[e], on.obs[o]])
-        nxt = np.concatenate([ex.next_obs[e], on.next_obs[o]])
-        action = torch.from_numpy(np.concatenate([ex.action[e], on.action[o]]))
-        done = torch.from_numpy(np.concatenate([ex.done[e], on.done[o]]))
-        alpha, gamma, c = self.alpha, self.gamma, self.cfg.chi_c
-        initial = self.cfg.loss == "initial"  # the value term is (1 - gamma) V(s0), eq. (18)
-        value_rows = 0 if initial else ne if (offline or self.cfg.loss == "value_expert") else b
-        s0 = [self.s0] if initial else []
+        obs, nxt = np.stack(rows), np.stack(nexts)  # (K, b, d)
+        action, done = torch.from_numpy(np.stack(actions)), torch.from_numpy(np.stack(dones))  # (K, b)
+        alpha, gamma, c = a0.alpha, a0.gamma, a0.cfg.chi_c
+        initial = a0.cfg.loss == "initial"  # the value term is (1 - gamma) V(s0), eq. (18)
+        value_rows = 0 if initial else ne if (offline or a0.cfg.loss == "value_expert") else b
+        s0 = [np.stack([agent.s0 for agent in agents])] if initial else []
         # one forward pass over states, next states (and s0), then d loss / d Q written out; rows
         # of q_all: the b states, the b next states, then s0
-        if self.target is None:
-            q_all, inputs = self.q.forward_cached(torch.from_numpy(np.concatenate([obs, nxt, *s0])))
+        if group.target is None:
+            q_all, inputs = group.q.forward_cached(torch.from_numpy(np.concatenate([obs, nxt, *s0], axis=1)))
         else:
-            q_on, inputs = self.q.forward_cached(torch.from_numpy(np.concatenate([obs, *s0])))
-            with torch.no_grad():
-                q_all = torch.cat([q_on[:b], self.target(torch.from_numpy(nxt)), q_on[b:]])
-        # V = alpha logsumexp(Q / alpha) and its gradient, the soft policy softmax(Q / alpha)
-        top = q_all.amax(dim=1, keepdim=True)
-        e = torch.exp((q_all - top) / alpha)
-        total = e.sum(dim=1, keepdim=True)
-        p = e / total
-        v_all = (top + alpha * torch.log(total)).squeeze(1)
-        v, v_next = v_all[:b], v_all[b : 2 * b]
-        keep = (1.0 - done) * gamma
-        y = keep * v_next
-        a = action[:, None]
-        reward = q_all[:b].gather(1, a).squeeze(1) - y  # implicit reward r(s, a)
-        er = reward[:ne]
-        value = (1.0 - gamma) * v_all[2 * b] if initial else (v - y)[:value_rows].mean()
-        loss = -er.mean() + value + (er * er).mean() / (4.0 * c)
-        d_r = torch.cat([(er / (2.0 * c) - 1.0) / ne, torch.zeros(b - ne)])  # d loss / d r
-        d_v = torch.zeros(b)  # d loss / d V(s)
-        d_v[:value_rows] = 1.0 / max(value_rows, 1)
-        dq_s = (d_v[:, None] * p[:b]).scatter_add_(1, a, d_r[:, None])
-        dq0 = [(1.0 - gamma) * p[2 * b :]] if initial else []  # d loss / d Q(s0, .)
-        if self.target is None:
-            dq = torch.cat([dq_s, (-(d_r + d_v) * keep)[:, None] * p[b : 2 * b], *dq0])  # through y into V(s')
-        else:
-            dq = torch.cat([dq_s, *dq0])
-        self._apply(self.q.backward(inputs, dq))
-        self._sync_target(self.cfg.target_update)
-        return {"loss": float(loss.detach())}
+            q_on, inputs = group.q.forward_cached(torch.from_numpy(np.concatenate([obs, *s0], axis=1)))
+            q_all = torch.cat([q_on[:, :b], group.target.forward(torch.from_numpy(nxt)), q_on[:, b:]], dim=1)
+        with torch.no_grad():
+            # V = alpha logsumexp(Q / alpha) and its gradient, the soft policy softmax(Q / alpha)
+            top = q_all.amax(dim=2, keepdim=True)
+            e = (q_all - top) / alpha
+            total = top.new_empty(top.shape)
+            log_total = top.new_empty(top.shape)
+            for i in range(len(agents)):  # each agent's exp, sum and log its own (QStack: bits)
+                torch.exp(e[i], out=e[i])
+                torch.sum(e[i], dim=1, keepdim=True, out=total[i])
+                torch.log(total[i], out=log_total[i])
+            p = e / total
+            v_all = (top + alpha * log_total).squeeze(2)
+            v, v_next = v_all[:, :b], v_all[:, b : 2 * b]
+            keep = (1.0 - done) * gamma
+            y = keep * v_next
+            a = action[:, :, None]
+            reward = q_all[:, :b].gather(2, a).squeeze(2) - y  # implicit reward r(s, a)
+            er = reward[:, :ne]
+            # each agent's loss from its own rows (a mean over one row of a (K, n) tensor can sum
+            # in another order than over the whole of an (n,) one)
+            value = (1.0 - gamma) * v_all[:, 2 * b] if initial else None
+            vy, er2 = v - y, er * er
+            loss = [
+                -er[i].mean() + (value[i] if initial else vy[i, :value_rows].mean()) + er2[i].mean() / (4.0 * c)
+                for i in range(len(agents))
+            ]
+            k = len(agents)
+            d_r = torch.cat([(er / (2.0 * c) - 1.0) / ne, torch.zeros(k, b - ne)], dim=1)  # d loss / d r
+            d_v = torch.zeros(k, b)  # d loss / d V(s)
+            d_v[:, :value_rows] = 1.0 / max(value_rows, 1)
+            dq_s = (d_v[:, :, None] * p[:, :b]).scatter_add_(2, a, d_r[:, :, None])
+            dq0 = [(1.0 - gamma) * p[:, 2 * b :]] if initial else []  # d loss / d Q(s0, .)
+            if group.target is None:  # through y into V(s')
+                dq = torch.cat([dq_s, (-(d_r + d_v) * keep)[:, :, None] * p[:, b : 2 * b], *dq0], dim=1)
+            else:
+                dq = torch.cat([dq_s, *dq0], dim=1)
+        group.apply(group.q.backward(inputs, dq))
+        for agent in agents:
+            agent._sync_target(agent.cfg.target_update)
+        return [{"loss": float(x)} for x in loss]
 
     def state_dict(self) -> dict:
         return {**super().state_dict(), "online": self.online.state_dict()}
@@ -472,29 +589,45 @@ class DQN(_QAgent):
     def ready(self) -> bool:
         return self.steps >= self.learn_start and len(self.replay) > 0
 
+    def _stack_key(self) -> tuple:
+        """What agents updated together must share (config, shape, batch, update count)."""
+        n = min(self.batch, len(self.replay))
+        shape = tuple(tuple(m.weight.shape) for m in self.q._linear)
+        return (DQN, self.cfg, self.gamma, self.double, shape, n, self.opt.t)
+
     def update(self, rng: np.random.Generator) -> dict:
         """One TD step (:func:`td_loss`) on a uniform batch of the replay."""
-        batch = self.replay.sample(rng, self.batch)
-        n = len(batch["action"])
-        with torch.no_grad():
-            q_next_target = self.target(batch["next_obs"])
-        if self.double:  # the online network picks the action, the target network values it
-            q_both, inputs = self.q.forward_cached(torch.cat([batch["obs"], batch["next_obs"]]))
-            q_sa_all, pick = q_both[:n], q_both[n:].argmax(dim=1)
-            q_next = q_next_target[torch.arange(n), pick]
-            inputs = [x[:n] for x in inputs]
+        return DQN._update_group(self._solo_group(), [rng])[0]
+
+    @staticmethod
+    def _update_group(group: _Group, rngs: list) -> list[dict]:
+        """One TD step of each of the group's agents, agent k drawing its batch from ``rngs[k]``,
+        for all K at once (a leading axis)."""
+        agents = group.agents
+        a0 = agents[0]
+        batches = [agent.replay.sample(rng, agent.batch) for agent, rng in zip(agents, rngs, strict=True)]
+        batch = {f: torch.stack([bt[f] for bt in batches]) for f in ReplayBuffer.FIELDS}  # (K, n, ...)
+        n = batch["action"].shape[1]
+        q_next_target = group.target.forward(batch["next_obs"])
+        if a0.double:  # the online network picks the action, the target network values it
+            q_both, inputs = group.q.forward_cached(torch.cat([batch["obs"], batch["next_obs"]], dim=1))
+            q_sa_all, pick = q_both[:, :n], q_both[:, n:].argmax(dim=2)
+            q_next = q_next_target.gather(2, pick[:, :, None]).squeeze(2)
+            inputs = [x[:, :n].contiguous() for x in inputs]  # as the rows of one network: the same bits
         else:
-            q_sa_all, inputs = self.q.forward_cached(batch["obs"])
-            q_next = q_next_target.max(dim=1).values
-        target = batch["reward"] + self.gamma * (1.0 - batch["done"]) * q_next
-        rows = torch.arange(n)
-        delta = q_sa_all[rows, batch["action"]] - target
-        loss = torch.where(delta.abs() < 1.0, 0.5 * delta * delta, delta.abs() - 0.5).mean()  # Huber, as smooth_l1
-        dq = torch.zeros_like(q_sa_all)
-        dq[rows, batch["action"]] = delta.clamp(-1.0, 1.0) / n
-        self._apply(self.q.backward(inputs, dq), self.cfg.grad_clip)
-        self._sync_target(self.cfg.target_update)
-        return {"loss": float(loss)}
+            q_sa_all, inputs = group.q.forward_cached(batch["obs"])
+            q_next = q_next_target.max(dim=2).values
+        with torch.no_grad():
+            target = batch["reward"] + a0.gamma * (1.0 - batch["done"]) * q_next
+            a = batch["action"][:, :, None]
+            delta = q_sa_all.gather(2, a).squeeze(2) - target
+            huber = torch.where(delta.abs() < 1.0, 0.5 * delta * delta, delta.abs() - 0.5)  # as smooth_l1
+            loss = [row.mean() for row in huber]  # each agent's own (see IQLearn._update_group)
+            dq = torch.zeros(q_sa_all.shape).scatter_(2, a, (delta.clamp(-1.0, 1.0) / n)[:, :, None])  # contiguous
+        group.apply(group.q.backward(inputs, dq), a0.cfg.grad_clip)
+        for agent in agents:
+            agent._sync_target(agent.cfg.target_update)
+        return [{"loss": float(x)} for x in loss]
 
     def state_dict(self) -> dict:
         return {**super().state_dict(), "replay": self.replay.state_dict(), "steps": self.steps}

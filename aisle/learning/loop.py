@@ -1,5 +1,6 @@
 """The training loop every agent shares: episodes of online interaction, one update per step,
-a log line per episode, checkpoints, resume; and the offline loop (expert batches only).
+a log line per episode, checkpoints, resume, for one training or several stepped in lock step
+(their updates batched); and the offline loop (expert batches only).
 
 Checkpoints hold the agent (networks, optimiser, replay), the numpy Generator's state, the log and
 the counters, so a run resumed from one ends exactly where an uninterrupted run would (wall times
@@ -10,18 +11,21 @@ floating-point results independent of the machine's core count.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import math
 import os
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
 
+from .agents import update_agents
 from .log import LOG_COLUMNS, format_row
 
-__all__ = ["train", "train_offline", "greedy_episode", "CheckpointError", "load_checkpoint"]
+__all__ = ["train", "train_group", "Training", "train_offline", "greedy_episode", "CheckpointError", "load_checkpoint"]
 
 
 class CheckpointError(ValueError):
@@ -59,23 +63,27 @@ def load_checkpoint(path: Path, run_key: str | None) -> dict:
     return state
 
 
-def train(
-    env,
-    agent,
-    episodes: int,
-    rng: np.random.Generator,
-    *,
-    start_xyz=None,
-    checkpoint: str | Path | None = None,
-    checkpoint_every: int = 5,
-    resume: bool = False,
-    run_key: str | None = None,
-    log_path: str | Path | None = None,
-    progress: bool = False,
-    on_episode: Callable[[int, dict], None] | None = None,
-    until: Callable[[list[dict]], bool] | None = None,
-    max_episodes: int | None = None,
-) -> list[dict]:
+@dataclasses.dataclass
+class Training:
+    """One training of :func:`train_group`: its environment, agent, Generator and the options
+    :func:`train` documents."""
+
+    env: Any
+    agent: Any
+    episodes: int
+    rng: np.random.Generator
+    start_xyz: Any = None
+    checkpoint: str | Path | None = None
+    checkpoint_every: int = 5
+    resume: bool = False
+    run_key: str | None = None
+    log_path: str | Path | None = None
+    on_episode: Callable[[int, dict], None] | None = None
+    until: Callable[[list[dict]], bool] | None = None
+    max_episodes: int | None = None
+
+
+def train(env, agent, episodes: int, rng: np.random.Generator, *, progress: bool = False, **options) -> list[dict]:
     """Train ``agent`` online in ``env`` for ``episodes`` episodes (with ``until``: at least
     ``episodes``, then until ``until(log)`` holds or ``max_episodes`` episodes are done).
 
@@ -91,6 +99,8 @@ def train(
     episodes : int
     rng : numpy Generator
         Actions and replay sampling; its state is checkpointed.
+    progress : bool
+        Show a tqdm bar.
     start_xyz : ndarray, shape (3,), optional
         Start of every training episode (default: the env's own).
     checkpoint : path, optional
@@ -101,8 +111,6 @@ def train(
         Identifies the run (parameters, scheme, seed); stored in and checked against checkpoints.
     log_path : path, optional
         training.csv, one line per episode (rewritten from the checkpoint's log on resume).
-    progress : bool
-        Show a tqdm bar.
     on_episode : callable(episode, row), optional
         Called after each episode's line and checkpoint.
     until : callable(log) -> bool, optional
@@ -115,83 +123,145 @@ def train(
     list of dict
         The log, one dict per episode (keys :data:`LOG_COLUMNS`).
     """
+    return train_group([Training(env, agent, episodes, rng, **options)], progress=progress)[0]
+
+
+class _Run:
+    """A training's state inside :func:`train_group`: its log, episode counter and files."""
+
+    def __init__(self, t: Training):
+        self.t, self.env, self.agent, self.rng = t, t.env, t.agent, t.rng
+        self.log: list[dict] = []
+        self.first, self.wall_s = 0, 0.0
+        if t.resume:
+            state = load_checkpoint(t.checkpoint, t.run_key)
+            self.agent.load_state_dict(state["agent"])
+            self.rng.bit_generator.state = state["rng"]
+            self.log, self.first, self.wall_s = list(state["log"]), int(state["episode"]), float(state["wall_s"])
+        self.log_file = None
+        if t.log_path is not None:
+            self.log_file = open(t.log_path, "w")
+            self.log_file.write(",".join(LOG_COLUMNS) + "\n")
+            for row in self.log:
+                self.log_file.write(format_row(row[c] for c in LOG_COLUMNS) + "\n")
+            self.log_file.flush()
+        self.options = None if t.start_xyz is None else {"start_xyz": t.start_xyz}
+        self.cap = t.episodes if t.until is None else max(t.episodes, t.max_episodes or t.episodes)
+        self.episode = self.first
+        # a checkpoint of a finished training
+        self.stopped = t.resume and self.first >= t.episodes and self.stop_after(self.first)
+
+    def stop_after(self, done_eps: int) -> bool:
+        t = self.t
+        return done_eps >= self.cap or (t.until is not None and done_eps >= t.episodes and t.until(self.log))
+
+    def begin(self) -> None:
+        self.obs, _ = self.env.reset(options=self.options)
+        self.total_reward, self.losses, self.done = 0.0, [], False
+
+    def step(self) -> None:
+        action = self.agent.act(self.obs, self.rng)
+        next_obs, reward, terminated, truncated, _ = self.env.step(action)
+        self.agent.observe(self.obs, action, reward, next_obs, float(terminated))
+        self.obs, self.total_reward = next_obs, self.total_reward + reward
+        self.done = terminated or truncated
+
+    def end(self) -> dict:
+        env, agent = self.env, self.agent
+        row = {
+            "episode": self.episode,
+            "total_ee": float(getattr(env, "total_ee", self.total_reward)),
+            "total_reward": float(self.total_reward),
+            "wall_s": self.wall_s,
+            "updates": agent.updates,
+            "loss": float(np.mean(self.losses)) if self.losses else math.nan,
+            "epsilon": float(getattr(agent, "epsilon", 0.0)),
+            "solver_failures": int(sum(r.rejected for r in getattr(env, "records", ()))),
+        }
+        self.log.append(row)
+        if self.log_file is not None:
+            self.log_file.write(format_row(row[c] for c in LOG_COLUMNS) + "\n")
+            self.log_file.flush()
+        self.episode += 1
+        self.stopped = self.stop_after(self.episode)
+        t = self.t
+        if t.checkpoint is not None and (self.episode % t.checkpoint_every == 0 or self.stopped):
+            state = {
+                "agent": agent.state_dict(),
+                "rng": self.rng.bit_generator.state,
+                "log": self.log,
+                "episode": self.episode,
+                "wall_s": row["wall_s"],
+                "run_key": t.run_key,
+            }
+            _save(Path(t.checkpoint), state)
+        if t.on_episode is not None:
+            t.on_episode(row["episode"], row)
+        return row
+
+
+def train_group(trainings: list[Training], progress: bool = False) -> list[list[dict]]:
+    """Train several agents in lock step: every step, each training's agent acts in its own
+    environment, then all that are ready update at once (:func:`aisle.learning.agents.update_agents`:
+    the agents of one kind and shape as one batched update).
+
+    Each training keeps its own Generator, replay, schedule, stopping rule, log and checkpoint,
+    and ends with the numbers it gets trained alone by :func:`train` (which is this loop with one
+    training; ``tests/test_learning_core.py`` checks it). A training's ``wall_s`` counts its own
+    share of the group's time: the steps' time split between the trainings that took them.
+    Episodes start together; one that ends first waits for the others.
+
+    Returns
+    -------
+    list of list of dict
+        Each training's log, in order.
+    """
     from tqdm.auto import tqdm
 
-    log: list[dict] = []
-    first, wall_before = 0, 0.0
-    if resume:
-        state = load_checkpoint(checkpoint, run_key)
-        agent.load_state_dict(state["agent"])
-        rng.bit_generator.state = state["rng"]
-        log, first, wall_before = list(state["log"]), int(state["episode"]), float(state["wall_s"])
-    log_file = None
-    if log_path is not None:
-        log_file = open(log_path, "w")
-        log_file.write(",".join(LOG_COLUMNS) + "\n")
-        for row in log:
-            log_file.write(format_row(row[c] for c in LOG_COLUMNS) + "\n")
-        log_file.flush()
-    t0 = time.perf_counter()
-    options = None if start_xyz is None else {"start_xyz": start_xyz}
-    cap = episodes if until is None else max(episodes, max_episodes or episodes)
-
-    def stop_after(done_eps: int) -> bool:
-        return done_eps >= cap or (until is not None and done_eps >= episodes and until(log))
-
-    if resume and first >= episodes and stop_after(first):  # a checkpoint of a finished training
-        return log
-    bar = tqdm(total=cap, initial=first, desc="train", unit="ep", disable=not progress, leave=False)
+    runs = [_Run(t) for t in trainings]
+    bar = tqdm(
+        total=sum(r.cap for r in runs),
+        initial=sum(r.first for r in runs),
+        desc="train",
+        unit="ep",
+        disable=not progress,
+        leave=False,
+    )
     try:
         with single_thread():
-            for episode in range(first, cap):
-                obs, _ = env.reset(options=options)
-                total_reward, losses, done = 0.0, [], False
-                while not done:
-                    action = agent.act(obs, rng)
-                    next_obs, reward, terminated, truncated, _ = env.step(action)
-                    agent.observe(obs, action, reward, next_obs, float(terminated))
-                    if agent.ready():
-                        losses.append(agent.update(rng)["loss"])
-                    obs, total_reward, done = next_obs, total_reward + reward, terminated or truncated
-                row = {
-                    "episode": episode,
-                    "total_ee": float(getattr(env, "total_ee", total_reward)),
-                    "total_reward": float(total_reward),
-                    "wall_s": wall_before + time.perf_counter() - t0,
-                    "updates": agent.updates,
-                    "loss": float(np.mean(losses)) if losses else math.nan,
-                    "epsilon": float(getattr(agent, "epsilon", 0.0)),
-                    "solver_failures": int(sum(r.rejected for r in getattr(env, "records", ()))),
-                }
-                log.append(row)
-                if log_file is not None:
-                    log_file.write(format_row(row[c] for c in LOG_COLUMNS) + "\n")
-                    log_file.flush()
-                done_eps = episode + 1
-                stop = stop_after(done_eps)
-                if checkpoint is not None and (done_eps % checkpoint_every == 0 or stop):
-                    _save(
-                        Path(checkpoint),
-                        {
-                            "agent": agent.state_dict(),
-                            "rng": rng.bit_generator.state,
-                            "log": log,
-                            "episode": done_eps,
-                            "wall_s": row["wall_s"],
-                            "run_key": run_key,
-                        },
-                    )
-                bar.update(1)
-                bar.set_postfix(total_ee=f"{row['total_ee']:.4g}")
-                if on_episode is not None:
-                    on_episode(episode, row)
-                if stop:
-                    break
+            active = [r for r in runs if not r.stopped]
+            while active:
+                for r in active:
+                    t0 = time.perf_counter()
+                    r.begin()
+                    r.wall_s += time.perf_counter() - t0
+                stepping = active
+                while stepping:
+                    t0 = time.perf_counter()
+                    for r in stepping:
+                        r.step()
+                    ready = [r for r in stepping if r.agent.ready()]
+                    if ready:
+                        results = update_agents([r.agent for r in ready], [r.rng for r in ready])
+                        for r, res in zip(ready, results, strict=True):
+                            r.losses.append(res["loss"])
+                    share = (time.perf_counter() - t0) / len(stepping)
+                    for r in stepping:
+                        r.wall_s += share
+                    stepping = [r for r in stepping if not r.done]
+                for r in active:
+                    t0 = time.perf_counter()
+                    row = r.end()
+                    r.wall_s += time.perf_counter() - t0
+                    bar.update(1)
+                    bar.set_postfix(total_ee=f"{row['total_ee']:.4g}")
+                active = [r for r in active if not r.stopped]
     finally:
         bar.close()
-        if log_file is not None:
-            log_file.close()
-    return log
+        for r in runs:
+            if r.log_file is not None:
+                r.log_file.close()
+    return [r.log for r in runs]
 
 
 def train_offline(agent, updates: int, rng: np.random.Generator) -> list[float]:

@@ -2,6 +2,11 @@
 
 Parameters are initialised from an explicit ``torch.Generator`` (PyTorch's default scheme,
 U(-1/sqrt(fan_in), 1/sqrt(fan_in)) for weights and biases), never from the global RNG.
+
+:class:`QStack` holds K networks of one shape as stacked weights, (K, out, in) and (K, out), each
+network's parameters a view of its slice: one pass then serves all K (one network per training
+stepped in lock step, :func:`aisle.learning.loop.train_group`), with the exactly rounded
+elementwise work done once for all; each network still acts, is saved and is loaded on its own.
 """
 
 from __future__ import annotations
@@ -12,7 +17,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-__all__ = ["QNetwork"]
+__all__ = ["QNetwork", "QStack"]
 
 
 class QNetwork(nn.Module):
@@ -86,3 +91,97 @@ class QNetwork(nn.Module):
             if k > 0:
                 delta = (delta @ layer.weight) * (x + 1.0).clamp_(max=1.0)  # x = ELU of the layer below
         return grads[::-1]
+
+
+class QStack:
+    """K :class:`QNetwork` of one shape as stacked weights (K, out, in) and biases (K, out).
+
+    With one network the stack is views of its own parameters (``unsqueeze(0)``); with several,
+    new stacked tensors are made from their values and each network's parameters become views of
+    its slice, so what a batched update writes is each network's own.
+
+    Which work may run once over the stack is a matter of bits. Exactly rounded elementwise
+    operations (+, -, *, /, clamp, max, compare) give each element the same bits wherever it lies,
+    so they run once over all K. The rest stays one call per network on its own slice, which is
+    what that network's update alone computes: matmuls and sums (a batched matmul takes other
+    kernels than one network's for small matrices) and the transcendental functions (ELU, exp,
+    log: their vectorised and scalar code round differently, and which elements fall in a loop's
+    scalar tail depends on the tensor's size). The stack changes the cost, never the numbers
+    (``tests/test_learning_core.py`` checks it through whole trainings, on sizes where the tail
+    differs).
+
+    Parameters
+    ----------
+    nets : list of QNetwork
+        Of one shape.
+    """
+
+    def __init__(self, nets: list[QNetwork]):
+        shapes = {tuple(tuple(m.weight.shape) for m in n._linear) for n in nets}
+        if len(shapes) != 1:
+            raise ValueError(f"QStack: networks of {len(shapes)} shapes")
+        self.k = len(nets)
+        self.w, self.b = [], []
+        for j in range(len(nets[0]._linear)):
+            layers = [n._linear[j] for n in nets]
+            self.w.append(stack_views([m.weight for m in layers]))
+            self.b.append(stack_views([m.bias for m in layers]))
+
+    @property
+    def params(self) -> list[torch.Tensor]:
+        """The stacked tensors in :meth:`QNetwork.parameters` order (w0, b0, w1, b1, ...)."""
+        return [t for pair in zip(self.w, self.b, strict=True) for t in pair]
+
+    @torch.no_grad()
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        """Q values (K, n, n_actions) of states (K, n, obs_dim), network k on row block k."""
+        return self.forward_cached(obs)[0]
+
+    @torch.no_grad()
+    def forward_cached(self, obs: torch.Tensor) -> tuple[torch.Tensor, list]:
+        """As :meth:`QNetwork.forward_cached`, with a leading network axis: each network's matmul
+        and activation the ones it makes alone, into its slice of the output."""
+        inputs, x = [], obs
+        last = len(self.w) - 1
+        for j, (w, b) in enumerate(zip(self.w, self.b, strict=True)):
+            inputs.append(x)
+            y = x.new_empty((self.k, x.shape[1], w.shape[1]))
+            for k in range(self.k):
+                torch.addmm(b[k], x[k], w[k].t(), out=y[k])
+                if j < last:
+                    F.elu(y[k], inplace=True)
+            x = y
+        return x, inputs
+
+    @torch.no_grad()
+    def backward(self, inputs: list, dq: torch.Tensor) -> list[torch.Tensor]:
+        """As :meth:`QNetwork.backward`, with a leading network axis: gradients (K, ...) in
+        :attr:`params` order, given d loss / d Q (K, n, n_actions); each network's matmuls and
+        sums the ones it makes alone, the ELU derivative over all at once."""
+        grads = []
+        delta = dq
+        for j in range(len(self.w) - 1, -1, -1):
+            x, w = inputs[j], self.w[j]
+            gb, gw = w.new_empty(self.b[j].shape), torch.empty_like(w)
+            below = x.new_empty(x.shape) if j > 0 else None
+            for k in range(self.k):
+                torch.sum(delta[k], 0, out=gb[k])  # bias
+                torch.mm(delta[k].t(), x[k], out=gw[k])  # weight
+                if j > 0:
+                    torch.mm(delta[k], w[k], out=below[k])
+            grads += [gb, gw]
+            if j > 0:
+                delta = below * (x + 1.0).clamp_(max=1.0)  # x = ELU of the layer below
+        return grads[::-1]
+
+
+def stack_views(tensors: list[torch.Tensor]) -> torch.Tensor:
+    """One tensor (K, ...) whose slice k holds ``tensors[k]``, each of which becomes a view of its
+    slice (K = 1: a view of the tensor itself, nothing copied)."""
+    if len(tensors) == 1:
+        return tensors[0].unsqueeze(0)
+    with torch.no_grad():
+        stacked = torch.stack([t.detach() for t in tensors])
+    for k, t in enumerate(tensors):
+        t.data = stacked[k]
+    return stacked
