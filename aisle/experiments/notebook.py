@@ -5,9 +5,9 @@ executed by papermill in one process.
 injects the parameters after its cell tagged ``parameters`` and executes it on the ``python3``
 kernel with ``notebooks/`` as working directory, writing the executed copy to ``LOG`` (a log, not
 a stage output: papermill stamps each cell's times into it). It does what ``jupytext --to notebook``
-followed by ``papermill`` does, without a second interpreter and a second import of nbformat (about
-3.5 s a stage, docs/benchmarks.md). A value that reads as an integer or a float is passed as one, as
-papermill's own ``-p`` does.
+followed by ``papermill`` does, without a second interpreter and a second import of nbformat (4 s
+a stage: 7.8 s before, 3.8 s after, docs/benchmarks.md). A value that reads as an integer or a
+float is passed as one, as papermill's own ``-p`` does.
 """
 
 from __future__ import annotations
@@ -30,8 +30,9 @@ def _value(text: str) -> int | float | str:
     return text
 
 
-def execute(name: str, log: str | Path, parameters: dict[str, object], cwd: str | Path | None = None) -> None:
-    """Execute ``notebooks/<name>.py`` with ``parameters``; the executed copy goes to ``log``.
+def execute(name: str, log: str | Path, parameters: dict[str, object]) -> None:
+    """Execute ``notebooks/<name>.py`` with ``parameters`` in ``notebooks/`` (where the stages'
+    relative paths start); the executed copy goes to ``log``.
 
     Parameters
     ----------
@@ -41,9 +42,6 @@ def execute(name: str, log: str | Path, parameters: dict[str, object], cwd: str 
         Where the executed notebook is written (its folder is made).
     parameters : dict
         Values for the parameters cell.
-    cwd : str or Path, optional
-        The kernel's working directory (default ``notebooks/``, where the stages' relative paths
-        start).
     """
     source = ROOT / "notebooks" / f"{name}.py"
     if not source.is_file():
@@ -61,7 +59,7 @@ def execute(name: str, log: str | Path, parameters: dict[str, object], cwd: str 
         str(log),
         parameters=parameters,
         kernel_name="python3",
-        cwd=str(cwd if cwd is not None else ROOT / "notebooks"),
+        cwd=str(ROOT / "notebooks"),
         progress_bar=False,
     )
 
