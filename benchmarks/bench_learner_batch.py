@@ -14,8 +14,11 @@ This script measures, for K = 1, 2, 4, 8, 16:
 - ``per_network_us``: the stacked time divided by K;
 
 and whether the stacked update gives each network **the same bits** as its own update (after 200
-updates from the same weights on the same minibatches): if it does, grouping trainings cannot
-change any training's numbers, so runs stay comparable whatever the pipeline groups.
+updates from the same weights on the same minibatches). It does for this network and batch, but
+not in general: for small matrices ``bmm`` takes other kernels than ``mm``, and ELU's vectorised
+and scalar code round differently, so the built version (``aisle.learning.networks.QStack``,
+measured by ``bench_lockstep.py``) keeps each network's matmuls and transcendental functions its
+own calls (docs/benchmarks.md, "Trainings in lock step").
 
 Usage: python benchmarks/bench_learner_batch.py [--updates 2000] [--out benchmarks/learner_batch.json]
 """

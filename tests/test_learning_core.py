@@ -610,10 +610,49 @@ LOCKSTEP = [  # kind, seed, episodes, stop at 3 settled episodes (each agent its
 ]
 
 
-def test_trainings_in_lock_step_get_the_bits_each_gets_alone():
-    """Stepped together (one batched update for each kind, episodes ending at different steps,
-    agents that become ready at other steps, one that stops early), every training ends with the
-    weights, Adam moments and log (but its wall times) it gets trained alone."""
+class LongChain(Chain):
+    """The chain without its goal: every episode runs its 12 steps, so trainings stepped together
+    keep their update counts equal and batch every update."""
+
+    def step(self, a):
+        obs, reward, _, _, info = super().step(a)
+        return obs, reward, False, self.k >= 12, info
+
+
+@pytest.mark.parametrize("shape", [(1, (16,), 2, 7), (4, (64, 64), 8, 65), (3, (5, 9), 3, 2)])
+@pytest.mark.parametrize("k", [1, 2, 3])
+def test_a_stack_gives_each_network_the_bits_of_its_own_pass(shape, k):
+    """Oracle: each network's own forward and backward (QNetwork.forward_cached, .backward).
+    The first shape is where a batched matmul (``torch.bmm``, fewer than 400 multiply-adds) or an
+    ELU over the whole stack (elements that leave a loop's scalar tail) would give other bits."""
+    from aisle.learning.networks import QStack
+
+    obs_dim, hidden, n_actions, rows = shape
+    nets = [QNetwork(obs_dim, n_actions, hidden, torch.Generator().manual_seed(10 + i)) for i in range(k)]
+    gen = torch.Generator().manual_seed(1)
+    x = torch.randn(k, rows, obs_dim, generator=gen) * 2.0
+    dq = torch.randn(k, rows, n_actions, generator=gen)
+    own = [n.forward_cached(x[i]) for i, n in enumerate(nets)]
+    own_grads = [n.backward(inputs, dq[i]) for i, (n, (_, inputs)) in enumerate(zip(nets, own, strict=True))]
+    stack = QStack(nets)
+    q, inputs = stack.forward_cached(x)
+    grads = stack.backward(inputs, dq)
+    for i, net in enumerate(nets):
+        assert torch.equal(q[i], own[i][0])
+        for g, g_own in zip(grads, own_grads[i], strict=True):
+            assert torch.equal(g[i], g_own)
+        # the network's own parameters are its slice of the stack (what an update writes)
+        for t, param in zip(stack.params, net.parameters(), strict=True):
+            assert param.data_ptr() == t[i].data_ptr() and torch.equal(param, t[i])
+
+
+@pytest.mark.parametrize("env", [Chain, LongChain])
+def test_trainings_in_lock_step_get_the_bits_each_gets_alone(env, monkeypatch):
+    """Stepped together (one batched update for each kind, agents that become ready at other
+    steps, one that stops early by its own rule; on the chain, episodes that end at different
+    steps), every training ends with the weights, target weights, Adam moments and state and the
+    log (but its wall times) it gets trained alone."""
+    import aisle.learning.agents as agents_module
     from aisle.learning.log import settled
     from aisle.learning.loop import Training, train_group
 
@@ -623,12 +662,23 @@ def test_trainings_in_lock_step_get_the_bits_each_gets_alone():
     alone = []
     for kind, seed, episodes, settle in LOCKSTEP:
         agent = _agent(kind, seed)
-        log = train(Chain(), agent, episodes, np.random.default_rng(seed), **options(settle))
+        log = train(env(), agent, episodes, np.random.default_rng(seed), **options(settle))
         alone.append((agent, log))
+    batched = {}  # agents served together -> batched updates
+    for cls in (agents_module.IQLearn, agents_module.DQN):
+        real = cls._update_group
+
+        def spy(group, rngs, *args, real=real):
+            if len(group.agents) > 1:
+                who = tuple(id(a) for a in group.agents)
+                batched[who] = batched.get(who, 0) + 1
+            return real(group, rngs, *args)
+
+        monkeypatch.setattr(cls, "_update_group", staticmethod(spy))
     together = [_agent(kind, seed) for kind, seed, _, _ in LOCKSTEP]
     logs = train_group(
         [
-            Training(Chain(), a, episodes, np.random.default_rng(seed), **options(settle))
+            Training(env(), a, episodes, np.random.default_rng(seed), **options(settle))
             for a, (_, seed, episodes, settle) in zip(together, LOCKSTEP, strict=True)
         ]
     )
@@ -637,11 +687,53 @@ def test_trainings_in_lock_step_get_the_bits_each_gets_alone():
         assert [{k: v for k, v in r.items() if k != "wall_s"} for r in log] == [
             {k: v for k, v in r.items() if k != "wall_s"} for r in ref_log
         ]
-        assert ref.updates == agent.updates > 0
-        for x, y in zip(ref.state_dict()["q"].values(), agent.state_dict()["q"].values(), strict=True):
-            assert torch.equal(x, y)
+        assert ref.updates == agent.updates > 0 and ref.opt.t == agent.opt.t
+        mine, theirs = ref.state_dict(), agent.state_dict()
+        for net in ("q", "target"):
+            for x, y in zip((mine[net] or {}).values(), (theirs[net] or {}).values(), strict=True):
+                assert torch.equal(x, y)
         for x, y in zip(ref.opt.m + ref.opt.v, agent.opt.m + agent.opt.v, strict=True):
             assert torch.equal(x, y)
-    # the batched updates did run: the last group of the two clipped DQNs holds both networks
-    storage = {a.q._linear[0].weight.untyped_storage().data_ptr() for a in together[6:8]}
-    assert len(storage) == 1
+    # the batched updates did run, for every kind: each pair of one kind was served together
+    served = {}
+    for who, n in batched.items():
+        for i, a in enumerate(together):
+            if id(a) in who:
+                served[i] = served.get(i, 0) + n
+    pairs = [(0, 1), (4, 5), (6, 7), (8, 9)]  # iq, iq with a target and s0, clipped DQN, double DQN
+    if env is LongChain:  # update counts stay equal: all but the first updates batched
+        for i, j in pairs:
+            assert served[i] >= together[i].updates - 1 and served[j] >= together[j].updates - 1
+        assert any(len(who) >= 3 for who in batched)  # the IQ agents 0, 1 and 2 in one group
+    else:
+        assert all(served.get(i, 0) > 0 for i, _ in [(0, 1), (6, 7), (8, 9)])
+
+
+@pytest.mark.parametrize("kind", ["iq", "iq-target-initial", "dqn-clip", "ddqn"])
+def test_updates_in_changing_groups_get_the_bits_of_updates_alone(kind):
+    """Three agents of one kind, updated alone, all together, in pairs, alone again and together
+    in another order (each regrouping stacks their tensors anew), get the bits of three agents
+    updated alone throughout on the same transitions and Generators."""
+    from aisle.learning.agents import update_agents
+
+    schedule = [[[0], [1], [2]], [[0, 1, 2]], [[0, 1], [2]], [[0], [1], [2]], [[2, 0, 1]], [[1], [0, 2]], [[0, 1, 2]]]
+    refs, agents = ([_agent(kind, seed) for seed in range(3)] for _ in range(2))
+    ref_rngs, rngs = ([np.random.default_rng(50 + i) for i in range(3)] for _ in range(2))
+    data = np.random.default_rng(0)
+    for round_ in schedule:
+        s = data.integers(0, 4, 3) / 4
+        for a in refs + agents:  # the same transition into each agent's replay, by index
+            i = (refs + agents).index(a) % 3
+            a.observe(np.array([s[i]], np.float32), i % 2, 0.5 * i, np.array([s[i] + 0.25], np.float32), 0.0)
+        for group in round_:
+            want = [refs[i].update(ref_rngs[i])["loss"] for i in group]
+            got = update_agents([agents[i] for i in group], [rngs[i] for i in group])
+            assert [g["loss"] for g in got] == want
+    for ref, agent in zip(refs, agents, strict=True):
+        mine, theirs = ref.state_dict(), agent.state_dict()
+        for net in ("q", "target"):
+            for x, y in zip((mine[net] or {}).values(), (theirs[net] or {}).values(), strict=True):
+                assert torch.equal(x, y)
+        for x, y in zip(ref.opt.m + ref.opt.v, agent.opt.m + agent.opt.v, strict=True):
+            assert torch.equal(x, y)
+        assert ref.opt.t == agent.opt.t == len(schedule)

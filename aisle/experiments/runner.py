@@ -65,14 +65,15 @@ def _train_cost(r) -> float:
 
 def _lockstep_groups(todo: list, size: int) -> list[list]:
     """The trainings ``(key, task, cost, r)`` in groups of at most ``size`` that step together
-    (:func:`aisle.schemes.train_schemes`): one scheme, slot count, episode count, stopping rule
-    and expert size (which sets when IQ-Learn starts to learn), so their agents update as one
-    batch from first step to last; the groups longest first."""
+    (:func:`aisle.schemes.train_schemes`): one scheme, training slot count and learning config
+    (episodes, stopping rule, expert size, which sets when IQ-Learn starts to learn, network,
+    batch, agent settings), so their agents update as one batch from first step to last while
+    their update counts stay equal (a settling training that stops leaves the others to go on);
+    the groups longest first."""
     by: dict = {}
     for item in todo:
-        r, lc = item[3], item[3].lcfg
-        shape = (r.point.scheme, lc.train_scenario(r.scenario).slots, lc.episodes, lc.settle_window, lc.max_episodes)
-        by.setdefault((*shape, lc.expert_pairs), []).append(item)
+        r = item[3]
+        by.setdefault((r.point.scheme, r.lcfg.train_scenario(r.scenario).slots, r.lcfg), []).append(item)
     groups = [members[i : i + size] for members in by.values() for i in range(0, len(members), size)]
     return sorted(groups, key=lambda g: -sum(item[2] for item in g))  # a stable sort: ties keep point order
 
@@ -253,7 +254,7 @@ def runs_stage(
             allow_generate=False,
         )
         todo_train.append((tk, (r.point.scheme, r.scenario, r.lcfg, r.point.seed, expert), _train_cost(r), r))
-    groups = _lockstep_groups(todo_train, max(1, ex.get("lockstep", 1)))
+    groups = _lockstep_groups(todo_train, ex["lockstep"])
 
     def save_group(i, trained):
         for item, tr in zip(groups[i], trained, strict=True):

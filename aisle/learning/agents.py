@@ -244,7 +244,8 @@ class _QAgent:
         self.target: QNetwork | None = None
         self.opt = Adam(self.q.parameters(), lr=lr)
         self.updates = 0
-        self._solo: _Group | None = None
+        self._solo: _Group | None = None  # this agent as a group of one (views of its tensors)
+        self._group: _Group | None = None  # the group of several whose stack holds its tensors
 
     def q_values(self, obs: np.ndarray) -> np.ndarray:
         """Q(s, .) of one state (obs_dim,) or a batch (B, obs_dim), float64."""
@@ -289,9 +290,10 @@ class _QAgent:
 
 class _Group:
     """Agents of one kind and shape updated together: their Q-networks (and target networks) as
-    :class:`~aisle.learning.networks.QStack`, so one pass serves them all (:func:`update_agents`),
-    and one Adam call steps every agent's own tensors. A group of one is views of the agent's own
-    tensors; a group of several makes stacked tensors that then hold the agents' values."""
+    :class:`~aisle.learning.networks.QStack`, whose elementwise work runs once for all
+    (:func:`update_agents`), and one Adam call steps every agent's own tensors. A group of one is
+    views of the agent's own tensors; a group of several makes stacked tensors that then hold the
+    agents' values."""
 
     def __init__(self, agents: list):
         self.agents = list(agents)
@@ -306,7 +308,7 @@ class _Group:
 
     def valid(self) -> bool:
         """Whether every agent's tensors are still this group's (no later group took one)."""
-        return all(getattr(a, "_group", None) is self for a in self.agents)
+        return all(a._group is self for a in self.agents)
 
     def apply(self, grads: list, grad_clip: float | None = None) -> None:
         """One Adam step of every agent with gradients (K, ...) computed by hand (in
@@ -344,6 +346,8 @@ def update_agents(agents: list, rngs: list) -> list[dict]:
     list of dict
         Each agent's ``update`` result, in order.
     """
+    if len({id(a) for a in agents}) != len(agents):
+        raise ValueError("update_agents: an agent appears twice")
     by_key: dict = {}
     out: list = [None] * len(agents)
     for i, a in enumerate(agents):
@@ -353,7 +357,7 @@ def update_agents(agents: list, rngs: list) -> list[dict]:
             out[i] = a.update(rngs[i])
     for idx in by_key.values():
         members = [agents[i] for i in idx]
-        group = getattr(members[0], "_group", None)
+        group = members[0]._group
         if len(members) == 1:
             group = members[0]._solo_group()
         elif group is None or group.agents != members or not group.valid():
@@ -438,7 +442,7 @@ class IQLearn(_QAgent):
     def _stack_key(self) -> tuple:
         """What agents updated together must share (config, shape, batch, update count)."""
         shape = tuple(tuple(m.weight.shape) for m in self.q._linear)
-        return (IQLearn, self.cfg, self.gamma, shape, self._sizes(), self.opt.t, self.target is None)
+        return (type(self), self.cfg, self.gamma, self.batch, shape, self._sizes(), self.opt.t, self.target is None)
 
     def update(self, rng: np.random.Generator, offline: bool = False) -> dict:
         """One gradient step on a batch half expert, half online (all expert if ``offline``)."""
@@ -450,7 +454,7 @@ class IQLearn(_QAgent):
 
         :func:`iq_loss` on each batch, computed with one forward pass over its states and next
         states together (``tests/test_learning_core.py`` checks the two agree), for all K agents
-        at once (a leading axis)."""
+        with a leading axis (:class:`~aisle.learning.networks.QStack`: which work runs once)."""
         agents = group.agents
         a0 = agents[0]
         n_exp = a0.batch if offline else a0.batch // 2
@@ -593,7 +597,7 @@ class DQN(_QAgent):
         """What agents updated together must share (config, shape, batch, update count)."""
         n = min(self.batch, len(self.replay))
         shape = tuple(tuple(m.weight.shape) for m in self.q._linear)
-        return (DQN, self.cfg, self.gamma, self.double, shape, n, self.opt.t)
+        return (type(self), self.cfg, self.gamma, self.batch, self.double, shape, n, self.opt.t)
 
     def update(self, rng: np.random.Generator) -> dict:
         """One TD step (:func:`td_loss`) on a uniform batch of the replay."""

@@ -148,8 +148,8 @@ class _Run:
         self.options = None if t.start_xyz is None else {"start_xyz": t.start_xyz}
         self.cap = t.episodes if t.until is None else max(t.episodes, t.max_episodes or t.episodes)
         self.episode = self.first
-        # a checkpoint of a finished training
-        self.stopped = t.resume and self.first >= t.episodes and self.stop_after(self.first)
+        # nothing to run, or a checkpoint of a finished training
+        self.stopped = self.first >= self.cap or (t.resume and self.first >= t.episodes and self.stop_after(self.first))
 
     def stop_after(self, done_eps: int) -> bool:
         t = self.t
@@ -208,8 +208,9 @@ def train_group(trainings: list[Training], progress: bool = False) -> list[list[
     Each training keeps its own Generator, replay, schedule, stopping rule, log and checkpoint,
     and ends with the numbers it gets trained alone by :func:`train` (which is this loop with one
     training; ``tests/test_learning_core.py`` checks it). A training's ``wall_s`` counts its own
-    share of the group's time: the steps' time split between the trainings that took them.
-    Episodes start together; one that ends first waits for the others.
+    time: its resets, steps and log lines, and its share of each batched update (the update's time
+    split between the agents it served). Episodes start together; one that ends first waits for
+    the others.
 
     Returns
     -------
@@ -218,16 +219,19 @@ def train_group(trainings: list[Training], progress: bool = False) -> list[list[
     """
     from tqdm.auto import tqdm
 
-    runs = [_Run(t) for t in trainings]
-    bar = tqdm(
-        total=sum(r.cap for r in runs),
-        initial=sum(r.first for r in runs),
-        desc="train",
-        unit="ep",
-        disable=not progress,
-        leave=False,
-    )
+    runs: list[_Run] = []
+    bar = None
     try:
+        for t in trainings:
+            runs.append(_Run(t))
+        bar = tqdm(
+            total=sum(r.cap for r in runs),
+            initial=sum(r.first for r in runs),
+            desc="train",
+            unit="ep",
+            disable=not progress,
+            leave=False,
+        )
         with single_thread():
             active = [r for r in runs if not r.stopped]
             while active:
@@ -237,17 +241,18 @@ def train_group(trainings: list[Training], progress: bool = False) -> list[list[
                     r.wall_s += time.perf_counter() - t0
                 stepping = active
                 while stepping:
-                    t0 = time.perf_counter()
                     for r in stepping:
+                        t0 = time.perf_counter()
                         r.step()
+                        r.wall_s += time.perf_counter() - t0
                     ready = [r for r in stepping if r.agent.ready()]
                     if ready:
+                        t0 = time.perf_counter()
                         results = update_agents([r.agent for r in ready], [r.rng for r in ready])
+                        share = (time.perf_counter() - t0) / len(ready)
                         for r, res in zip(ready, results, strict=True):
                             r.losses.append(res["loss"])
-                    share = (time.perf_counter() - t0) / len(stepping)
-                    for r in stepping:
-                        r.wall_s += share
+                            r.wall_s += share
                     stepping = [r for r in stepping if not r.done]
                 for r in active:
                     t0 = time.perf_counter()
@@ -257,7 +262,8 @@ def train_group(trainings: list[Training], progress: bool = False) -> list[list[
                     bar.set_postfix(total_ee=f"{row['total_ee']:.4g}")
                 active = [r for r in active if not r.stopped]
     finally:
-        bar.close()
+        if bar is not None:
+            bar.close()
         for r in runs:
             if r.log_file is not None:
                 r.log_file.close()

@@ -4,9 +4,9 @@ Parameters are initialised from an explicit ``torch.Generator`` (PyTorch's defau
 U(-1/sqrt(fan_in), 1/sqrt(fan_in)) for weights and biases), never from the global RNG.
 
 :class:`QStack` holds K networks of one shape as stacked weights, (K, out, in) and (K, out), each
-network's parameters a view of its slice: one pass then serves all K (one network per training
-stepped in lock step, :func:`aisle.learning.loop.train_group`), with the exactly rounded
-elementwise work done once for all; each network still acts, is saved and is loaded on its own.
+network's parameters a view of its slice (one network per training stepped in lock step,
+:func:`aisle.learning.loop.train_group`): the exactly rounded elementwise work of an update runs
+once for all K; each network still acts, is saved and is loaded on its own.
 """
 
 from __future__ import annotations
@@ -67,7 +67,8 @@ class QNetwork(nn.Module):
     @torch.no_grad()
     def forward_cached(self, obs: torch.Tensor) -> tuple[torch.Tensor, list]:
         """Q values (as :meth:`forward`, without autograd) and each layer's input, for
-        :meth:`backward`."""
+        :meth:`backward`: one network's pass, the reference :class:`QStack` is checked against
+        (the agents update through a :class:`QStack`, of one network when alone)."""
         inputs, x = [], obs
         last = len(self._linear) - 1
         for k, layer in enumerate(self._linear):
@@ -106,9 +107,10 @@ class QStack:
     what that network's update alone computes: matmuls and sums (a batched matmul takes other
     kernels than one network's for small matrices) and the transcendental functions (ELU, exp,
     log: their vectorised and scalar code round differently, and which elements fall in a loop's
-    scalar tail depends on the tensor's size). The stack changes the cost, never the numbers
-    (``tests/test_learning_core.py`` checks it through whole trainings, on sizes where the tail
-    differs).
+    scalar tail depends on the tensor's size). The stack changes the cost, never the numbers:
+    ``tests/test_learning_core.py`` compares it with :meth:`QNetwork.forward_cached` and
+    :meth:`QNetwork.backward` (the one-network reference) bit for bit, on shapes where a batched
+    matmul or ELU would differ, and whole trainings alone and in lock step.
 
     Parameters
     ----------
