@@ -499,8 +499,8 @@ class IQLearn(_QAgent):
             a = action[:, :, None]
             reward = q_all[:, :b].gather(2, a).squeeze(2) - y  # implicit reward r(s, a)
             er = reward[:, :ne]
-            # each agent's loss from its own rows (a mean over one row of a (K, n) tensor can sum
-            # in another order than over the whole of an (n,) one)
+            # each agent's loss from its own rows, as a precaution: no size from 1 to 69 was found
+            # where a row's mean in a (K, n) tensor summed in another order than an (n,) tensor's
             value = (1.0 - gamma) * v_all[:, 2 * b] if initial else None
             vy, er2 = v - y, er * er
             loss = [
@@ -617,7 +617,7 @@ class DQN(_QAgent):
             q_both, inputs = group.q.forward_cached(torch.cat([batch["obs"], batch["next_obs"]], dim=1))
             q_sa_all, pick = q_both[:, :n], q_both[:, n:].argmax(dim=2)
             q_next = q_next_target.gather(2, pick[:, :, None]).squeeze(2)
-            inputs = [x[:, :n].contiguous() for x in inputs]  # as the rows of one network: the same bits
+            inputs = [x[:, :n] for x in inputs]  # the first n rows: each network's slice is contiguous
         else:
             q_sa_all, inputs = group.q.forward_cached(batch["obs"])
             q_next = q_next_target.max(dim=2).values
@@ -627,7 +627,7 @@ class DQN(_QAgent):
             delta = q_sa_all.gather(2, a).squeeze(2) - target
             huber = torch.where(delta.abs() < 1.0, 0.5 * delta * delta, delta.abs() - 0.5)  # as smooth_l1
             loss = [row.mean() for row in huber]  # each agent's own (see IQLearn._update_group)
-            dq = torch.zeros(q_sa_all.shape).scatter_(2, a, (delta.clamp(-1.0, 1.0) / n)[:, :, None])  # contiguous
+            dq = torch.zeros(q_sa_all.shape).scatter_(2, a, (delta.clamp(-1.0, 1.0) / n)[:, :, None])
         group.apply(group.q.backward(inputs, dq), a0.cfg.grad_clip)
         for agent in agents:
             agent._sync_target(agent.cfg.target_update)
