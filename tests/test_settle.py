@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from aisle.learning.log import settled, time_to_converge
@@ -113,3 +114,54 @@ def test_a_scheme_trains_until_settled(tiny):
     assert settled(tr.log, 2, 0.05) or len(tr.log) == 12
     if len(tr.log) > cfg.episodes:  # it went on because the episodes before were not settled
         assert not settled(tr.log[:-1], 2, 0.05)
+
+
+def _store_point(root, figure, scheme, x, key, ees, reading="r"):
+    """One point of a hand-written run store: its training curve and its evaluation summary."""
+    import csv
+
+    from aisle.files import write_record
+
+    (root / "train" / key).mkdir(parents=True)
+    with open(root / "train" / key / "training.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["episode", "total_ee"])
+        w.writerows([i, ee] for i, ee in enumerate(ees))
+    (root / "eval" / key).mkdir(parents=True)
+    summary = {"total_ee": 10.0 * len(ees), "avg_effective_throughput": 1.0, "converge_episode": None}
+    summary |= {"training_episodes": len(ees), "solver_failures": 0, "constraint_violations": 0, "slots": 5}
+    write_record(root / "eval" / key / "summary.json", summary)
+    point = {"reading": reading, "figure": figure, "x": x, "scheme": scheme, "seed": 0}
+    return point | {"eval_key": key, "train_key": key}
+
+
+def test_the_settling_figure_tells_an_early_stop_from_a_cap(tmp_path):
+    """Oracle: curves written by hand, each run's label, cap, length and settledness (window 3,
+    tolerance 1 %) read off them."""
+    import json
+
+    from aisle.experiments.figures import settling_data
+
+    points = [
+        _store_point(tmp_path, "settling", "tdq", None, "f", [1.0, 2.0]),  # the fixed count
+        _store_point(
+            tmp_path, "settling", "tdq", 50, "s", [1.0, 2.0, 2.5, 3.0, 3.0, 3.01]
+        ),  # settled at 6 of 50 (not at 5)
+        _store_point(tmp_path, "settling", "tps", 8, "c", [float(i) for i in range(1, 9)]),  # the cap, unsettled
+        _store_point(tmp_path, "fig4", "tdq", 100, "o", [99.0] * 4),  # another figure
+        _store_point(tmp_path, "settling", "tdq", 50, "q", [99.0] * 4, reading="other"),  # another reading
+    ]
+    (tmp_path / "index.json").write_text(json.dumps({"points": points}))
+    curves, table = settling_data(tmp_path, window=3, tol=0.01)
+    by = table.set_index(["scheme", "run"])
+    assert sorted(by.index) == [("tdq", "fixed"), ("tdq", "settled"), ("tps", "settled")]
+    assert by.loc[("tdq", "fixed"), "cap"] is pd.NA and not by.loc[("tdq", "fixed"), "settled"]
+    early, capped = by.loc[("tdq", "settled")], by.loc[("tps", "settled")]
+    assert (early.cap, early.training_episodes, early.settled, early.total_ee) == (50, 6, True, 60.0)
+    assert (capped.cap, capped.training_episodes, capped.settled) == (8, 8, False)
+    assert curves.groupby(["scheme", "run"]).size().to_dict() == {
+        ("tdq", "fixed"): 2,
+        ("tdq", "settled"): 6,
+        ("tps", "settled"): 8,
+    }
+    assert 99.0 not in set(curves.total_ee)  # the other figure's and reading's curves are not in
