@@ -2,7 +2,8 @@
 #   make repro   install the project into .venv, then `dvc repro`: every figure at the paper's sizes
 #   make quick   install, then the figure pipeline at the quick profile's sizes (figures/quick/)
 #   make test    install the project into .venv, then lint and the fast tests (`-m "not slow"`)
-#   make test-all  the same with every test (CI runs this)
+#   make test-all  the quick pipeline, then lint and every test: the slow ones, and those that read
+#                the quick pipeline's outputs (CI runs all of these)
 #   make push    send the run stores and expert data of both profiles to the DVC remote (.dvc/config)
 #   make pull    fetch them: `dvc repro` then redraws a figure without recomputing its runs
 #   make metrics every figure's headline numbers as small tables (both profiles)
@@ -31,7 +32,7 @@ lint: install
 test: lint
 	$(BIN)/python -m pytest -m "not slow"
 
-test-all: lint
+test-all: lint quick
 	$(BIN)/python -m pytest
 
 push: install

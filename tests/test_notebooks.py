@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 import subprocess
+import sys
+from pathlib import Path
 
 import jupytext
 import numpy as np
@@ -131,17 +133,26 @@ def test_planning_notebook_writes_figure_and_numbers(tmp_path):
 
 
 @pytest.fixture(scope="module")
-def tiny_store(tmp_path_factory):
-    """A run store of a tiny profile: 3 slots' worth of every figure's points."""
-    from aisle.experiments.runner import expert_stage, runs_stage
+def quick_outputs():
+    """The quick profile's pipeline outputs, as ``make quick`` left them: its params, figures
+    (``figures/quick/<reading>/``) and run store. The figure stages have run every notebook through
+    papermill on that store; these tests read what they wrote, provided DVC finds every stage of
+    the quick pipeline current (the code, params and notebooks those outputs came from are the
+    checkout's), so nothing here runs a notebook a second time."""
+    dvc = Path(sys.executable).with_name("dvc")
+    proc = subprocess.run([str(dvc), "status", "quick/dvc.yaml"], cwd=ROOT, capture_output=True, text=True)
+    if proc.returncode != 0 or "up to date" not in proc.stdout:
+        pytest.fail(
+            "the quick profile's outputs are not those of this checkout: run `make quick` first "
+            f"(dvc status quick/dvc.yaml: {(proc.stdout + proc.stderr).strip().splitlines()[:3]})"
+        )
+    return PARAMS, ROOT / "figures" / "quick", ROOT / "results" / "quick" / "runs"
 
-    from .test_experiments import tiny_params
 
-    root = tmp_path_factory.mktemp("store")
-    params = tiny_params(root / "params.yaml")
-    expert_stage(params, "quick", root / "expert", workers=1)
-    runs_stage(params, "quick", root / "expert", root / "runs", workers=2)
-    return params, root
+def on_quick_outputs(test):
+    """A test of the quick pipeline's outputs: slow (``make test`` leaves it out) and run by CI
+    after ``make quick`` (``-m quick_outputs``)."""
+    return pytest.mark.slow(pytest.mark.quick_outputs(test))
 
 
 FIGURES = {
@@ -161,38 +172,11 @@ FIGURES = {
 READINGS = list(yaml.safe_load(PARAMS.read_text())["experiments"]["readings"])
 
 
-@pytest.fixture(scope="module")
-def figure_outputs(tiny_store, tmp_path_factory):
-    """Every figure notebook executed once per reading on the tiny store (into figs/<reading>/)."""
-    from concurrent.futures import ThreadPoolExecutor
-
-    params, root = tiny_store
-    work = tmp_path_factory.mktemp("figs")
-    out = work / "figs"
-
-    def run(job):
-        reading, name = job
-        (work / reading).mkdir(exist_ok=True)
-        _run(
-            name,
-            work / reading,
-            params_path=str(params),
-            profile="quick",
-            reading=reading,
-            runs_dir=str(root / "runs"),
-            out_dir=str(out / reading),
-        )
-
-    with ThreadPoolExecutor(max_workers=2) as pool:  # two kernels at a time, one per core
-        list(pool.map(run, [(r, n) for r in READINGS for n in FIGURES]))
-    return params, out, work
-
-
-@pytest.mark.slow
+@on_quick_outputs
 @pytest.mark.parametrize("reading", READINGS)
 @pytest.mark.parametrize("name", list(FIGURES))
-def test_figure_notebook_writes_png_csv_metrics(name, reading, figure_outputs):
-    params, out, _ = figure_outputs
+def test_figure_notebook_writes_png_csv_metrics(name, reading, quick_outputs):
+    params, out, _ = quick_outputs
     out = out / reading
     assert (out / f"{name}.png").read_bytes().startswith(PNG_MAGIC)
     assert (out / f"{name}.pdf").read_bytes().startswith(b"%PDF")
@@ -202,10 +186,13 @@ def test_figure_notebook_writes_png_csv_metrics(name, reading, figure_outputs):
     table = pd.read_csv(out / f"{name}.csv")
     col, schemes = FIGURES[name]
     assert set(table.scheme) == schemes
-    if name == "fig7_power":  # default_seeds [0, 1] at the default power (20 dBm): a row per seed
-        seeds = table.groupby(["scheme", "x"]).seed.apply(set)
-        assert seeds["aisle", 20] == {0, 1} and seeds["aisle", 30] == {0} and seeds["upper_bound", 20] == {0}
     raw = yaml.safe_load(params.read_text())
+    if name == "fig7_power":  # a row per training seed at the default power (20 dBm), the sweep's seeds elsewhere
+        seeds = table.groupby(["scheme", "x"]).seed.apply(set)
+        quick = raw["figures"]["fig7_power"]["quick"]
+        assert len(quick["default_seeds"]) > len(quick["seeds"])
+        assert seeds["aisle", 20] == set(quick["default_seeds"]) and seeds["aisle", 30] == set(quick["seeds"])
+        assert seeds["upper_bound", 20] == set(quick["seeds"])  # nothing trained, one run
     sweep = {
         "fig4_dataset_size": "expert_pairs",
         "fig5_6_elements": "elements",
@@ -223,7 +210,7 @@ def test_figure_notebook_writes_png_csv_metrics(name, reading, figure_outputs):
             assert sorted(got) == sorted(f"({s[0]:g}, {s[1]:g})" for s in want)
         else:
             assert sorted(float(v) for v in got) == sorted(float(v) for v in want)
-    if name == "settling":  # tiny: 2 fixed episodes; the window (20) never fills, so each runs to its cap
+    if name == "settling":  # the fixed run trains the profile's episodes; the capped one stops settled or at its cap
         cap = raw["figures"]["settling"]["quick"]["max_episodes"][0]
         by = table.set_index(["scheme", "run"])
         for scheme in schemes:
@@ -231,14 +218,14 @@ def test_figure_notebook_writes_png_csv_metrics(name, reading, figure_outputs):
                 by.loc[(scheme, "fixed"), "training_episodes"]
                 == raw["experiments"]["profiles"]["quick"]["learning.episodes"]
             )
-            assert by.loc[(scheme, "settled"), "training_episodes"] == cap
-            assert not by.loc[(scheme, "settled"), "settled"]
+            capped = by.loc[(scheme, "settled")]
+            assert capped.cap == cap and capped.training_episodes <= cap
+            assert capped.settled or capped.training_episodes == cap
 
 
-@pytest.mark.slow
-def test_claims_notebook_sets_each_claim_beside_ours(figure_outputs):
-    params, out, work = figure_outputs
-    _run("claims", work, params_path=str(params), profile="quick", out_dir=str(out))
+@on_quick_outputs
+def test_claims_notebook_sets_each_claim_beside_ours(quick_outputs):
+    params, out, _ = quick_outputs
     per = {}
     for reading in READINGS:
         table = pd.read_csv(out / reading / "claims.csv")
@@ -260,24 +247,24 @@ def test_claims_notebook_sets_each_claim_beside_ours(figure_outputs):
     assert all(f"[{r}]({r}/claims.md)" in md for r in READINGS)
 
 
-@pytest.mark.slow
-def test_each_reading_runs_under_its_own_constants(tiny_store):
+@on_quick_outputs
+def test_each_reading_runs_under_its_own_constants(quick_outputs):
     """Every stored point carries its reading's overrides (the summary's params), and the upper
     bound, whose slots maximise the slot EE, gains with the path gain: free space's beta = 1e-4
     against the printed 1e-5 (the same positions would give each user 10 dB more SNR)."""
     from aisle.experiments.figures import load_index
 
-    params, root = tiny_store
+    params, _, store = quick_outputs
     raw = yaml.safe_load(params.read_text())
-    index = json.loads((root / "runs" / "index.json").read_text())["points"]
+    index = json.loads((store / "index.json").read_text())["points"]
     assert {p["reading"] for p in index} == set(READINGS)
     for p in index:
-        s = json.loads((root / "runs" / "eval" / p["eval_key"] / "summary.json").read_text())
+        s = json.loads((store / "eval" / p["eval_key"] / "summary.json").read_text())
         for key, value in raw["experiments"]["readings"][p["reading"]].items():
             section, name = key.split(".")
             assert s["params"][section][name] == value
     ee = {
-        r: load_index(root / "runs", r).query("figure == 'trajectories' and scheme == 'upper_bound'").total_ee.item()
+        r: load_index(store, r).query("figure == 'trajectories' and scheme == 'upper_bound'").total_ee.item()
         for r in READINGS
     }
     assert ee["free-space"] > ee["as-printed"]
@@ -389,12 +376,12 @@ def test_calibration_notebook_ranks_the_cells_of_its_own_store(tmp_path):
         assert row["ratio"] == pytest.approx(want, rel=1e-12)
 
 
-@pytest.mark.slow
+@on_quick_outputs
 @pytest.mark.parametrize("reading", READINGS)
-def test_the_fading_view_draws_fig5s_designs(reading, figure_outputs):
+def test_the_fading_view_draws_fig5s_designs(reading, quick_outputs):
     """The fading table's LoS column is Fig. 5's total EE point by point (the same designs), each
     faded mean lies in its 5-95 % band, and every point has the configured number of draws."""
-    params, out, _ = figure_outputs
+    params, out, _ = quick_outputs
     fading = pd.read_csv(out / reading / "fading.csv")
     fig5 = pd.read_csv(out / reading / "fig5_6_elements.csv")
     merged = fading.merge(fig5, on=["scheme", "x", "seed"], validate="one_to_one")
