@@ -1,5 +1,7 @@
 """Notebooks: jupytext sources with one parameters cell, no outputs in git, and each executed by
-papermill with tiny parameters (the figure notebooks on a quick-profile run store)."""
+papermill with tiny parameters: the exploration and calibration notebooks here, the figure
+notebooks by the quick pipeline's stages (``make quick``), whose outputs the tests marked
+``quick_outputs`` read."""
 
 from __future__ import annotations
 
@@ -15,6 +17,7 @@ import pytest
 import yaml
 
 from aisle.experiments.notebook import execute, main
+from aisle.experiments.points import SETTLE_WINDOW
 
 from .conftest import PARAMS, ROOT
 
@@ -218,9 +221,13 @@ def test_figure_notebook_writes_png_csv_metrics(name, reading, quick_outputs):
                 by.loc[(scheme, "fixed"), "training_episodes"]
                 == raw["experiments"]["profiles"]["quick"]["learning.episodes"]
             )
-            capped = by.loc[(scheme, "settled")]
+            capped = by.loc[[(scheme, "settled")]].iloc[0]  # the one capped run (one seed)
             assert capped.cap == cap and capped.training_episodes <= cap
-            assert capped.settled or capped.training_episodes == cap
+            if capped.settled:  # settled: once its window of episodes (points.SETTLE_WINDOW) had filled
+                window = raw["learning"]["settle_window"] or SETTLE_WINDOW
+                assert capped.training_episodes >= window
+            else:  # else to its cap
+                assert capped.training_episodes == cap
 
 
 @on_quick_outputs
