@@ -2,18 +2,19 @@
 (issue 13's "learner" lever; run by hand, not in CI.)
 
 The paper's Algorithm 1 updates the Q-network once per environment step. An update of the
-project's 64-64 network costs about the same for 32 rows as for 128 (per-operation overhead), so
-updating every k-th step on a k-times larger batch draws the same number of samples for about 1/k
-of the update time. It changes the algorithm, so before the project adopts it this study asks
-whether the results move beyond seed noise.
+project's 64-64 network is mostly per-operation overhead, so the hope is that updating every k-th
+step on a k-times larger batch draws as many rows in much less update time. It changes the
+algorithm, so before the project adopts it this study asks whether the results move beyond seed
+noise (docs/benchmarks.md, "Updates every k steps").
 
 For each trained scheme of Fig. 4 (AISLE, FSD, TDQ, TPS) on the default scenario (2000 expert
 pairs, 100 episodes) and each seed, it trains and evaluates the scheme with
 
-- k = 1, batch 32 (the project's default: the paper's algorithm);
-- k = 2, batch 64; k = 4, batch 128;
+- k = 1 and params.yaml's batch (32: the project's default, the paper's algorithm);
+- k = 2 and twice the batch, k = 4 and four times it;
 
-DQN's target copies kept at the same number of environment steps (``target_update`` / k), and
+DQN's target copies kept at the same environment steps to within k - 1 (``target_update`` / k; k
+must divide it), and
 writes each run's evaluation total EE, its mean training total EE over the last 10 episodes, its
 updates and its wall time.
 
@@ -23,8 +24,9 @@ wrapper is installed, so those runs are the pipeline's own: ``k1_equals_paper_st
 reading, the k = 1 runs whose evaluation total EE equals the paper store's Fig. 4 point at 2000
 pairs exactly (when ``results/paper/runs`` holds it; the defaults are the as-printed reading).
 
-Usage: python benchmarks/study_update_every.py [--seeds 0,1,2,3,4] [--ks 1,2,4] [--jobs 2]
-       [--out benchmarks/update_every.json]
+Usage: python benchmarks/study_update_every.py [--seeds 0,1,2,3,4] [--ks 1,2,4]
+       [--schemes aisle,fsd,tdq,tps] [--episodes N] [--jobs 2] [--out benchmarks/update_every.json]
+       python benchmarks/study_update_every.py --recheck   (only the store check of --out)
 """
 
 from __future__ import annotations
@@ -45,8 +47,6 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 PARAMS = HERE.parent / "params.yaml"
 SCHEMES = ("aisle", "fsd", "tdq", "tps")
-BATCH = 32  # the default batch (params.yaml learning.batch)
-DQN_TARGET = 500  # the default learning.dqn.target_update
 
 
 def every_k(k: int) -> None:
@@ -59,6 +59,8 @@ def every_k(k: int) -> None:
         def wrapped(self, ready=ready):
             if not ready(self):
                 return False
+            # not in the agent's state_dict: a resumed training would restart the count (the
+            # study makes no checkpoints)
             self._ready_calls = getattr(self, "_ready_calls", 0) + 1
             return (self._ready_calls - 1) % k == 0  # the first ready step updates, as with k = 1
 
@@ -66,13 +68,16 @@ def every_k(k: int) -> None:
 
 
 def one(scheme: str, seed: int, k: int, expert_dir: str, episodes: int | None = None) -> dict:
+    """Train and evaluate ``scheme`` with seed ``seed``, updating every ``k``-th step on k times
+    params.yaml's batch; its numbers and wall times (s) as a row of the output."""
     from aisle.config import load_configs
     from aisle.schemes import run_scheme
 
+    default = load_configs(PARAMS, {}).learning
     overrides = {
         "learning.expert_dir": expert_dir,
-        "learning.batch": BATCH * k,
-        "learning.dqn.target_update": DQN_TARGET // k,
+        "learning.batch": default.batch * k,
+        "learning.dqn.target_update": default.dqn.target_update // k,
     }
     if episodes is not None:
         overrides["learning.episodes"] = episodes
@@ -87,7 +92,7 @@ def one(scheme: str, seed: int, k: int, expert_dir: str, episodes: int | None = 
         "scheme": scheme,
         "seed": seed,
         "k": k,
-        "batch": BATCH * k,
+        "batch": c.learning.batch,
         "eval_total_ee": r.episode.total_ee,
         "train_last10_total_ee": float(np.mean([row["total_ee"] for row in log[-10:]])),
         "updates": int(log[-1]["updates"]),
@@ -138,15 +143,18 @@ def main() -> None:
     from aisle.config import load_configs
     from aisle.learning.expert import load_or_generate
 
+    every = load_configs(PARAMS, {}).learning.dqn.target_update
+    if any(every % k for k in ks):
+        ap.error(f"--ks: each k must divide learning.dqn.target_update ({every}), got {ks}")
+
     with tempfile.TemporaryDirectory() as tmp:
         c = load_configs(PARAMS, {"learning.expert_dir": tmp})
         lc = c.learning
         train_sc = lc.train_scenario(c.scenario)
         load_or_generate(tmp, train_sc, lc.expert_seed, lc.expert_pairs, 2, warm_start=lc.warm_start)
-        # k = 1 first (the longest), each run in a fresh process (max_tasks_per_child=1) so the
-        # wrapper of one k never reaches another run
-        jobs = [(s, seed, k) for k in ks for s in schemes for seed in seeds]
-        jobs.sort(key=lambda j: -1 / j[2])
+        # the ks interleaved (a drift of the host's speed then reaches every k alike), each run in
+        # a fresh process (max_tasks_per_child=1) so the wrapper of one k never reaches another run
+        jobs = [(s, seed, k) for seed in seeds for s in schemes for k in ks]
         t0 = time.perf_counter()
         ctx = mp.get_context("spawn")
         with ProcessPoolExecutor(args.jobs, mp_context=ctx, max_tasks_per_child=1) as pool:
