@@ -143,13 +143,12 @@ def main() -> None:
     from aisle.config import load_configs
     from aisle.learning.expert import load_or_generate
 
-    every = load_configs(PARAMS, {}).learning.dqn.target_update
+    c = load_configs(PARAMS, {})
+    lc, every = c.learning, c.learning.dqn.target_update
     if any(every % k for k in ks):
         ap.error(f"--ks: each k must divide learning.dqn.target_update ({every}), got {ks}")
 
-    with tempfile.TemporaryDirectory() as tmp:
-        c = load_configs(PARAMS, {"learning.expert_dir": tmp})
-        lc = c.learning
+    with tempfile.TemporaryDirectory() as tmp:  # the expert data of the default point, made once
         train_sc = lc.train_scenario(c.scenario)
         load_or_generate(tmp, train_sc, lc.expert_seed, lc.expert_pairs, 2, warm_start=lc.warm_start)
         # the ks interleaved (a drift of the host's speed then reaches every k alike), each run in
@@ -165,9 +164,9 @@ def main() -> None:
     summary = {}
     for s in schemes:
         for k in ks:
-            ee = [r["eval_total_ee"] for r in rows if r["scheme"] == s and r["k"] == k]
-            tr = [r["train_last10_total_ee"] for r in rows if r["scheme"] == s and r["k"] == k]
-            wall = [r["train_wall_s"] for r in rows if r["scheme"] == s and r["k"] == k]
+            cell = [r for r in rows if r["scheme"] == s and r["k"] == k]
+            ee, tr = [r["eval_total_ee"] for r in cell], [r["train_last10_total_ee"] for r in cell]
+            wall = [r["train_wall_s"] for r in cell]
             summary[f"{s}/k={k}"] = {
                 "eval_mean": float(np.mean(ee)),
                 "eval_std": float(np.std(ee, ddof=1)) if len(ee) > 1 else None,
