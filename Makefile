@@ -1,4 +1,5 @@
-# Entry points, each doing its own set-up on a fresh machine:
+# Entry points, each doing its own set-up on a fresh machine (the install: requirements.lock's exact
+# versions and hashes; `make lock` writes it again from pyproject.toml's ranges):
 #   make repro   install the project into .venv, then `dvc repro`: every figure at the paper's sizes
 #   make quick   install, then the figure pipeline at the quick profile's sizes (figures/quick/)
 #   make test    install the project into .venv, then lint and the fast tests (`-m "not slow"`)
@@ -10,14 +11,30 @@
 VENV ?= .venv
 BIN := $(VENV)/bin
 
-.PHONY: install repro quick test test-all lint push pull metrics
+.PHONY: install lock repro quick test test-all lint push pull metrics
 
 install: $(VENV)/.installed
 
-$(VENV)/.installed: pyproject.toml
+# the exact versions and hashes of requirements.lock (the CPU build of torch among them: no
+# resolver can swap in a CUDA build), then the project itself without its dependencies; pip check
+# fails if the lock misses one
+$(VENV)/.installed: pyproject.toml requirements.lock
 	python3 -m venv $(VENV)
-	$(BIN)/python -m pip install -q -e ".[dev]" > $(VENV)/pip.log 2>&1 || { tail -n 40 $(VENV)/pip.log; exit 1; }
+	{ $(BIN)/python -m pip install -q --require-hashes --no-deps -r requirements.lock && \
+	  $(BIN)/python -m pip install -q --no-deps --no-build-isolation -e . && \
+	  $(BIN)/python -m pip check; } > $(VENV)/pip.log 2>&1 || { tail -n 40 $(VENV)/pip.log; exit 1; }
 	touch $@
+
+# requirements.lock again from pyproject.toml's ranges (pip-tools in a venv of its own, so that the
+# project's venv holds the lock and nothing else): the newest versions the ranges admit, torch
+# held at the CPU build on this disk (find-links), every file's sha256
+lock:
+	python3 -m venv .venv-lock
+	.venv-lock/bin/python -m pip install -q "pip-tools>=7.4"
+	echo "torch==2.13.0+cpu" > .venv-lock/torch-cpu.txt
+	CUSTOM_COMPILE_COMMAND="make lock" .venv-lock/bin/pip-compile --quiet --upgrade --extra dev --generate-hashes \
+	  --allow-unsafe --strip-extras --no-emit-index-url --no-emit-find-links -c .venv-lock/torch-cpu.txt \
+	  -o requirements.lock pyproject.toml
 
 repro: install
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro
@@ -39,7 +56,10 @@ push: install
 	$(BIN)/dvc push
 	$(BIN)/dvc push quick/dvc.yaml
 
+# the remote must exist and hold objects: dvc pull from a missing one says "Everything is up to
+# date" and exits 0 having fetched nothing
 pull: install
+	$(BIN)/aisle experiments remote
 	$(BIN)/dvc pull --allow-missing
 	$(BIN)/dvc pull --allow-missing quick/dvc.yaml
 

@@ -11,6 +11,7 @@ stages:
     - aisle/config
     - aisle/experiments
     - aisle/model
+    - aisle/numeric.py
     - aisle/sources.py
     params:
     - scenario
@@ -31,6 +32,7 @@ stages:
     - aisle/config
     - aisle/experiments
     - aisle/model
+    - aisle/numeric.py
     - aisle/slot
     - aisle/solvers
     - aisle/sources.py
@@ -58,6 +60,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/planning
     - aisle/results.py
     - aisle/schemes.py
@@ -88,6 +91,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/planning
     - aisle/results.py
     - aisle/schemes.py
@@ -119,6 +123,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/planning
     - aisle/results.py
     - aisle/schemes.py
@@ -151,6 +156,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -179,6 +185,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -207,6 +214,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -235,6 +243,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -263,6 +272,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -292,6 +302,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -320,6 +331,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -349,6 +361,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -377,6 +390,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -408,6 +422,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -437,6 +452,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -465,6 +481,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -493,6 +510,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -521,6 +539,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -549,6 +568,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -578,6 +598,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -606,6 +627,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -635,6 +657,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -663,6 +686,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -694,6 +718,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/runs
@@ -740,6 +765,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/paper/calibration
@@ -769,6 +795,7 @@ stages:
     - aisle/experiments
     - aisle/identity.py
     - aisle/model
+    - aisle/numeric.py
     - aisle/sources.py
     - figures/as-printed/fig4_dataset_size.csv
     - figures/as-printed/fig4_dataset_size.json

@@ -12,13 +12,18 @@
     Make (or extend) the expert file of a scenario so that it holds N pairs (default: the largest
     of ``learning.expert_sizes``) and print its path.
 
-``aisle experiments expert|runs|metrics|compare|pipeline ...``
+``aisle mode check|env|exec -- CMD ...``
+    The numeric mode (:mod:`aisle.numeric`): its readback (exit 1 outside the mode), its
+    environment as ``export`` lines, or CMD run in it (e.g. a Dask worker on another machine).
+``aisle experiments expert|runs|metrics|compare|remote|pipeline ...``
     The figure pipeline's stages (``runs --study calibration``: the calibration study's store),
-    the figures' headline numbers as tables, two stores compared, the pipeline files written.
+    the figures' headline numbers as tables, two stores compared, whether the DVC remote holds run
+    stores (``make pull`` asks first), the pipeline files written.
 
 ``--set`` values are read as YAML: numbers, strings, lists (``scenario.irs_xyz_m=[[250,250,30]]``).
-Exit codes: 0 success; 2 bad input (one line on stderr naming it, no traceback, nothing written);
-130 interrupted (a trained scheme resumes with ``--resume``).
+Exit codes: 0 success; 2 bad input (one line on stderr naming it, no traceback, nothing written),
+or a command that stores results started outside the numeric mode; 130 interrupted (a trained
+scheme resumes with ``--resume``).
 """
 
 from __future__ import annotations
@@ -77,10 +82,17 @@ def _build_parser() -> argparse.ArgumentParser:
     mt.add_argument("--profile", default="paper", help="paper or quick (default: paper)")
     mt.add_argument("--figures", default=None, help="the figures directory (default: figures/ or figures/quick/)")
     mt.add_argument("--params", default="params.yaml", help="params file (default: params.yaml)")
+    exsub.add_parser("remote", help="check that the default DVC remote holds run stores (exit 1 with why not)")
     pl = exsub.add_parser(
         "pipeline", help="write dvc.yaml, quick/dvc.yaml and figures/README.md from aisle/experiments/pipeline.py"
     )
     pl.add_argument("--check", action="store_true", help="exit 1 if the files differ from what would be written")
+
+    mode = sub.add_parser("mode", help="the numeric mode every stored number is computed in")
+    mode.add_argument(
+        "action", choices=("check", "env", "exec"), help="check: read it back; env: export lines; exec: run CMD"
+    )
+    mode.add_argument("cmd", nargs=argparse.REMAINDER, help="exec: the command (after --)")
 
     expert = sub.add_parser("expert", help="make the expert file of a scenario")
     _common(expert)
@@ -153,6 +165,45 @@ def _fail(message: str) -> int:
     return 2
 
 
+def _outside_mode(what: str) -> str | None:
+    """The one-line refusal if this process is not in the numeric mode (checked once the libraries
+    a run computes with are loaded), else None."""
+    import torch  # noqa: F401  (read back with the rest)
+
+    import aisle.slot.kernels  # noqa: F401  (numba)
+    import aisle.solvers.compiled  # noqa: F401  (Clarabel's settings)
+
+    from .numeric import ModeError, require
+
+    try:
+        require(what)
+    except ModeError as err:
+        return str(err)
+    return None
+
+
+def _cmd_mode(args) -> int:
+    import os
+    import shlex
+
+    from .numeric import ENV, NAME, describe, differences, enter
+
+    if args.action == "env":
+        print("\n".join(f"export {k}={shlex.quote(v)}" for k, v in ENV.items()))
+        return 0
+    if args.action == "exec":
+        cmd = args.cmd[1:] if args.cmd[:1] == ["--"] else args.cmd
+        if not cmd:
+            return _fail("mode exec: no command given (aisle mode exec -- CMD ...)")
+        enter()
+        os.execvp(cmd[0], cmd)
+    _outside_mode("nothing")  # load what a run loads
+    diffs = differences()
+    print(f"numeric mode {NAME}: " + ("in the mode" if not diffs else "outside it: " + "; ".join(diffs)))
+    print(describe())
+    return 1 if diffs else 0
+
+
 def _cmd_run(args) -> int:
     from .learning.loop import CheckpointError, load_checkpoint
     from .schemes import run_scheme
@@ -178,6 +229,9 @@ def _cmd_run(args) -> int:
             f"--out: {out} holds an earlier run ({', '.join(earlier)}); pass --force to overwrite it "
             f"or --resume to continue its training"
         )
+    refused = _outside_mode(f"a run in {out}")
+    if refused:
+        return _fail(refused)
     spec = SCHEMES[args.scheme]
     train_key, eval_key = run_keys(configs, args.scheme, args.seed)
     if args.resume:
@@ -256,6 +310,9 @@ def _cmd_expert(args) -> int:
     pairs = max(lcfg.expert_sizes) if args.pairs is None else args.pairs
     if pairs < 1:
         return _fail(f"--pairs: must be >= 1 (got {pairs})")
+    refused = _outside_mode("expert data")
+    if refused:
+        return _fail(refused)
     train_sc = lcfg.train_scenario(scenario)
     data, path = load_or_generate(
         lcfg.expert_dir,
@@ -316,6 +373,14 @@ def _compare_figures(args) -> int:
 def _cmd_experiments(args) -> int:
     if args.action == "compare":
         return _cmd_compare(args)
+    if args.action == "remote":
+        from .experiments.remote import remote_trouble
+
+        trouble = remote_trouble()
+        if trouble:
+            print(f"aisle: {trouble}", file=sys.stderr)
+            return 1
+        return 0
     if args.action == "metrics":
         from .experiments.metrics import metrics_tables, render_metrics
         from .experiments.points import PROFILES, load, readings
@@ -358,6 +423,10 @@ def _cmd_experiments(args) -> int:
         return _fail(str(err))
     from .experiments.runner import expert_stage, runs_stage
 
+    refused = _outside_mode(f"the {args.action} stage's store")
+    if refused:
+        return _fail(refused)
+
     if args.action == "expert":
         for row in expert_stage(args.params, args.profile, args.out, progress=not args.quiet):
             print(f"{row['path']}: {row['pairs']} pairs ({row['episodes']} episodes) in {row['wall_s']:.1f} s")
@@ -387,6 +456,8 @@ def main(argv: list[str] | None = None) -> int:
         return _cmd_run(args)
     if args.command == "expert":
         return _cmd_expert(args)
+    if args.command == "mode":
+        return _cmd_mode(args)
     if args.command == "experiments":
         return _cmd_experiments(args)
     return 2  # pragma: no cover - argparse rejects other commands

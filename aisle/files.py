@@ -1,6 +1,7 @@
 """How result files are written: atomically, JSON in one form, wall-clock times apart.
 
-Wall-clock times are measurements of the machine, not results. :func:`write_record` writes a JSON
+Every result file is written by a process in the numeric mode (:mod:`aisle.numeric`), or not at
+all. Wall-clock times are measurements of the machine, not results. :func:`write_record` writes a JSON
 record without them and puts them in the record's timing file (``summary.json`` ->
 ``summary.timing.json``, :func:`timing_path`), so a rerun writes every result file byte for byte
 the same, and ``.dvcignore`` (``*.timing.json``) keeps the timing files out of every DVC hash.
@@ -14,6 +15,8 @@ import os
 from pathlib import Path
 
 import numpy as np
+
+from .numeric import require
 
 __all__ = [
     "TIMING_SUFFIX",
@@ -33,8 +36,10 @@ TIMING_SUFFIX = ".timing.json"
 
 
 def write_text(path: str | Path, text: str) -> None:
-    """Write a file atomically (temporary file renamed into place)."""
+    """Write a file atomically (temporary file renamed into place); refused outside the numeric
+    mode (:func:`aisle.numeric.require`), before anything is written."""
     path = Path(path)
+    require(str(path))
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(text)
     os.replace(tmp, path)

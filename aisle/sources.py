@@ -35,7 +35,7 @@ _PKG = "aisle"
 #: The package's layers, bottom up: each layer's modules, and the layers it may import (its own
 #: always). docs/architecture.md says what each holds; ``tests/test_layers.py`` checks every import.
 LAYERS = {
-    "config": ((f"{_PKG}", f"{_PKG}.config"), ()),
+    "config": ((f"{_PKG}", f"{_PKG}.numeric", f"{_PKG}.config"), ()),
     "identity": ((f"{_PKG}.sources", f"{_PKG}.identity", f"{_PKG}.files"), ("config",)),
     "model": ((f"{_PKG}.model",), ("config",)),
     "solvers": ((f"{_PKG}.solvers",), ("config",)),

@@ -14,6 +14,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/planning
     - aisle/results.py
     - aisle/schemes.py
@@ -46,6 +47,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/planning
     - aisle/results.py
     - aisle/schemes.py
@@ -79,6 +81,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -108,6 +111,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -137,6 +141,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -166,6 +171,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -195,6 +201,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -225,6 +232,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -254,6 +262,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -284,6 +293,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -313,6 +323,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -345,6 +356,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -375,6 +387,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -404,6 +417,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -433,6 +447,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -462,6 +477,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -491,6 +507,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -521,6 +538,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -550,6 +568,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -580,6 +599,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -609,6 +629,7 @@ stages:
     - aisle/files.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -641,6 +662,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/runs
@@ -689,6 +711,7 @@ stages:
     - aisle/identity.py
     - aisle/learning
     - aisle/model
+    - aisle/numeric.py
     - aisle/results.py
     - aisle/sources.py
     - results/quick/calibration
@@ -719,6 +742,7 @@ stages:
     - aisle/experiments
     - aisle/identity.py
     - aisle/model
+    - aisle/numeric.py
     - aisle/sources.py
     - figures/quick/as-printed/fig4_dataset_size.csv
     - figures/quick/as-printed/fig4_dataset_size.json

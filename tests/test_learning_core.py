@@ -619,12 +619,14 @@ class LongChain(Chain):
         return obs, reward, False, self.k >= 12, info
 
 
-@pytest.mark.parametrize("shape", [(1, (16,), 2, 7), (4, (64, 64), 8, 65), (3, (5, 9), 3, 2)])
+@pytest.mark.parametrize("shape", [(1, (16,), 2, 7), (4, (64, 64), 8, 65), (3, (5, 9), 3, 2), (5, (9,), 3, 2)])
 @pytest.mark.parametrize("k", [1, 2, 3])
 def test_a_stack_gives_each_network_the_bits_of_its_own_pass(shape, k):
-    """Oracle: each network's own forward and backward (QNetwork.forward_cached, .backward).
-    The first shape is where a batched matmul (``torch.bmm``, fewer than 400 multiply-adds) or an
-    ELU over the whole stack (elements that leave a loop's scalar tail) would give other bits."""
+    """Oracle: each network's own forward and backward (QNetwork.forward_cached, .backward) on
+    tensors of its own. The first shape is where a batched matmul (``torch.bmm``, fewer than 400
+    multiply-adds) or an ELU over the whole stack (elements that leave a loop's scalar tail) would
+    give other bits; the last, where a slice of a plain (k, rows, d) tensor starts off a 64-byte
+    boundary (outside MKL's reproducible branch a matmul's bits depend on it)."""
     from aisle.learning.networks import QStack
 
     obs_dim, hidden, n_actions, rows = shape
@@ -632,8 +634,8 @@ def test_a_stack_gives_each_network_the_bits_of_its_own_pass(shape, k):
     gen = torch.Generator().manual_seed(1)
     x = torch.randn(k, rows, obs_dim, generator=gen) * 2.0
     dq = torch.randn(k, rows, n_actions, generator=gen)
-    own = [n.forward_cached(x[i]) for i, n in enumerate(nets)]
-    own_grads = [n.backward(inputs, dq[i]) for i, (n, (_, inputs)) in enumerate(zip(nets, own, strict=True))]
+    own = [n.forward_cached(x[i].clone()) for i, n in enumerate(nets)]
+    own_grads = [n.backward(inputs, dq[i].clone()) for i, (n, (_, inputs)) in enumerate(zip(nets, own, strict=True))]
     stack = QStack(nets)
     q, inputs = stack.forward_cached(x)
     grads = stack.backward(inputs, dq)

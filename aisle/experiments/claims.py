@@ -18,6 +18,7 @@ import pandas as pd
 
 from ..analysis.plots import common_seeds
 from ..analysis.style import SCHEME_LABEL, short_label
+from ..numeric import require
 
 __all__ = ["claims_table", "claims_markdown", "write_claims", "readings_table", "readings_markdown", "write_readings"]
 
@@ -340,6 +341,7 @@ def write_claims(table: pd.DataFrame, out_dir: str | Path | None, profile: str, 
     ``out_dir``; nothing when it is None (an interactive run)."""
     if out_dir is None:
         return
+    require(f"the claims in {out_dir}")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     table.to_csv(out / "claims.csv", index=False)
@@ -385,6 +387,7 @@ def write_readings(table: pd.DataFrame, out_dir: str | Path | None, profile: str
     ``out_dir``, beside the readings' directories; nothing when it is None."""
     if out_dir is None:
         return
+    require(f"the claims in {out_dir}")
     out = Path(out_dir)
     names = [c for c in table.columns if c not in ("claim", "figure", "paper")]
     table.to_csv(out / "claims.csv", index=False)

@@ -8,7 +8,9 @@ identical results (``tests/test_experiments.py`` checks a small sweep on a
 
 The cluster is chosen by ``experiments.scheduler`` in params.yaml or the ``AISLE_DASK_SCHEDULER``
 environment variable (a scheduler address such as ``tcp://10.0.0.5:8786``); the workers need the
-project installed (``pip install -e .``) and this checkout's files at the same path.
+project installed (``make install``) and this checkout's files at the same path, and must run in
+the numeric mode: start each as ``aisle mode exec -- dask worker ADDRESS`` (a task on a worker
+outside the mode fails with one line saying what differs, :mod:`aisle.numeric`).
 """
 
 from __future__ import annotations
@@ -25,8 +27,14 @@ def scheduler_address(configured: str | None = None) -> str | None:
 
 
 def _single_threaded(fn: Callable, item):
+    """``fn(item)`` with BLAS on one thread, in a process that must be in the numeric mode (a worker
+    started outside it, a remote Dask worker say, fails the task with the one line of
+    :func:`aisle.numeric.require` rather than hand back numbers of other code paths)."""
     from threadpoolctl import threadpool_limits
 
+    from ..numeric import require
+
+    require("the result of a run computed on this worker")
     with threadpool_limits(1):
         return fn(item)
 

@@ -20,6 +20,7 @@ from ..config import Scenario
 from ..files import read_record
 from ..model.episode import Episode
 from ..model.fading import faded_episode, served
+from ..numeric import require
 from ..results import read_slots_csv
 
 __all__ = [
@@ -379,6 +380,7 @@ def write_outputs(
         fig.text(0.998, 0.002, f"reading: {reading}", ha="right", va="bottom", fontsize=7, color="0.35")
     if out_dir is None:
         return []
+    require(f"the figure {name}")
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = [out_dir / f"{name}.{ext}" for ext in ("png", "pdf", "csv", "json")]

@@ -39,6 +39,7 @@ from ..files import is_timing, read_record, read_timings, write_json, write_reco
 from ..identity import expert_key, recorded_params, runs_code
 from ..learning.expert import load_or_generate
 from ..learning.log import LOG_COLUMNS, format_row, time_to_converge
+from ..numeric import require
 from ..results import run_summary, write_slots_csv
 from ..schemes import SCHEMES, Trained, evaluate_scheme, train_schemes
 from .executor import parallel_map, scheduler_address
@@ -98,6 +99,7 @@ class Store:
 
     def save_trained(self, key: str, tr: Trained) -> None:
         d = self.train_dir(key)
+        require(f"the training {key}")
         d.mkdir(parents=True, exist_ok=True)
         buf = io.BytesIO()
         torch.save(tr.q_state, buf)

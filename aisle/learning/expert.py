@@ -47,6 +47,8 @@ import numpy as np
 from ..config import Scenario
 from ..files import read_timings, write_timings
 from ..identity import expert_inputs, expert_key
+from ..model.decide import TIE_RTOL, argmin_tied
+from ..numeric import require
 from .env import UavEnv, normalise_position
 
 __all__ = [
@@ -109,8 +111,9 @@ class ExpertData:
         }
 
     def save(self, path: str | Path) -> None:
-        """Write atomically (a temporary file renamed into place)."""
+        """Write atomically (a temporary file renamed into place); refused outside the numeric mode."""
         path = Path(path)
+        require(str(path))
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(path.name + ".tmp.npz")
         np.savez(tmp, **{a: getattr(self, a) for a in _ARRAYS}, meta=np.array(json.dumps(self.meta, sort_keys=True)))
@@ -269,7 +272,8 @@ def joint_transitions(expert: ExpertData, env: UavEnv) -> dict[str, np.ndarray]:
     for k in range(len(expert)):
         env.set_state(expert.pos[k], None, int(expert.t[k]))
         targets = np.array([env.target_position(m) for m in range(env.n_moves)])
-        move = int(np.argmin(np.linalg.norm(targets - expert.next_pos[k], axis=1)))
+        # the nearest move; targets equally near (within the tie band, or 1 nm) go to the first
+        move = argmin_tied(np.linalg.norm(targets - expert.next_pos[k], axis=1), TIE_RTOL, 1e-9)
         action = int(expert.action[k]) * env.n_moves + move
         obs = env.observation()
         rec = env.slot_record(action)

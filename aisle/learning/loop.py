@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 import torch
 
+from ..numeric import require
 from .agents import update_agents
 from .log import LOG_COLUMNS, format_row
 
@@ -44,6 +45,7 @@ def single_thread():
 
 
 def _save(path: Path, state: dict) -> None:
+    require(str(path))
     tmp = path.with_name(path.name + ".tmp")
     torch.save(state, tmp)
     os.replace(tmp, path)

@@ -6,7 +6,9 @@ U(-1/sqrt(fan_in), 1/sqrt(fan_in)) for weights and biases), never from the globa
 :class:`QStack` holds K networks of one shape as stacked weights, (K, out, in) and (K, out), each
 network's parameters a view of its slice (one network per training stepped in lock step,
 :func:`aisle.learning.loop.train_group`): the exactly rounded elementwise work of an update runs
-once for all K; each network still acts, is saved and is loaded on its own.
+once for all K; each network still acts, is saved and is loaded on its own. Every slice of a
+stacked tensor starts on a 64-byte boundary, as a tensor of its own does (:func:`stacked_empty`):
+without MKL's reproducible branch a matmul's bits depend on its operands' alignment.
 """
 
 from __future__ import annotations
@@ -17,7 +19,53 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-__all__ = ["QNetwork", "QStack"]
+__all__ = ["QNetwork", "QStack", "stacked_empty", "aligned", "stack_views"]
+
+#: float32 elements in 64 bytes: where every slice of a stacked tensor starts (torch's own
+#: allocations start on 64-byte boundaries).
+_ALIGN = 16
+
+
+def stacked_empty(k: int, shape, dtype=torch.float32) -> torch.Tensor:
+    """An uninitialised (k, *shape) tensor whose slices are each contiguous and start on a 64-byte
+    boundary (padding between them), as k tensors of their own would.
+
+    Parameters
+    ----------
+    k : int
+        Slices.
+    shape : tuple of int
+        One slice's shape.
+    """
+    shape = tuple(int(s) for s in shape)
+    size = math.prod(shape)
+    itemsize = torch.empty((), dtype=dtype).element_size()
+    align = max(1, 64 // itemsize)
+    stride = -(-size // align) * align
+    buf = torch.empty(k * stride + align, dtype=dtype)
+    offset = (-(buf.data_ptr() // itemsize)) % align
+    inner = [1] * len(shape)
+    for d in range(len(shape) - 2, -1, -1):
+        inner[d] = inner[d + 1] * shape[d + 1]
+    return buf.as_strided((k, *shape), (stride, *inner), offset)
+
+
+def _is_aligned(t: torch.Tensor) -> bool:
+    """Whether every slice t[k] is contiguous and starts on a 64-byte boundary."""
+    if not t[0].is_contiguous():
+        return False
+    step = t.stride(0) * t.element_size()
+    return t.data_ptr() % 64 == 0 and (t.shape[0] == 1 or step % 64 == 0)
+
+
+def aligned(t: torch.Tensor) -> torch.Tensor:
+    """``t`` (k, ...) itself if each slice is contiguous and 64-byte aligned, else a copy that is
+    (:func:`stacked_empty`)."""
+    if _is_aligned(t):
+        return t
+    out = stacked_empty(t.shape[0], t.shape[1:], t.dtype)
+    out.copy_(t)
+    return out
 
 
 class QNetwork(nn.Module):
@@ -143,11 +191,11 @@ class QStack:
     def forward_cached(self, obs: torch.Tensor) -> tuple[torch.Tensor, list]:
         """As :meth:`QNetwork.forward_cached`, with a leading network axis: each network's matmul
         and activation the ones it makes alone, into its slice of the output."""
-        inputs, x = [], obs
+        inputs, x = [], aligned(obs)
         last = len(self.w) - 1
         for j, (w, b) in enumerate(zip(self.w, self.b, strict=True)):
             inputs.append(x)
-            y = x.new_empty((self.k, x.shape[1], w.shape[1]))
+            y = stacked_empty(self.k, (x.shape[1], w.shape[1]), x.dtype)
             for k in range(self.k):
                 torch.addmm(b[k], x[k], w[k].t(), out=y[k])
                 if j < last:
@@ -161,29 +209,32 @@ class QStack:
         :attr:`params` order, given d loss / d Q (K, n, n_actions); each network's matmuls and
         sums the ones it makes alone, the ELU derivative over all at once."""
         grads = []
-        delta = dq
+        delta = aligned(dq)
         for j in range(len(self.w) - 1, -1, -1):
             x, w = inputs[j], self.w[j]
-            gb, gw = w.new_empty(self.b[j].shape), torch.empty_like(w)
-            below = x.new_empty(x.shape) if j > 0 else None
+            gb, gw = stacked_empty(self.k, self.b[j].shape[1:], w.dtype), stacked_empty(self.k, w.shape[1:], w.dtype)
+            below = stacked_empty(self.k, x.shape[1:], x.dtype) if j > 0 else None
             for k in range(self.k):
                 torch.sum(delta[k], 0, out=gb[k])  # bias
                 torch.mm(delta[k].t(), x[k], out=gw[k])  # weight
                 if j > 0:
                     torch.mm(delta[k], w[k], out=below[k])
             grads += [gb, gw]
-            if j > 0:
-                delta = below * (x + 1.0).clamp_(max=1.0)  # x = ELU of the layer below
+            if j > 0:  # x = ELU of the layer below; the product into aligned slices
+                delta = torch.mul(below, (x + 1.0).clamp_(max=1.0), out=below)
         return grads[::-1]
 
 
 def stack_views(tensors: list[torch.Tensor]) -> torch.Tensor:
     """One tensor (K, ...) whose slice k holds ``tensors[k]``, each of which becomes a view of its
-    slice (K = 1: a view of the tensor itself, nothing copied)."""
+    slice, 64-byte aligned (:func:`stacked_empty`; K = 1: a view of the tensor itself, nothing
+    copied)."""
     if len(tensors) == 1:
         return tensors[0].unsqueeze(0)
     with torch.no_grad():
-        stacked = torch.stack([t.detach() for t in tensors])
+        stacked = stacked_empty(len(tensors), tensors[0].shape, tensors[0].dtype)
+        for k, t in enumerate(tensors):
+            stacked[k].copy_(t.detach())
     for k, t in enumerate(tensors):
         t.data = stacked[k]
     return stacked

@@ -8,6 +8,7 @@ import numpy as np
 
 from ..config import Scenario
 from .channel import irs_load
+from .decide import TIE_RTOL, argmax_tied
 
 __all__ = ["all_associations", "best_index"]
 
@@ -34,7 +35,8 @@ def best_index(ee: np.ndarray, floor_met: np.ndarray) -> int:
     The highest slot EE among those whose powers meet the rate floor ``noma.min_rate_bps_hz``
     (P3 reports it); if none meets it, the highest EE of all (P3 then gives each candidate its best
     split without the floor). With no floor every candidate meets it, so this is the plain argmax.
-    Ties go to the lowest index.
+    EEs within :data:`aisle.model.decide.TIE_RTOL` (relative) of the best are ties, and ties go
+    to the lowest index (:func:`aisle.model.decide.argmax_tied`).
 
     Parameters
     ----------
@@ -49,4 +51,4 @@ def best_index(ee: np.ndarray, floor_met: np.ndarray) -> int:
     """
     ee = np.asarray(ee, dtype=float)
     met = np.asarray(floor_met, dtype=bool)
-    return int(np.argmax(np.where(met, ee, -np.inf))) if met.any() else int(np.argmax(ee))
+    return argmax_tied(np.where(met, ee, -np.inf) if met.any() else ee, TIE_RTOL)

@@ -13,6 +13,8 @@ import math
 
 import numpy as np
 
+from .decide import TIE_RTOL, ascending
+
 __all__ = [
     "LN2",
     "rates",
@@ -186,5 +188,16 @@ def c9_violation(powers_w: np.ndarray, order: np.ndarray) -> np.ndarray:
 
 
 def order_by_gain(gains_w: np.ndarray) -> np.ndarray:
-    """Order by ascending gain (weakest user first), the paper's initial order (docs/model.md, P3)."""
-    return np.argsort(np.asarray(gains_w), axis=-1, kind="stable")
+    """Order by ascending gain (weakest user first), the paper's initial order (docs/model.md, P3);
+    gains within :data:`aisle.model.decide.TIE_RTOL` of each other are tied and keep index order
+    (:func:`aisle.model.decide.ascending`).
+
+    Parameters
+    ----------
+    gains_w : ndarray, shape (..., N)
+
+    Returns
+    -------
+    int ndarray, shape (..., N)
+    """
+    return ascending(gains_w, TIE_RTOL)

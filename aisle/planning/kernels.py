@@ -31,6 +31,17 @@ from numba import njit
 __all__ = ["chain_step", "OK", "NO_INTERIOR", "NO_CONVERGENCE", "BAD_STEP"]
 
 OK, NO_INTERIOR, NO_CONVERGENCE, BAD_STEP = 0, 1, 2, 3
+#: Round-off bands of the barrier method's decisions (docs/model.md, decisions); numba freezes them
+#: into the cached code, so they live in this file. A Newton decrement (nonnegative in exact
+#: arithmetic) below zero by no more than this fraction of the barrier objective is the centre, not
+#: a bad step.
+_DEC_BAND = 1e-10
+#: A Newton system too ill-conditioned to solve at a late barrier weight (the Hessian of a barrier
+#: whose constraint is nearly active grows as 1/t^2 along it): if the last centre's duality gap was
+#: within this fraction of the objective already (Clarabel's own gap tolerance, 1e-7, the accuracy
+#: every other path of the project accepts), that centre is the solution, not a failed step.
+_GAP_ACCEPT = 1e-7
+
 # indices of the scalar parameters: step_l, zmin_l, zmax_l, tau_l, vmin, exact
 STEP, ZMIN, ZMAX, TAU, VMIN, EXACT = range(6)
 
@@ -429,22 +440,27 @@ def chain_step(plan, x0, users, irs, kB, fG, fR, slope, interf, c0, y2, wq, wc, 
     trial = np.empty((T, 4))
     m = T * (5.0 + users.shape[0] + 1.0)
     tt = 1.0
+    last = np.empty((T, 4))  # the last centre, and whether its gap is within _GAP_ACCEPT
+    last_ok, last_F = False, 0.0
     for _outer in range(60):
         centred = False
         F = 0.0
+        bad = False
         for _inner in range(80):
             phi, F = _phi(z, x0, tt, users, irs, kB, fG, fR, slope, interf, c0, y2, wq, wc, wi, spd, sc, g, D, C, True)
             if not math.isfinite(phi):  # a start outside the barrier's domain (rounding at a boundary)
                 return NO_INTERIOR
             if not _block_solve(D, C, g, dz):
-                return BAD_STEP
+                bad = True
+                break
             dec = 0.0
             for t in range(T):
                 for a in range(4):
                     dec -= g[t, a] * dz[t, a]
-            if dec < 0.0:
-                return BAD_STEP
-            if 0.5 * dec <= 1e-13 * max(1.0, abs(phi)):
+            if dec < -_DEC_BAND * max(1.0, abs(phi)):
+                bad = True  # a Newton decrement below zero beyond round-off
+                break
+            if 0.5 * dec <= 1e-13 * max(1.0, abs(phi)):  # centred (a decrement of round-off size, either sign)
                 centred = True
                 break
             alpha = 1.0
@@ -466,14 +482,24 @@ def chain_step(plan, x0, users, irs, kB, fG, fR, slope, interf, c0, y2, wq, wc, 
             for t in range(T):
                 for a in range(4):
                     z[t, a] = trial[t, a]
-        if not centred:
-            return NO_CONVERGENCE
+        if bad or not centred:
+            if not last_ok:
+                return BAD_STEP if bad else NO_CONVERGENCE
+            for t in range(T):  # the last centre is accurate enough (_GAP_ACCEPT)
+                for a in range(3):
+                    out[t, a] = last[t, a]
+            objective[0] = -last_F
+            return OK
         if m / tt <= 1e-10 * max(1.0, abs(F)):
             for t in range(T):
                 for a in range(3):
                     out[t, a] = z[t, a]
             objective[0] = -F
             return OK
+        last_ok, last_F = m / tt <= _GAP_ACCEPT * max(1.0, abs(F)), F
+        for t in range(T):
+            for a in range(4):
+                last[t, a] = z[t, a]
         tt *= 20.0
     return NO_CONVERGENCE
 

@@ -40,6 +40,7 @@ import numpy as np
 from ..config import PlanningConfig, Scenario
 from ..model.associations import all_associations
 from ..model.channel import composite_gain, gain_coefficients
+from ..model.decide import DOWN, STEP_RTOL, TIE_RTOL, UP, better, step_outcome
 from ..model.energy import min_power_speed
 from ..model.episode import Episode
 from ..model.noma import LN2, later_power, order_by_gain, rates
@@ -164,9 +165,11 @@ def position_step(
             stats.reject("c4_roundoff")  # the solver's tolerance broke C4: keep the last plan
             break
         new = Episode.evaluate(scenario, new_pos, cur.assoc, cur.order, cur.powers_w, history=cur.history)
-        if not new.total_ee >= cur.total_ee:
-            stats.reject("no_ascent")  # the true total fell: keep the last plan
-            break
+        outcome = step_outcome(new.total_ee, cur.total_ee, STEP_RTOL)
+        if outcome != UP:
+            if outcome == DOWN:
+                stats.reject("no_ascent")  # the true total fell beyond round-off: keep the last plan
+            break  # settled: keep the last plan
         gain = new.total_ee - cur.total_ee
         new.history = cur.history + [new.total_ee]
         cur = new
@@ -190,8 +193,8 @@ def association_step(scenario: Scenario, plan: Episode, stats: SolveStats, solve
     for t in range(pos.shape[0]):
         best_sr = float(cur_rates[t].sum())
         for k in np.argsort(-bound[t], kind="stable"):
-            if bound[t, k] <= best_sr:
-                break  # no power split of this or any later one can win
+            if not better(bound[t, k], best_sr):
+                break  # no power split of this or any later one can win beyond the tie band
             same = np.array_equal(assocs[k], plan.assoc[t])
             p3 = solve_p3(
                 scenario,
@@ -202,11 +205,11 @@ def association_step(scenario: Scenario, plan: Episode, stats: SolveStats, solve
                 solver_mode=solver_mode,
             )
             stats.merge(p3.stats)
-            if p3.sum_rate > best_sr:
+            if better(p3.sum_rate, best_sr, TIE_RTOL):  # ties: the slot's current association
                 best_sr = p3.sum_rate
                 assoc[t], order[t], powers[t] = assocs[k], p3.order, p3.powers_w
     out = Episode.evaluate(scenario, plan.positions, assoc, order, powers)
-    if out.total_ee >= plan.total_ee:
+    if step_outcome(out.total_ee, plan.total_ee, STEP_RTOL) == UP:
         out.history = plan.history + [out.total_ee]
         return out
     return plan
@@ -343,7 +346,7 @@ def plan_trajectory(
             Episode.evaluate(scenario, start.positions, start.assoc, start.order, start.powers_w).total_ee,
             explored.total_ee,
         ]
-        if best is None or explored.total_ee > best.total_ee:
+        if best is None or better(explored.total_ee, best.total_ee, TIE_RTOL):  # ties: the earlier start
             best, best_name = explored, name
         bar.update(1)
     final = improve(

@@ -60,6 +60,8 @@ ELL = 17
 MAX_ITER = 18
 TOL = 19
 XI = 20
+TIE = 21  # aisle.model.decide.TIE_RTOL: candidate starts within it of the best are ties (first wins)
+STEP_BAND = 22  # aisle.model.decide.STEP_RTOL: a step within it of the current EE is no step
 
 
 class P:
@@ -86,11 +88,23 @@ class P:
     MAX_ITER = MAX_ITER
     TOL = TOL
     XI = XI
+    TIE = TIE
+    STEP_BAND = STEP_BAND
 
 
-N_PARAMS = 21
+N_PARAMS = 23
 # kernel status codes (the reason a step was rejected)
 OK, NO_INTERIOR, NO_CONVERGENCE, BAD_STEP = 0, 1, 2, 3
+#: Round-off bands of the barrier method's decisions (docs/model.md, decisions); numba freezes them
+#: into the cached code, so they live in this file. A Newton decrement (nonnegative in exact
+#: arithmetic) below zero by no more than this fraction of the barrier objective is the centre, not
+#: a bad step.
+_DEC_BAND = 1e-10
+#: A Newton system too ill-conditioned to solve at a late barrier weight (the Hessian of a barrier
+#: whose constraint is nearly active grows as 1/t^2 along it): if the last centre's duality gap was
+#: within this fraction of the objective already (Clarabel's own gap tolerance, 1e-7, the accuracy
+#: every other path of the project accepts), that centre is the solution, not a failed step.
+_GAP_ACCEPT = 1e-7
 
 
 @njit(cache=True)
@@ -334,20 +348,25 @@ def _restriction_step(xc, xp, users, irs_u, kB, fG, fR, slope, w, lin, prm, z):
     trial = np.zeros(4)
     m = 5.0 + users.shape[0]  # constraints with a barrier
     t = 1.0
+    last = np.empty(4)  # the last centre, and whether its gap is within _GAP_ACCEPT
+    last_ok = False
     for _outer in range(40):
         centred = False
+        bad = False
         for _inner in range(60):
             phi, F = _barrier(z, t, xp, users, irs_u, kB, fG, fR, slope, w, lin, prm, True, g, H)
             if not math.isfinite(phi):  # a start outside the barrier's domain (rounding at a boundary)
                 return NO_INTERIOR
             if not _solve4(H, g, d):
-                return BAD_STEP
+                bad = True
+                break
             dec = 0.0
             for a in range(4):
                 dec -= g[a] * d[a]
-            if dec < 0.0:
-                return BAD_STEP
-            if 0.5 * dec <= 1e-13 * max(1.0, abs(phi)):  # centred to the precision phi carries
+            if dec < -_DEC_BAND * max(1.0, abs(phi)):
+                bad = True  # a Newton decrement below zero beyond round-off
+                break
+            if 0.5 * dec <= 1e-13 * max(1.0, abs(phi)):  # centred to the precision phi carries (either sign)
                 centred = True
                 break
             alpha = 1.0
@@ -365,10 +384,17 @@ def _restriction_step(xc, xp, users, irs_u, kB, fG, fR, slope, w, lin, prm, z):
                 break
             for a in range(4):
                 z[a] = trial[a]
-        if not centred:
-            return NO_CONVERGENCE
+        if bad or not centred:
+            if not last_ok:
+                return BAD_STEP if bad else NO_CONVERGENCE
+            for a in range(4):  # the last centre is accurate enough (_GAP_ACCEPT)
+                z[a] = last[a]
+            return OK
         if m / t <= 1e-10 * max(1.0, abs(F)):
             return OK
+        last_ok = m / t <= _GAP_ACCEPT * max(1.0, abs(F))
+        for a in range(4):
+            last[a] = z[a]
         t *= 20.0
     return NO_CONVERGENCE
 
@@ -421,11 +447,13 @@ def p2_kernel(
     max_iter, tol = int(prm[MAX_ITER]), prm[TOL]
     n = users.shape[0]
     cands = _candidates(uav, pv, has_pv, warm, has_warm, prm)
-    best, best_k = -np.inf, 0
+    ee_c = np.empty(cands.shape[0])
     for k in range(cands.shape[0]):
-        ee_k, _, _ = _true_ee(cands[k], uav, users, irs_u, ca, cb, cd, powers, interf_w, prm)
-        if ee_k > best:
-            best, best_k = ee_k, k
+        ee_c[k], _, _ = _true_ee(cands[k], uav, users, irs_u, ca, cb, cd, powers, interf_w, prm)
+    top = ee_c.max()  # the first candidate within the tie band of the best (aisle.model.decide.argmax_tied)
+    best_k = 0
+    while best_k < ee_c.size - 1 and not ee_c[best_k] >= top - prm[TIE] * abs(top):
+        best_k += 1
     L = cands[best_k].copy()
     ee, sr, pf = _true_ee(L, uav, users, irs_u, ca, cb, cd, powers, interf_w, prm)
     history[0] = ee
@@ -485,9 +513,11 @@ def p2_kernel(
             f = prm[STEP] / dist
             L_new[0], L_new[1], L_new[2] = uav[0] + mx * f, uav[1] + my * f, uav[2] + mz * f
         ee_new, sr_new, pf_new = _true_ee(L_new, uav, users, irs_u, ca, cb, cd, powers, interf_w, prm)
-        if not ee_new >= ee - 1e-12 * max(ee, 1e-300):
-            reject = 0
-            break
+        band = prm[STEP_BAND] * max(abs(ee), abs(ee_new))  # aisle.model.decide.step_outcome
+        if not ee_new > ee + band:
+            if not ee_new >= ee - band:
+                reject = 0  # round-off pushed the true EE down beyond the band: counted
+            break  # settled (or rejected): keep the last point
         gain = ee_new - ee
         L, ee, sr, pf = L_new, ee_new, sr_new, pf_new
         history[n_hist] = ee

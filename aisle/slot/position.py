@@ -37,6 +37,7 @@ import numpy as np
 
 from ..config import Scenario
 from ..model.channel import GainCoefficients, composite_gain, gain_coefficients, gain_tangent, link_distances
+from ..model.decide import DOWN, STEP_RTOL, TIE_RTOL, UP, argmax_tied, step_outcome
 from ..model.energy import flight_power, min_power_speed, transmit_power
 from ..model.noma import LN2, later_power, rates
 from ..solvers.compiled import CachedProblem, CompiledConic, SolveStats, default_mode, solve
@@ -409,7 +410,7 @@ def solve_p2(
     if warm_xyz is not None:
         cands = np.vstack([np.asarray(warm_xyz, dtype=float)[None, :], cands])
     ee_c, _, _ = slot_ee(scenario, uav, cands, assoc, powers, order, coef)
-    L = cands[int(np.argmax(ee_c))]
+    L = cands[argmax_tied(ee_c, TIE_RTOL)]
     ee, sr, pf = (float(x) for x in slot_ee(scenario, uav, L, assoc, powers, order, coef))
     history = [ee]
 
@@ -448,9 +449,11 @@ def solve_p2(
             break
         L_new = _project(scenario, uav, sol["L"] * ell)
         ee_new, sr_new, pf_new = (float(x) for x in slot_ee(scenario, uav, L_new, assoc, powers, order, coef))
-        if not ee_new >= ee - 1e-12 * max(ee, 1e-300):
-            stats.reject("no_ascent")  # round-off pushed the true EE down: keep the last point
-            break
+        outcome = step_outcome(ee_new, ee, STEP_RTOL)
+        if outcome != UP:
+            if outcome == DOWN:
+                stats.reject("no_ascent")  # round-off pushed the true EE down: keep the last point
+            break  # settled: no gain beyond round-off
         gain = ee_new - ee
         L, ee, sr, pf = L_new, ee_new, sr_new, pf_new
         history.append(ee)
@@ -489,6 +492,7 @@ def _kernel_base(scenario: Scenario) -> np.ndarray:
     prm[P.P0], prm[P.PI], prm[P.U_TIP], prm[P.V0H] = s.p0_w, s.pi_w, s.u_tip_mps, s.v0_mps
     prm[P.K_CUBE] = 0.5 * s.d0 * s.rho_kgpm3 * s.solidity * s.rotor_area_m2
     prm[P.V_MIN], prm[P.ELL], prm[P.XI] = s.v_min_mps, LENGTH_SCALE_M, s.pathloss_exp_ug
+    prm[P.TIE], prm[P.STEP_BAND] = TIE_RTOL, STEP_RTOL
     return prm
 
 

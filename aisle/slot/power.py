@@ -29,6 +29,7 @@ import cvxpy as cp
 import numpy as np
 
 from ..config import Scenario
+from ..model.decide import STEP_RTOL, TIE_RTOL, UP, argmax_tied, ascending, better, step_outcome
 from ..model.noma import LN2, later_power, order_by_gain, order_to_w, rates
 from ..solvers.compiled import CompiledConic, SolveStats, solve
 
@@ -44,6 +45,12 @@ __all__ = [
 
 #: Penalty schedule of the paper's method (docs/model.md, P3).
 ZETAS = (0.0, 0.01, 0.1, 1.0, 10.0)
+#: Clarabel's tolerances for P3's steps, 100 times tighter than the other subproblems': the penalty
+#: step's optimum is flat in some directions (w and z at a binary w), and at 1e-7 a 1e-12 change of
+#: the gains moved its powers by 3e-6 and every candidate's slot EE by 3e-7, which a rate floor's
+#: slot-to-slot warm starts compounded into other associations within 30 slots (docs/model.md,
+#: decisions); at 1e-9 the EEs move by 1e-8 and stay there.
+P3_OPTIONS = {"tol_gap_abs": 1e-9, "tol_gap_rel": 1e-9, "tol_feas": 1e-9}
 
 
 @dataclasses.dataclass
@@ -115,6 +122,14 @@ def _sum_rate_nats(gam: np.ndarray, q: np.ndarray, order: np.ndarray) -> float:
     return float(rates(gam, q, order, 1.0).sum() * LN2)
 
 
+def _beats(key: tuple, incumbent: tuple) -> bool:
+    """Whether a candidate (meets the floor, sum rate) beats the incumbent: meeting the floor
+    first, then the sum rate beyond the tie band (ties: the incumbent, the earlier one)."""
+    if key[0] != incumbent[0]:
+        return bool(key[0])
+    return better(key[1], incumbent[1])
+
+
 def _meets_min_rate(gam, q, order, r_min, slack=1e-7) -> bool:
     return r_min <= 0 or bool(np.all(rates(gam, q, order, 1.0) >= r_min - slack))
 
@@ -181,7 +196,7 @@ class _FixedOrderProblem:
             fgam = cp.Parameter(n, nonneg=True, name="fgam")
             s_after = cp.hstack([s_next, np.zeros(1)])
             cons.append(cp.multiply(gam, s) + 1.0 >= cp.multiply(fgam, s_after) + f)
-        self.compiled = CompiledConic(cp.Problem(cp.Maximize(obj), cons), {"q": q})
+        self.compiled = CompiledConic(cp.Problem(cp.Maximize(obj), cons), {"q": q}, P3_OPTIONS)
 
     def run(self, gam_o, q0_o, r_min, stats, max_iter=20, tol=1e-9, solver_mode=None):
         """DC iterations from the feasible q0 (order positions). Returns (q, history in nats)."""
@@ -205,8 +220,8 @@ class _FixedOrderProblem:
             if r_min > 0 and not _meets_min_rate(gam_o, cand, order, r_min):
                 break
             val = _sum_rate_nats(gam_o, cand, order)
-            if val < best - 1e-12:
-                break
+            if step_outcome(val, best, STEP_RTOL) != UP:
+                break  # settled (or round-off lowered the true value): keep the last point
             gain = val - best
             q, best = cand, val
             history.append(best)
@@ -238,7 +253,7 @@ def _fixed_order(gam, order, r_min, stats, solver_mode=None):
         met, r_min = False, 0.0
         verts = _ordered_vertices(gam_o, 0.0)
     values = np.array([_sum_rate_nats(gam_o, v, np.arange(n)) for v in verts])
-    q0 = verts[int(np.argmax(values))]
+    q0 = verts[argmax_tied(values, TIE_RTOL)]  # the best vertex; ties to the first
     q_o, history = _fixed_order_problem(n, r_min > 0).run(gam_o, q0, r_min, stats, solver_mode=solver_mode)
     q = np.empty(n)
     q[order] = q_o
@@ -289,7 +304,7 @@ class _PenaltyProblem:
         if with_floor:
             floor = cp.Parameter(n, name="floor")  # r ln2 + log(gam I0 + 1) - slope I0
             cons.append(useful >= cp.multiply(slope, interference) + floor)
-        self.compiled = CompiledConic(cp.Problem(cp.Maximize(obj), cons), {"p": p, "w": w, "z": z})
+        self.compiled = CompiledConic(cp.Problem(cp.Maximize(obj), cons), {"p": p, "w": w, "z": z}, P3_OPTIONS)
 
 
 @cache
@@ -314,7 +329,7 @@ def _order_from_w(w: np.ndarray) -> np.ndarray:
     """Order from a (near-)binary w: users sorted by how many users they come after."""
     off = ~np.eye(w.shape[0], dtype=bool)
     position = (np.clip(w, 0.0, 1.0) * off).sum(axis=1)  # row j: users j comes after
-    return np.argsort(position, kind="stable")
+    return ascending(position, 0.0, 1e-6)  # positions within 1e-6 (a w not yet binary) tie by index
 
 
 def _penalty_sca(gam, order0, q0, r_min, stats, zetas=ZETAS, max_inner=8, tol=1e-4, solver_mode=None):
@@ -342,8 +357,8 @@ def _penalty_sca(gam, order0, q0, r_min, stats, zetas=ZETAS, max_inner=8, tol=1e
                 break
             p_new, w_new, z_new = np.clip(sol["p"], 0, None), np.clip(sol["w"], 0, 1), np.clip(sol["z"], 0, None)
             val = _penalised_objective(gam, p_new, w_new, z_new, zeta)
-            if val < current - 1e-9 * max(1.0, abs(current)):
-                break  # no ascent: keep the last point
+            if step_outcome(val, current, STEP_RTOL) != UP:
+                break  # settled, or no ascent: keep the last point
             gain = val - current
             p, w, z, current = p_new, w_new, z_new, val
             history.append(current)
@@ -426,7 +441,7 @@ def solve_p3(
             perm = np.array(perm)
             q_k, met_k, _ = _fixed_order(gam, perm, r_min, stats, solver_mode)
             key = (met_k, _sum_rate_nats(gam, q_k, perm))
-            if best is None or key > best[0]:
+            if best is None or _beats(key, best[0]):
                 best = (key, perm, q_k)
         (met, _), order, q = best
     elif method in ("penalty_sca", "optimal"):
@@ -445,14 +460,11 @@ def solve_p3(
         order, q, history, history_zeta = _penalty_sca(
             gam, order0, q0, r_min if met else 0.0, stats, zetas, solver_mode=solver_mode
         )
-        # never return worse than the starting point (which is feasible)
-        cands = [(order, q), (order0, q0)]
-        scored = [
-            (_meets_min_rate(gam, qq, oo, r_min), _sum_rate_nats(gam, qq, oo), i) for i, (oo, qq) in enumerate(cands)
-        ]
-        pick = max(scored)
-        order, q = cands[pick[2]]
-        met = pick[0]
+        # never return worse than the starting point (which is feasible): the start only if it meets
+        # the floor where the result does not, or beats it beyond the tie band
+        result = (_meets_min_rate(gam, q, order, r_min), _sum_rate_nats(gam, q, order))
+        start = (_meets_min_rate(gam, q0, order0, r_min), _sum_rate_nats(gam, q0, order0))
+        order, q, met = (order0, q0, start[0]) if _beats(start, result) else (order, q, result[0])
     else:
         raise ValueError(f"method: unknown P3 method {method!r}; choose optimal, penalty_sca, fixed_order or exact")
     r = rates(gam, q, order, 1.0)
@@ -485,8 +497,8 @@ def broadcast_optimum(gam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         Power fractions of p_max.
     """
     gam = np.asarray(gam, dtype=float)
-    k = int(np.argmax(gam))
-    rest = [int(i) for i in np.argsort(-gam, kind="stable") if i != k]
+    k = argmax_tied(gam, TIE_RTOL)  # gains within the tie band: the lowest index
+    rest = [int(i) for i in ascending(-gam, TIE_RTOL) if i != k]
     q = np.zeros(gam.size)
     q[k] = 1.0
     return np.array([k] + rest), q
@@ -501,6 +513,6 @@ def _floor_start(gam: np.ndarray, r_min: float):
             q = np.empty_like(v)
             q[perm] = v
             val = _sum_rate_nats(gam, q, perm)
-            if best is None or val > best[0]:
+            if best is None or better(val, best[0]):  # ties to the first order and vertex
                 best = (val, perm, q)
     return None if best is None else (best[1], best[2])

@@ -17,6 +17,7 @@ import numpy as np
 
 from ..config import Scenario
 from ..model.channel import composite_gain, gain_coefficients
+from ..model.decide import STEP_RTOL, UP, step_outcome
 from ..model.energy import flight_power, transmit_power
 from ..model.noma import order_by_gain
 from ..solvers.compiled import SolveStats
@@ -164,8 +165,8 @@ def run_slot(
         )
         p3_stats.merge(p3.stats)
         new_ee = p3.sum_rate / (p2.flight_power_w + float(transmit_power(scenario, p3.powers_w)))
-        if new_ee < ee:  # cannot happen in exact arithmetic; keep the better point
-            break
+        if position is not None and step_outcome(new_ee, ee, STEP_RTOL) != UP:
+            break  # no gain beyond round-off (a drop cannot happen in exact arithmetic): keep the last point
         gain = new_ee - ee
         settled = (
             np.array_equal(p3.order, cur_order) and np.max(np.abs(p3.powers_w - powers)) <= 1e-6 * scenario.p_max_w

@@ -72,7 +72,18 @@ __all__ = [
 #: Without it an updated solver equals a fresh one bit for bit, so a solve is a function of its data
 #: alone. The data are scaled to O(1) already; it costs about 3 more interior-point iterations in 20
 #: and no measurable time (docs/benchmarks.md).
-CLARABEL_OPTIONS = {"tol_gap_abs": 1e-7, "tol_gap_rel": 1e-7, "tol_feas": 1e-7, "equilibrate_enable": False}
+#:
+#: The direct solver QDLDL on every problem: Clarabel's default (``auto``) moves to faer on larger
+#: ones (the planner's chained problem), and faer picks its CPU code at run time, with no setting to
+#: pin it; QDLDL's plain loops give the same bits on any x86-64 CPU (the numeric mode,
+#: :mod:`aisle.numeric`, reads this setting back).
+CLARABEL_OPTIONS = {
+    "tol_gap_abs": 1e-7,
+    "tol_gap_rel": 1e-7,
+    "tol_feas": 1e-7,
+    "equilibrate_enable": False,
+    "direct_solve_method": "qdldl",
+}
 
 #: Clarabel's status strings and the cvxpy status each stands for.
 CLARABEL_STATUS = {
@@ -206,16 +217,26 @@ class ParametricProblem:
 class _CvxpyProblem(ParametricProblem):
     """A DPP cvxpy problem and its Parameters; solved through cvxpy (modes ``cvxpy``, ``rebuild``)."""
 
-    def __init__(self, problem: cp.Problem, variables: Mapping[str, cp.Variable]):
+    def __init__(self, problem: cp.Problem, variables: Mapping[str, cp.Variable], options: Mapping | None = None):
         if not problem.is_dpp():
             raise ValueError("problem: must be DPP (every Parameter enters affinely; docs/architecture.md)")
+        unknown = sorted(set(options or {}) - set(CLARABEL_OPTIONS))
+        if unknown:
+            raise ValueError(f"options: not Clarabel options of this module: {unknown}")
         self.problem = problem
         self.variables = dict(variables)
+        self._options = dict(options or {})
         self.params = {p.name(): p for p in problem.parameters()}
         if len(self.params) != len(problem.parameters()):
             raise ValueError("problem: parameter names must be unique")
         super().__init__({name: p.shape for name, p in self.params.items()})
         self._pending: dict[str, np.ndarray] = {}
+
+    @property
+    def options(self) -> dict:
+        """Clarabel's settings for this problem: :data:`CLARABEL_OPTIONS` (read at each use) with
+        this problem's own on top."""
+        return {**CLARABEL_OPTIONS, **self._options}
 
     def _store(self, name, value):
         self._pending[name] = value
@@ -232,7 +253,7 @@ class _CvxpyProblem(ParametricProblem):
         problem = cp.Problem(self.problem.objective, self.problem.constraints) if rebuild else self.problem
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
-            problem.solve(solver=cp.CLARABEL, **CLARABEL_OPTIONS)
+            problem.solve(solver=cp.CLARABEL, **self.options)
         stats = problem.solver_stats
         self.solve_time_s = float(stats.solve_time or 0.0) if stats is not None else 0.0
         if problem.status == cp.OPTIMAL:
@@ -259,13 +280,15 @@ class CompiledConic(_CvxpyProblem):
         constraints) so that cvxpy keeps them as they are.
     variables : mapping of name -> cvxpy.Variable
         What :meth:`run` reads back.
+    options : mapping, optional
+        Clarabel settings of this problem over :data:`CLARABEL_OPTIONS` (tighter tolerances, e.g.).
     """
 
-    def __init__(self, problem: cp.Problem, variables: Mapping[str, cp.Variable]):
+    def __init__(self, problem: cp.Problem, variables: Mapping[str, cp.Variable], options: Mapping | None = None):
         for v in problem.variables():
             if any(v.attributes.get(k) for k in ("nonneg", "nonpos", "pos", "neg", "integer", "boolean")):
                 raise ValueError(f"variable {v.name()}: attributes are not supported; use constraints")
-        super().__init__(problem, variables)
+        super().__init__(problem, variables, options)
         self._compiled = False
         self.fallback: str | None = None  # why the fast path is off, if it is
         self._solver = None
@@ -364,7 +387,7 @@ class CompiledConic(_CvxpyProblem):
         self._var_cols = {name: (pp.var_id_to_col[v.id], v.size, v.shape) for name, v in self.variables.items()}
         self._compiled = True
         self._check_against(data)
-        self._settings = clarabel_settings()
+        self._settings = clarabel_settings(**self.options)
 
     def recorded_data(self) -> dict:
         """Clarabel's data at the current values by the recorded map: ``P`` (upper triangle), ``q``,
@@ -482,7 +505,7 @@ class CompiledConic(_CvxpyProblem):
         solver's equilibration depends on its data alone, so the retry keeps solves deterministic."""
         import clarabel
 
-        settings = clarabel_settings(equilibrate_enable=True)
+        settings = clarabel_settings(**{**self.options, "equilibrate_enable": True})
         p_mat, a_mat = self._p_pattern.copy(), self._a_pattern.copy()
         p_mat.data, a_mat.data = p_data, a_data
         t0 = time.perf_counter()
