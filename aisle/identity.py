@@ -2,7 +2,8 @@
 
 Every cached result is stored under a key that hashes everything its numbers depend on:
 
-- the process's solver mode (:func:`aisle.config.solver_mode`), in every key;
+- the process's solver mode (:func:`aisle.config.solver_mode`) and the numeric mode's name
+  (:data:`aisle.numeric.NAME`: the CPU code paths every number is computed on), in every key;
 - :func:`code_version`: the source of the modules that compute it, transitively (:mod:`aisle.sources`),
   hashed by their syntax tree with docstrings dropped (comments never reach the tree), so an edit
   of a comment or a docstring recomputes nothing and an edit of code or of a constant recomputes
@@ -30,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from .config import LearningConfig, PlanningConfig, Scenario, solver_mode
+from .numeric import NAME as NUMERIC_MODE
 from .sources import ROOT, dependency_files, source_text
 
 __all__ = [
@@ -147,9 +149,9 @@ def _file_digest(path: str, mtime_ns: int, size: int) -> str:
 
 def runs_code() -> str:
     """The code part of every training and evaluation key: :data:`RUN_MODULES`' code and the store
-    format and the process's solver mode (the modes agree to the solvers' tolerances, not to the
-    last digit)."""
-    return f"{code_version(RUN_MODULES)}-{STORE_FORMAT}-{solver_mode()}"
+    format, the process's solver mode (the modes agree to the solvers' tolerances, not to the last
+    digit) and the numeric mode."""
+    return f"{code_version(RUN_MODULES)}-{STORE_FORMAT}-{solver_mode()}-{NUMERIC_MODE}"
 
 
 def scenario_inputs(scenario: Scenario, ignore=()) -> dict:
@@ -176,6 +178,7 @@ def expert_inputs(train_scenario: Scenario, expert_seed: int, warm_start: bool =
         "format": EXPERT_FORMAT,
         "code": code_version(["aisle.learning.expert"]),
         "solver_mode": solver_mode(),
+        "numeric_mode": NUMERIC_MODE,
     }
 
 
