@@ -64,9 +64,15 @@ def test_a_clone_pulls_what_another_pushed_and_recomputes_nothing(tmp_path, quic
     assert pushed > 0 and remote_trouble(ROOT, config) is None
     clone = _clone(tmp_path / "clone")
     assert not (clone / "results").exists()
-    with Repo(str(clone), config=config) as repo:
-        repo.pull(targets=["quick/dvc.yaml"])
-        assert repo.status(targets=["quick/dvc.yaml"]) == {}
+    dvc = str(VENV / "bin" / "dvc")
+    subprocess.run([dvc, "remote", "add", "--local", "-d", "shared", str(tmp_path / "remote")], cwd=clone, check=True)
+    subprocess.run([dvc, "pull", "-q", "quick/dvc.yaml"], cwd=clone, check=True)
+    status = subprocess.run([dvc, "status", "quick/dvc.yaml"], cwd=clone, capture_output=True, text=True, check=True)
+    assert "Data and pipelines are up to date" in status.stdout, status.stdout
+    dry = subprocess.run(
+        [dvc, "repro", "--dry", "quick/dvc.yaml"], cwd=clone, capture_output=True, text=True, check=True
+    )
+    assert "Running stage" not in dry.stdout, dry.stdout
     assert (clone / "results" / "quick" / "runs" / "index.json").read_bytes() == (
         ROOT / "results" / "quick" / "runs" / "index.json"
     ).read_bytes()

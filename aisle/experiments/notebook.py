@@ -70,9 +70,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("log", help="where the executed notebook is written")
     parser.add_argument("-p", nargs=2, action="append", default=[], metavar=("KEY", "VALUE"), help="a parameter")
     args = parser.parse_args(argv)
+    from ..numeric import ModeError, require
+
     try:
+        require(f"the outputs of notebook {args.name}")  # the kernel inherits this process's mode
         execute(args.name, args.log, {k: _value(v) for k, v in args.p})
-    except FileNotFoundError as exc:
+    except (FileNotFoundError, ModeError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     return 0
