@@ -16,8 +16,10 @@ BIN := $(VENV)/bin
 install: $(VENV)/.installed
 
 # the exact versions and hashes of requirements.lock (the CPU build of torch among them: no
-# resolver can swap in a CUDA build), then the project itself without its dependencies; pip check
-# fails if the lock misses one
+# resolver can swap in a CUDA build; pip finds torch 2.13.0+cpu through the machine's find-links,
+# /opt/wheels here, elsewhere PIP_FIND_LINKS=https://download.pytorch.org/whl/cpu/torch/, and the
+# hash pins that file), then the project itself without its dependencies; pip check fails if the
+# lock misses one
 $(VENV)/.installed: pyproject.toml requirements.lock
 	python3 -m venv $(VENV)
 	{ $(BIN)/python -m pip install -q --require-hashes --no-deps -r requirements.lock && \
@@ -27,7 +29,7 @@ $(VENV)/.installed: pyproject.toml requirements.lock
 
 # requirements.lock again from pyproject.toml's ranges (pip-tools in a venv of its own, so that the
 # project's venv holds the lock and nothing else): the newest versions the ranges admit, torch
-# held at the CPU build on this disk (find-links), every file's sha256
+# held at the CPU build (found through the machine's find-links), every file's sha256
 lock:
 	python3 -m venv .venv-lock
 	.venv-lock/bin/python -m pip install -q "pip-tools>=7.4"

@@ -21,6 +21,8 @@ stages:
     outs:
     - figures/scenario.png:
         cache: false
+    - figures/scenario.pdf:
+        cache: false
   slot_solvers:
     cmd: python -m aisle.experiments.notebook slot_solvers results/paper/notebooks/slot_solvers.ipynb -p params_path ../params.yaml
       -p seed ${notebooks.slot_solvers.seed} -p n_p2_states ${notebooks.slot_solvers.n_p2_states} -p n_p3_states ${notebooks.slot_solvers.n_p3_states}
@@ -44,6 +46,8 @@ stages:
     - notebooks.slot_solvers
     outs:
     - figures/slot_solvers.png:
+        cache: false
+    - figures/slot_solvers.pdf:
         cache: false
     - figures/slot_solvers.csv:
         cache: false
@@ -77,6 +81,8 @@ stages:
     - planning
     outs:
     - figures/planning.png:
+        cache: false
+    - figures/planning.pdf:
         cache: false
     - figures/planning.csv:
         cache: false

@@ -165,16 +165,20 @@ def _fail(message: str) -> int:
     return 2
 
 
-def _outside_mode(what: str) -> str | None:
-    """The one-line refusal if this process is not in the numeric mode (checked once the libraries
-    a run computes with are loaded), else None."""
-    import torch  # noqa: F401  (read back with the rest)
+def _load_computing_libraries() -> None:
+    """Load what a run computes with (torch, numba, the solvers), so that the readback covers it."""
+    import torch  # noqa: F401
 
     import aisle.slot.kernels  # noqa: F401  (numba)
     import aisle.solvers.compiled  # noqa: F401  (Clarabel's settings)
 
+
+def _outside_mode(what: str) -> str | None:
+    """The one-line refusal if this process is not in the numeric mode (checked once the libraries
+    a run computes with are loaded), else None."""
     from .numeric import ModeError, require
 
+    _load_computing_libraries()
     try:
         require(what)
     except ModeError as err:
@@ -197,7 +201,7 @@ def _cmd_mode(args) -> int:
             return _fail("mode exec: no command given (aisle mode exec -- CMD ...)")
         enter()
         os.execvp(cmd[0], cmd)
-    _outside_mode("nothing")  # load what a run loads
+    _load_computing_libraries()
     diffs = differences()
     print(f"numeric mode {NAME}: " + ("in the mode" if not diffs else "outside it: " + "; ".join(diffs)))
     print(describe())

@@ -38,7 +38,6 @@ __all__ = [
     "MKL_BRANCHES",
     "ModeError",
     "enter",
-    "entered",
     "readback",
     "differences",
     "require",
@@ -115,11 +114,6 @@ _WANT = {
 
 class ModeError(RuntimeError):
     """A process outside the numeric mode was asked to store a result."""
-
-
-def entered() -> bool:
-    """Whether this process's environment holds the mode (its marker and every value of :data:`ENV`)."""
-    return all(os.environ.get(k) == v for k, v in ENV.items())
 
 
 def enter() -> None:
@@ -201,10 +195,12 @@ def _numba() -> dict:
 
 
 def _clarabel() -> dict:
+    """The direct solver of the settings every Clarabel solve is built from (Clarabel's own
+    settings object; a problem cannot override it, :class:`aisle.solvers.compiled.CompiledConic`)."""
     compiled = sys.modules.get("aisle.solvers.compiled")
     if compiled is None:
         return {}
-    return {"clarabel solver": compiled.CLARABEL_OPTIONS.get("direct_solve_method", "auto (unset)")}
+    return {"clarabel solver": str(compiled.clarabel_settings().direct_solve_method)}
 
 
 def readback() -> dict:

@@ -34,6 +34,9 @@ runs_dir = None  # default: ../results/<profile>/calibration
 out_dir = None  # where to write calibration.png/.pdf/.csv/.json; None: write nothing
 
 # %%
+import aisle  # noqa: F401  (first: the numeric mode, aisle/numeric.py)
+
+# isort: split
 import numpy as np
 
 from aisle.analysis import plots

@@ -33,10 +33,14 @@ out_png = None            # where to write the figure (None: nowhere)
 out_csv = None            # where to write its numbers (None: nowhere)
 
 # %%
+import aisle  # noqa: F401  (first: the numeric mode, aisle/numeric.py)
+
+# isort: split
 import numpy as np
 import pandas as pd
 
 from aisle.analysis.plots import trajectories_figure
+from aisle.analysis.style import save_figure
 from aisle.config import load_configs
 from aisle.experiments import figures as F
 from aisle.schemes import run_scheme
@@ -69,11 +73,8 @@ totals = pd.DataFrame([{"scheme": name, "total EE (bit/J/Hz)": ep.total_ee,
 totals
 
 # %%
-if out_csv:
-    F.episode_table(episodes).to_csv(out_csv, index=False)
 fig = trajectories_figure(scenario, episodes, "Per-slot greedy (the paper's upper bound) and the planned trajectory")
-if out_png:
-    fig.savefig(out_png, dpi=110, metadata={"Software": None})
+save_figure(fig, out_png, "planning, reading as-printed", F.episode_table(episodes), out_csv)
 
 # %% [markdown]
 # ## What it means for the paper's upper bound

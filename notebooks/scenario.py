@@ -31,12 +31,16 @@ altitude_m = None         # heat-map altitude, m (None: params.yaml)
 out_png = None            # where to write the figure (None: nowhere)
 
 # %%
+import aisle  # noqa: F401  (first: the numeric mode, aisle/numeric.py)
+
+# isort: split
 import numpy as np
 import pandas as pd
 
 from aisle import Scenario
 from aisle.analysis.maps import best_association_map
 from aisle.analysis.plots import scenario_figure
+from aisle.analysis.style import save_figure
 from aisle.config import load_params
 from aisle.model.associations import all_associations
 from aisle.model.channel import gain_parts
@@ -81,8 +85,7 @@ pd.DataFrame(rows).round(3)
 # %%
 amap = best_association_map(scenario, grid_n, altitude_m)
 fig = scenario_figure(scenario, amap)
-if out_png:
-    fig.savefig(out_png, dpi=110, metadata={"Software": None})
+save_figure(fig, out_png, "scenario")
 i_best = np.unravel_index(np.argmax(amap.sum_rate), amap.sum_rate.shape)
 print(f"best sum rate {amap.sum_rate.max():.3f} bit/s/Hz at {amap.positions[i_best].tolist()} m, "
       f"worst {amap.sum_rate.min():.3f}; IRS share {amap.irs_share.min():.2f}-{amap.irs_share.max():.2f}")

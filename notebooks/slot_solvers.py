@@ -40,12 +40,16 @@ out_png = None            # where to write the figure (None: nowhere)
 out_csv = None            # where to write its numbers (None: nowhere)
 
 # %%
+import aisle  # noqa: F401  (first: the numeric mode, aisle/numeric.py)
+
+# isort: split
 import numpy as np
 import pandas as pd
 
 from aisle import Scenario
 from aisle.analysis.plots import slot_solvers_figure
 from aisle.analysis.studies import min_rate_sweep, p2_gap_study, p2_trace, p3_gap_study
+from aisle.analysis.style import save_figure
 from aisle.config import load_params
 from aisle.model.channel import composite_gain
 from aisle.model.noma import order_by_gain, rates
@@ -114,8 +118,5 @@ for name, d in (("P2 vs dense search", p2_gaps), ("P3 SCA vs exact", p3_gaps)):
     print(f"{name}: median gap {d.gap.median():.2e}, p90 {d.gap.quantile(0.9):.2e}, worst {d.gap.max():.2e} over {len(d)}")
 print(f"P3 SCA solutions with a single served user: {p3_gaps.sca_degenerate.mean():.0%}")
 table = pd.concat([p2_gaps.assign(study="p2_vs_dense"), p3_gaps.assign(study="p3_sca_vs_exact")], ignore_index=True)
-if out_csv:
-    table.to_csv(out_csv, index=False)
 fig = slot_solvers_figure(traces, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
-if out_png:
-    fig.savefig(out_png, dpi=110, metadata={"Software": None})
+save_figure(fig, out_png, "slot_solvers", table, out_csv)

@@ -31,6 +31,8 @@ def test_a_missing_or_empty_remote_is_named(tmp_path):
     empty = remote_trouble(ROOT, _remote(tmp_path / "empty"))
     assert "is empty" in empty and "'shared'" in empty
     (tmp_path / "empty" / "files" / "md5" / "ab").mkdir()
+    assert "is empty" in remote_trouble(ROOT, _remote(tmp_path / "empty"))  # a folder holds no object
+    (tmp_path / "empty" / "files" / "md5" / "ab" / ("c" * 30)).write_text("an object")
     assert remote_trouble(ROOT, _remote(tmp_path / "empty")) is None
     none = remote_trouble(ROOT, {"core": {"remote": ""}})
     assert none.startswith("no default DVC remote") and HOW in none

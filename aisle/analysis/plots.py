@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..config import Scenario
+from ..model.decide import argmax_tied
 from ..model.energy import flight_power, min_power_speed
 from .maps import AltitudeMap
 from .style import SCHEME_LABEL, legend_outside, notes_below, scheme_style, short_label, sweep_notes
@@ -250,7 +251,7 @@ def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
         ax.plot(p[-1, 0], p[-1, 1], ls="none", marker=st["marker"], color=st["color"], ms=7)
         t = np.arange(1, ep.slots + 1)
         axes[0, 1].plot(t, ep.positions[1:, 2], label=label, **kw)
-        served = np.argmax(ep.rates_bps_hz, axis=1)
+        served = np.array([argmax_tied(r) for r in ep.rates_bps_hz])  # rates within the tie band: the first user
         axes[1, 0].step(t, served + (k - (len(episodes) - 1) / 2) * shift, where="post", label=label, **kw)
         axes[1, 1].plot(t, ep.ee, label=label, **kw)
     ax.set(

@@ -10,10 +10,22 @@ trajectories and in the planning study.
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 
-__all__ = ["Style", "SCHEME_STYLE", "SCHEME_LABEL", "short_label", "scheme_style", "legend_outside", "sweep_notes"]
+from ..numeric import require
+
+__all__ = [
+    "Style",
+    "SCHEME_STYLE",
+    "SCHEME_LABEL",
+    "short_label",
+    "scheme_style",
+    "legend_outside",
+    "sweep_notes",
+    "save_figure",
+]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -117,3 +129,19 @@ def notes_below(fig, notes, fontsize: float = 7.5) -> None:
     fig.get_layout_engine().set(rect=(0.0, line * (len(notes) + 1), 1.0, 1.0 - line * (len(notes) + 1)))
     for k, note in enumerate(reversed(notes)):
         fig.text(0.005, line * (k + 1.2), note, fontsize=fontsize, color="0.3", va="bottom", ha="left")
+
+
+def save_figure(fig, out_png, title: str, table=None, out_csv=None) -> None:
+    """A figure as every figure of the project is written: ``out_png`` and the PDF beside it, both
+    with ``title`` in their metadata and without a date or a software version (so a rerun writes the
+    same bytes), and ``table`` (every number it plots) to ``out_csv``. Refused outside the numeric
+    mode, before anything is written; nothing for paths that are None (an interactive run)."""
+    if out_png is None and out_csv is None:
+        return
+    require(f"the figure {title}")
+    if out_csv is not None and table is not None:
+        table.to_csv(out_csv, index=False)
+    if out_png is not None:
+        fig.savefig(out_png, dpi=110, metadata={"Software": None, "Title": title})
+        pdf = Path(out_png).with_suffix(".pdf")
+        fig.savefig(pdf, metadata={"Creator": None, "Producer": None, "CreationDate": None, "Title": title})

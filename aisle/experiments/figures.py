@@ -16,8 +16,10 @@ import numpy as np
 import pandas as pd
 
 from ..analysis import plots
+from ..analysis.style import save_figure
 from ..config import Scenario
 from ..files import read_record
+from ..model.decide import argmax_tied
 from ..model.episode import Episode
 from ..model.fading import faded_episode, served
 from ..numeric import require
@@ -256,7 +258,7 @@ def episode_table(episodes: dict[str, Episode]) -> pd.DataFrame:
     the slot EE, as the trajectory views plot them."""
     rows = []
     for name, ep in episodes.items():
-        served = np.argmax(ep.rates_bps_hz, axis=1)
+        served = np.array([argmax_tied(r) for r in ep.rates_bps_hz])  # rates within the tie band: the first user
         for t in range(ep.slots):
             x, y, z = ep.positions[t + 1]
             rows.append(dict(scheme=name, t=t, x=x, y=y, z=z, served_user=int(served[t]), ee=ep.ee[t]))
@@ -384,10 +386,7 @@ def write_outputs(
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = [out_dir / f"{name}.{ext}" for ext in ("png", "pdf", "csv", "json")]
-    about = f"{name}, reading {reading}" if reading else name
-    fig.savefig(paths[0], dpi=110, metadata={"Software": None, "Title": about})
-    fig.savefig(paths[1], metadata={"Creator": None, "Producer": None, "CreationDate": None, "Title": about})
-    table.to_csv(paths[2], index=False)
+    save_figure(fig, paths[0], f"{name}, reading {reading}" if reading else name, table, paths[2])
     paths[3].write_text(json.dumps(metrics, indent=2, sort_keys=True, default=float) + "\n")
     for key, t in (tables or {}).items():
         paths.append(out_dir / f"{name}_{key}.csv")

@@ -200,7 +200,7 @@ def _exploration_stages() -> dict:
             ),
             "deps": _notebook_deps("scenario"),
             "params": ["scenario", "channel", "energy", "notebooks.scenario"],
-            "outs": [{"figures/scenario.png": {"cache": False}}],
+            "outs": [{"figures/scenario.png": {"cache": False}}, {"figures/scenario.pdf": {"cache": False}}],
         },
         "slot_solvers": {
             "cmd": _notebook_cmd(
@@ -219,6 +219,7 @@ def _exploration_stages() -> dict:
             "params": ["scenario", "channel", "energy", "noma", "notebooks.slot_solvers"],
             "outs": [
                 {"figures/slot_solvers.png": {"cache": False}},
+                {"figures/slot_solvers.pdf": {"cache": False}},
                 {"figures/slot_solvers.csv": {"cache": False}},
             ],
         },
@@ -236,6 +237,7 @@ def _exploration_stages() -> dict:
             "params": _MODEL_SECTIONS,
             "outs": [
                 {"figures/planning.png": {"cache": False}},
+                {"figures/planning.pdf": {"cache": False}},
                 {"figures/planning.csv": {"cache": False}},
             ],
         },

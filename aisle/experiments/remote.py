@@ -39,7 +39,7 @@ def remote_trouble(root: str | Path | None = None, config: dict | None = None) -
             odb = repo.cloud.get_remote_odb(name)
             if not odb.fs.exists(odb.path):
                 return f"{where} does not exist or holds no run stores: {HOW}"
-            if not odb.fs.ls(odb.path):
+            if next(iter(odb.all()), None) is None:  # no object (folders alone hold nothing)
                 return f"{where} is empty: nothing to pull (`make push` fills it); or {HOW}"
         except Exception as exc:  # credentials, network, a remote type without its plugin
             return f"{where} cannot be read ({type(exc).__name__}: {exc}); {HOW}"

@@ -142,6 +142,7 @@ class _Run:
             self.log, self.first, self.wall_s = list(state["log"]), int(state["episode"]), float(state["wall_s"])
         self.log_file = None
         if t.log_path is not None:
+            require(str(t.log_path))
             self.log_file = open(t.log_path, "w")
             self.log_file.write(",".join(LOG_COLUMNS) + "\n")
             for row in self.log:

@@ -21,14 +21,11 @@ from torch import nn
 
 __all__ = ["QNetwork", "QStack", "stacked_empty", "aligned", "stack_views"]
 
-#: float32 elements in 64 bytes: where every slice of a stacked tensor starts (torch's own
-#: allocations start on 64-byte boundaries).
-_ALIGN = 16
-
 
 def stacked_empty(k: int, shape, dtype=torch.float32) -> torch.Tensor:
     """An uninitialised (k, *shape) tensor whose slices are each contiguous and start on a 64-byte
-    boundary (padding between them), as k tensors of their own would.
+    boundary (padding between them), as k tensors of their own would (torch's own allocations start
+    on 64-byte boundaries).
 
     Parameters
     ----------
@@ -39,7 +36,7 @@ def stacked_empty(k: int, shape, dtype=torch.float32) -> torch.Tensor:
     """
     shape = tuple(int(s) for s in shape)
     size = math.prod(shape)
-    itemsize = torch.empty((), dtype=dtype).element_size()
+    itemsize = dtype.itemsize
     align = max(1, 64 // itemsize)
     stride = -(-size // align) * align
     buf = torch.empty(k * stride + align, dtype=dtype)

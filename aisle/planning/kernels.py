@@ -37,9 +37,10 @@ OK, NO_INTERIOR, NO_CONVERGENCE, BAD_STEP = 0, 1, 2, 3
 #: a bad step.
 _DEC_BAND = 1e-10
 #: A Newton system too ill-conditioned to solve at a late barrier weight (the Hessian of a barrier
-#: whose constraint is nearly active grows as 1/t^2 along it): if the last centre's duality gap was
-#: within this fraction of the objective already (Clarabel's own gap tolerance, 1e-7, the accuracy
-#: every other path of the project accepts), that centre is the solution, not a failed step.
+#: whose constraint is nearly active grows as t^2 along it), or a centring that runs out of
+#: iterations: if the last centre's duality gap was within this fraction of the objective already
+#: (Clarabel's own gap tolerance, 1e-7, the accuracy every other path of the project accepts), that
+#: centre is the solution, not a failed step.
 _GAP_ACCEPT = 1e-7
 
 # indices of the scalar parameters: step_l, zmin_l, zmax_l, tau_l, vmin, exact

@@ -40,7 +40,7 @@ import numpy as np
 from ..config import PlanningConfig, Scenario
 from ..model.associations import all_associations
 from ..model.channel import composite_gain, gain_coefficients
-from ..model.decide import DOWN, STEP_RTOL, TIE_RTOL, UP, better, step_outcome
+from ..model.decide import DOWN, STEP_RTOL, TIE_RTOL, UP, argmin_tied, ascending, better, step_outcome
 from ..model.energy import min_power_speed
 from ..model.episode import Episode
 from ..model.noma import LN2, later_power, order_by_gain, rates
@@ -192,7 +192,7 @@ def association_step(scenario: Scenario, plan: Episode, stats: SolveStats, solve
     assoc, order, powers = plan.assoc.copy(), plan.order.copy(), plan.powers_w.copy()
     for t in range(pos.shape[0]):
         best_sr = float(cur_rates[t].sum())
-        for k in np.argsort(-bound[t], kind="stable"):
+        for k in ascending(-bound[t], TIE_RTOL):  # bounds within the tie band: by index
             if not better(bound[t, k], best_sr):
                 break  # no power split of this or any later one can win beyond the tie band
             same = np.array_equal(assocs[k], plan.assoc[t])
@@ -266,7 +266,8 @@ def circle_start(scenario: Scenario, user: int, radius_m: float) -> np.ndarray:
                 pts = centre + radius_m * np.column_stack([np.cos(cands), np.sin(cands)])
                 hor = np.linalg.norm(pts - p[:2], axis=1)
                 ok = (hor <= h_max) & (hor >= scenario.v_min_mps * tau)
-                k = int(np.argmin(np.where(ok, np.abs(hor - v_star * tau), np.inf)))
+                # the two joins symmetric about the line to the centre are exact ties: the first wins
+                k = argmin_tied(np.where(ok, np.abs(hor - v_star * tau), np.inf), TIE_RTOL, 1e-9)
                 angle = float(cands[k])
                 nxt = np.r_[pts[k], p[2] + dz]
                 on_circle = True

@@ -101,9 +101,10 @@ OK, NO_INTERIOR, NO_CONVERGENCE, BAD_STEP = 0, 1, 2, 3
 #: a bad step.
 _DEC_BAND = 1e-10
 #: A Newton system too ill-conditioned to solve at a late barrier weight (the Hessian of a barrier
-#: whose constraint is nearly active grows as 1/t^2 along it): if the last centre's duality gap was
-#: within this fraction of the objective already (Clarabel's own gap tolerance, 1e-7, the accuracy
-#: every other path of the project accepts), that centre is the solution, not a failed step.
+#: whose constraint is nearly active grows as t^2 along it), or a centring that runs out of
+#: iterations: if the last centre's duality gap was within this fraction of the objective already
+#: (Clarabel's own gap tolerance, 1e-7, the accuracy every other path of the project accepts), that
+#: centre is the solution, not a failed step.
 _GAP_ACCEPT = 1e-7
 
 
@@ -450,10 +451,15 @@ def p2_kernel(
     ee_c = np.empty(cands.shape[0])
     for k in range(cands.shape[0]):
         ee_c[k], _, _ = _true_ee(cands[k], uav, users, irs_u, ca, cb, cd, powers, interf_w, prm)
-    top = ee_c.max()  # the first candidate within the tie band of the best (aisle.model.decide.argmax_tied)
+    # the first candidate within the tie band of the best finite one (aisle.model.decide.argmax_tied)
+    top = -np.inf
+    for k in range(ee_c.size):
+        if math.isfinite(ee_c[k]) and ee_c[k] > top:
+            top = ee_c[k]
     best_k = 0
-    while best_k < ee_c.size - 1 and not ee_c[best_k] >= top - prm[TIE] * abs(top):
-        best_k += 1
+    if math.isfinite(top):
+        while not (math.isfinite(ee_c[best_k]) and ee_c[best_k] >= top - prm[TIE] * abs(top)):
+            best_k += 1
     L = cands[best_k].copy()
     ee, sr, pf = _true_ee(L, uav, users, irs_u, ca, cb, cd, powers, interf_w, prm)
     history[0] = ee
@@ -513,8 +519,13 @@ def p2_kernel(
             f = prm[STEP] / dist
             L_new[0], L_new[1], L_new[2] = uav[0] + mx * f, uav[1] + my * f, uav[2] + mz * f
         ee_new, sr_new, pf_new = _true_ee(L_new, uav, users, irs_u, ca, cb, cd, powers, interf_w, prm)
-        band = prm[STEP_BAND] * max(abs(ee), abs(ee_new))  # aisle.model.decide.step_outcome
-        if not ee_new > ee + band:
+        # aisle.model.decide.step_outcome: up beyond the band (or after no finite EE), else stop;
+        # a drop beyond the band, or a non-finite EE, is a rejected step (counted)
+        if not math.isfinite(ee_new):
+            reject = 0
+            break
+        band = prm[STEP_BAND] * max(abs(ee), abs(ee_new))
+        if math.isfinite(ee) and not ee_new > ee + band:
             if not ee_new >= ee - band:
                 reject = 0  # round-off pushed the true EE down beyond the band: counted
             break  # settled (or rejected): keep the last point

@@ -49,7 +49,7 @@ ZETAS = (0.0, 0.01, 0.1, 1.0, 10.0)
 #: step's optimum is flat in some directions (w and z at a binary w), and at 1e-7 a 1e-12 change of
 #: the gains moved its powers by 3e-6 and every candidate's slot EE by 3e-7, which a rate floor's
 #: slot-to-slot warm starts compounded into other associations within 30 slots (docs/model.md,
-#: decisions); at 1e-9 the EEs move by 1e-8 and stay there.
+#: decisions); at 1e-9 they move by 1e-8 in the first slot and by at most 4e-7 over 40 slots.
 P3_OPTIONS = {"tol_gap_abs": 1e-9, "tol_gap_rel": 1e-9, "tol_feas": 1e-9}
 
 

@@ -165,7 +165,7 @@ def run_slot(
         )
         p3_stats.merge(p3.stats)
         new_ee = p3.sum_rate / (p2.flight_power_w + float(transmit_power(scenario, p3.powers_w)))
-        if position is not None and step_outcome(new_ee, ee, STEP_RTOL) != UP:
+        if position is not None and step_outcome(new_ee, ee, STEP_RTOL) != UP:  # (the first round: always kept)
             break  # no gain beyond round-off (a drop cannot happen in exact arithmetic): keep the last point
         gain = new_ee - ee
         settled = (

@@ -223,6 +223,8 @@ class _CvxpyProblem(ParametricProblem):
         unknown = sorted(set(options or {}) - set(CLARABEL_OPTIONS))
         if unknown:
             raise ValueError(f"options: not Clarabel options of this module: {unknown}")
+        if "direct_solve_method" in (options or {}):  # the numeric mode's: the same for every problem
+            raise ValueError("options: direct_solve_method is the numeric mode's (CLARABEL_OPTIONS), not a problem's")
         self.problem = problem
         self.variables = dict(variables)
         self._options = dict(options or {})
@@ -501,18 +503,27 @@ class CompiledConic(_CvxpyProblem):
 
     def _retry_equilibrated(self, p_data, q, a_data, b):
         """The same data once more, by a fresh solver with Clarabel's equilibration on (a solve that
-        stalls without it: data of a wide dynamic range, e.g. P3's penalty step at high SNR). A fresh
-        solver's equilibration depends on its data alone, so the retry keeps solves deterministic."""
+        stalls without it: data of a wide dynamic range, e.g. P3's penalty step at high SNR); for a
+        problem with tighter tolerances of its own (P3's), once more at the common ones if that
+        stalls too, so that a step is rejected only where the common tolerances fail, whether or not
+        the tighter ones were reached (issue 24: that status decides a failure count, and the reach
+        of 1e-9 hangs on the last digits). A fresh solver's equilibration depends on its data alone,
+        so the retries keep solves deterministic."""
         import clarabel
 
-        settings = clarabel_settings(**{**self.options, "equilibrate_enable": True})
         p_mat, a_mat = self._p_pattern.copy(), self._a_pattern.copy()
         p_mat.data, a_mat.data = p_data, a_data
-        t0 = time.perf_counter()
-        sol = clarabel.DefaultSolver(p_mat, q, a_mat, b, self._cones, settings).solve()
-        self.solve_time_s += time.perf_counter() - t0
-        self.retried += 1
-        return sol, clarabel_status(sol) or cp.SOLVER_ERROR
+        tries = [self.options] + ([CLARABEL_OPTIONS] if self._options else [])
+        for options in tries:
+            settings = clarabel_settings(**{**options, "equilibrate_enable": True})
+            t0 = time.perf_counter()
+            sol = clarabel.DefaultSolver(p_mat, q, a_mat, b, self._cones, settings).solve()
+            self.solve_time_s += time.perf_counter() - t0
+            self.retried += 1
+            status = clarabel_status(sol) or cp.SOLVER_ERROR
+            if status not in RETRY_STATUSES:
+                break
+        return sol, status
 
 
 def _absmax(x) -> float:
