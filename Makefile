@@ -5,13 +5,14 @@
 #   make test    install the project into .venv, then lint and the fast tests (`-m "not slow"`)
 #   make test-all  the quick pipeline, then lint and every test: the slow ones, and those that read
 #                the quick pipeline's outputs (CI runs all of these)
+#   make rl-reference  the learners against published results on standard tasks (minutes; not CI)
 #   make push    send the run stores and expert data of both profiles to the DVC remote (.dvc/config)
 #   make pull    fetch them: `dvc repro` then redraws a figure without recomputing its runs
 #   make metrics every figure's headline numbers as small tables (both profiles)
 VENV ?= .venv
 BIN := $(VENV)/bin
 
-.PHONY: install lock repro quick test test-all lint push pull metrics
+.PHONY: install lock repro quick test test-all rl-reference lint push pull metrics
 
 install: $(VENV)/.installed
 
@@ -53,6 +54,10 @@ test: lint
 
 test-all: lint quick
 	$(BIN)/python -m pytest
+
+# the learners against published results on standard tasks (CartPole, Pendulum): minutes, not CI
+rl-reference: install
+	$(BIN)/python -m pytest -m rl_reference -v
 
 push: install
 	$(BIN)/dvc push

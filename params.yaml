@@ -87,6 +87,8 @@ learning:
     learn_start: 0              # online transitions before learning (replay holds the expert's)
     grad_clip: 10.0             # largest gradient norm
     climb_mps: 5.0              # vertical speed of the climb / descend moves
+    loss: huber                 # TD loss: huber (smooth L1) | mse (CleanRL's)
+    n_step: 1                   # returns over n steps before the bootstrap (1: one-step TD)
 
 planning:                       # the trajectory-level scheme `planned` (aisle/planning.py)
   radius_m: 32.0                # radius of the fly-to-a-user-and-circle starts

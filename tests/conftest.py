@@ -15,6 +15,17 @@ ROOT = Path(__file__).resolve().parents[1]
 PARAMS = ROOT / "params.yaml"
 
 
+def pytest_collection_modifyitems(config, items):
+    """The published-result checks (``rl_reference``, minutes each) run only when asked for by
+    name (``pytest -m rl_reference``, ``make rl-reference``), not with the slow tests or CI."""
+    if "rl_reference" in (config.getoption("markexpr") or ""):
+        return
+    skip = pytest.mark.skip(reason="a published-result check: run with -m rl_reference (make rl-reference)")
+    for item in items:
+        if "rl_reference" in item.keywords:
+            item.add_marker(skip)
+
+
 @pytest.fixture(scope="session")
 def scenario() -> Scenario:
     return Scenario.from_yaml(PARAMS)

@@ -420,9 +420,13 @@ def test_iq_learn_gradients_are_autograds_of_iq_loss(loss, target):
         np.testing.assert_allclose(g.numpy(), p.grad.numpy(), rtol=1e-4, atol=1e-6)
 
 
+@pytest.mark.parametrize("n_step", [1, 3])
+@pytest.mark.parametrize("loss", ["huber", "mse"])
 @pytest.mark.parametrize("double", [False, True])
-def test_dqn_gradients_are_autograds_of_td_loss(double):
-    """Oracle: autograd through :func:`td_loss` on the same batch from the same weights."""
+def test_dqn_gradients_are_autograds_of_td_loss(double, loss, n_step):
+    """Oracle: autograd through :func:`td_loss` (Huber or squared error) on the same batch from the
+    same weights; rewards spread over [0, 4] so that some TD errors lie beyond Huber's kink; with
+    n-step rows, each row's own bootstrap discount."""
     cfg = DQNConfig(
         lr=1e-3,
         eps_start=1.0,
@@ -432,6 +436,8 @@ def test_dqn_gradients_are_autograds_of_td_loss(double):
         learn_start=0,
         grad_clip=10.0,
         climb_mps=0.0,
+        loss=loss,
+        n_step=n_step,
     )
     agent = DQN(
         1,
@@ -449,13 +455,70 @@ def test_dqn_gradients_are_autograds_of_td_loss(double):
     with torch.no_grad():  # a target network unlike the online one
         for p in agent.target.parameters():
             p.mul_(-0.5)
+    agent.replay.reward[: len(agent.replay)] = np.linspace(0.0, 4.0, len(agent.replay))
+    if n_step > 1:
+        agent.replay.discount[: len(agent.replay)] = np.linspace(0.5, 0.95, len(agent.replay))
     net = copy.deepcopy(agent.q)
     batch = agent.replay.sample(np.random.default_rng(5), 16)
-    want = td_loss(net, agent.target, batch, 0.9, double)
+    delta = net(batch["obs"]).gather(1, batch["action"][:, None]).squeeze(1) - batch["reward"]
+    assert (delta.abs() > 1.5).any() and (delta.abs() < 0.9).any()  # both sides of the kink, roughly
+    want = td_loss(net, agent.target, batch, 0.9, double, loss)
     want.backward()
     got = _captured_gradients(agent, np.random.default_rng(5))
     for g, p in zip(got, net.parameters(), strict=True):
         np.testing.assert_allclose(g.numpy(), p.grad.numpy(), rtol=1e-4, atol=1e-6)
+
+
+@pytest.mark.parametrize("terminal", [False, True])
+def test_n_step_rows_are_the_discounted_sums_of_their_rewards(terminal):
+    """Oracle: the sums written out. Five steps with rewards 1..5, n = 3, the episode ending at the
+    fifth (a time limit: bootstrap from the last state), or terminating at the third (the rows that
+    reach it stop there and bootstrap nothing); each row's discount is gamma^(rewards summed)."""
+    g = 0.9
+    cfg = DQNConfig(
+        lr=1e-3,
+        eps_start=1.0,
+        eps_end=0.05,
+        eps_fraction=0.5,
+        target_update=10,
+        learn_start=0,
+        grad_clip=10.0,
+        climb_mps=0.0,
+        n_step=3,
+    )
+    agent = DQN(1, 2, _chain_expert(), g, 4, (4,), cfg, 100, False, 10, torch.Generator().manual_seed(0))
+    seeded = len(agent.replay)
+    assert np.allclose(agent.replay.discount[:seeded], g)  # the expert's rows: one step each
+    s = [np.array([float(k)], np.float32) for k in range(6)]
+    steps = 3 if terminal else 5
+    for k in range(steps):
+        done = terminal and k == 2
+        agent.observe(s[k], 1, float(k + 1), s[k + 1], float(done))
+        if k == steps - 1:
+            agent.end_episode()
+    rows = [
+        (
+            agent.replay.obs[i, 0],
+            agent.replay.reward[i],
+            agent.replay.next_obs[i, 0],
+            agent.replay.done[i],
+            agent.replay.discount[i],
+        )
+        for i in range(seeded, len(agent.replay))
+    ]
+    if terminal:  # rewards 1, 2, 3; the third step terminal
+        want = [(0, 1 + g * 2 + g * g * 3, 3, 1, g**3), (1, 2 + g * 3, 3, 1, g**2), (2, 3, 3, 1, g)]
+    else:
+        want = [
+            (0, 1 + g * 2 + g * g * 3, 3, 0, g**3),
+            (1, 2 + g * 3 + g * g * 4, 4, 0, g**3),
+            (2, 3 + g * 4 + g * g * 5, 5, 0, g**3),
+            (3, 4 + g * 5, 5, 0, g**2),
+            (4, 5, 5, 0, g),
+        ]
+    assert len(rows) == len(want) and not agent._window
+    for got, exp in zip(rows, want, strict=True):
+        assert np.allclose(got, exp, rtol=1e-6), (got, exp)
 
 
 def test_gradient_clipping_is_torchs():

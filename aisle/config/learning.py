@@ -83,6 +83,12 @@ class DQNConfig(Section):
         Largest gradient norm.
     climb_mps : float
         Vertical speed of the climb and descend moves (m/s).
+    loss : {"huber", "mse"}
+        The TD loss: Huber (smooth L1, Mnih et al. 2015's error clipping, SB3's) or the squared
+        error (CleanRL's ``dqn.py``).
+    n_step : int
+        Returns over n steps before the bootstrap (1: plain one-step TD; Hessel et al. 2018's
+        Rainbow uses 3).
     """
 
     lr: float = param(POSITIVE)
@@ -93,6 +99,8 @@ class DQNConfig(Section):
     learn_start: int = param(Integer(0))
     grad_clip: float = param(POSITIVE)
     climb_mps: float = param(NONNEG)
+    loss: str = param(Choice("TD loss", ("huber", "mse")), default="huber")
+    n_step: int = param(Integer(1), default=1)
 
     def check(self, key: str) -> None:
         if self.eps_end > self.eps_start:

@@ -23,6 +23,7 @@ and grows (docs/model.md, schemes).
 
 from __future__ import annotations
 
+import collections
 import copy
 import functools
 import math
@@ -112,9 +113,15 @@ def iq_loss(
 
 
 def td_loss(
-    q_net: QNetwork, target_net: QNetwork, batch: Mapping[str, torch.Tensor], gamma: float, double: bool
+    q_net: QNetwork,
+    target_net: QNetwork,
+    batch: Mapping[str, torch.Tensor],
+    gamma: float,
+    double: bool,
+    kind: str = "huber",
 ) -> torch.Tensor:
-    """Huber TD loss of DQN (``double=False``) or double DQN (``double=True``)."""
+    """The TD loss of DQN (``double=False``) or double DQN (``double=True``): Huber or, with
+    ``kind="mse"``, the squared error."""
     q_sa = q_net(batch["obs"]).gather(1, batch["action"][:, None]).squeeze(1)
     with torch.no_grad():
         q_next_target = target_net(batch["next_obs"])
@@ -123,8 +130,9 @@ def td_loss(
             q_next = q_next_target.gather(1, pick).squeeze(1)
         else:
             q_next = q_next_target.max(dim=1).values
-        target = batch["reward"] + gamma * (1.0 - batch["done"]) * q_next
-    return F.smooth_l1_loss(q_sa, target)
+        discount = batch["discount"] if "discount" in batch else gamma  # gamma^k of an n-step row
+        target = batch["reward"] + discount * (1.0 - batch["done"]) * q_next
+    return F.mse_loss(q_sa, target) if kind == "mse" else F.smooth_l1_loss(q_sa, target)
 
 
 def epsilon_at(step: int, total_steps: int, start: float, end: float, fraction: float) -> float:
@@ -569,11 +577,17 @@ class DQN(_QAgent):
         self.gamma, self.batch, self.cfg, self.double = gamma, batch, dqn, double
         self.total_steps = total_steps
         self.target = copy.deepcopy(self.q)
-        self.replay = ReplayBuffer(capacity, obs_dim)
+        self.n_step = dqn.n_step
+        # with n-step returns each row carries its bootstrap's discount gamma^k (k = n, or fewer
+        # where the episode ended first); the expert's rows are one step each
+        self.replay = ReplayBuffer(capacity, obs_dim, discount=self.n_step > 1)
         s = seed_transitions
-        self.replay.extend(s["obs"], s["action"], s["reward"], s["next_obs"], s["done"])
+        self.replay.extend(
+            s["obs"], s["action"], s["reward"], s["next_obs"], s["done"], gamma if self.n_step > 1 else None
+        )
         self.learn_start = dqn.learn_start
         self.steps = 0  # online transitions seen, for epsilon and learn_start
+        self._window: collections.deque = collections.deque()  # the last steps not yet an n-step row
 
     @property
     def epsilon(self) -> float:
@@ -587,8 +601,38 @@ class DQN(_QAgent):
         return self.greedy(obs)
 
     def observe(self, obs, action, reward, next_obs, done) -> None:
-        self.replay.add(obs, action, reward, next_obs, done)
+        """Store a transition; with ``n_step`` > 1, the n-step row of the step n back (its reward the
+        discounted sum of the n rewards from it, its next state the latest one), and on a terminal
+        step every row still open."""
         self.steps += 1
+        if self.n_step == 1:
+            self.replay.add(obs, action, reward, next_obs, done)
+            return
+        self._window.append((obs, action, reward, next_obs, done))
+        if len(self._window) == self.n_step:
+            self._emit()
+        if done:
+            self.end_episode()
+
+    def end_episode(self) -> None:
+        """The episode ended (a termination or a time limit): every row still open goes to the
+        replay, each bootstrapping from the episode's last state (:func:`aisle.learning.loop.train`
+        calls it)."""
+        while self._window:
+            self._emit()
+
+    def _emit(self) -> None:
+        """The oldest open step as an n-step row: sum_k gamma^k r_k, the last next state, done if
+        the episode terminated within the window, discount gamma^(rows summed)."""
+        ret, disc, last = 0.0, 1.0, None
+        for last in self._window:  # (obs, action, reward, next_obs, done)
+            ret += disc * last[2]
+            disc *= self.gamma
+            if last[4]:
+                break
+        obs, action = self._window[0][:2]
+        self.replay.add(obs, action, ret, last[3], last[4], disc)
+        self._window.popleft()
 
     def ready(self) -> bool:
         return self.steps >= self.learn_start and len(self.replay) > 0
@@ -610,7 +654,7 @@ class DQN(_QAgent):
         agents = group.agents
         a0 = agents[0]
         batches = [agent.replay.sample(rng, agent.batch) for agent, rng in zip(agents, rngs, strict=True)]
-        batch = {f: torch.stack([bt[f] for bt in batches]) for f in ReplayBuffer.FIELDS}  # (K, n, ...)
+        batch = {f: torch.stack([bt[f] for bt in batches]) for f in a0.replay.fields}  # (K, n, ...)
         n = batch["action"].shape[1]
         q_next_target = group.target.forward(batch["next_obs"])
         if a0.double:  # the online network picks the action, the target network values it
@@ -622,24 +666,31 @@ class DQN(_QAgent):
             q_sa_all, inputs = group.q.forward_cached(batch["obs"])
             q_next = q_next_target.max(dim=2).values
         with torch.no_grad():
-            target = batch["reward"] + a0.gamma * (1.0 - batch["done"]) * q_next
+            discount = batch["discount"] if a0.n_step > 1 else a0.gamma  # gamma^k of an n-step row
+            target = batch["reward"] + discount * (1.0 - batch["done"]) * q_next
             a = batch["action"][:, :, None]
             delta = q_sa_all.gather(2, a).squeeze(2) - target
-            huber = torch.where(delta.abs() < 1.0, 0.5 * delta * delta, delta.abs() - 0.5)  # as smooth_l1
-            loss = [row.mean() for row in huber]  # each agent's own (see IQLearn._update_group)
-            dq = torch.zeros(q_sa_all.shape).scatter_(2, a, (delta.clamp(-1.0, 1.0) / n)[:, :, None])
+            if a0.cfg.loss == "mse":  # as F.mse_loss: mean delta^2, gradient 2 delta / n
+                per_row, d_delta = delta * delta, 2.0 * delta
+            else:  # as F.smooth_l1_loss: the gradient clipped to [-1, 1] / n
+                per_row = torch.where(delta.abs() < 1.0, 0.5 * delta * delta, delta.abs() - 0.5)
+                d_delta = delta.clamp(-1.0, 1.0)
+            loss = [row.mean() for row in per_row]  # each agent's own (see IQLearn._update_group)
+            dq = torch.zeros(q_sa_all.shape).scatter_(2, a, (d_delta / n)[:, :, None])
         group.apply(group.q.backward(inputs, dq), a0.cfg.grad_clip)
         for agent in agents:
             agent._sync_target(agent.cfg.target_update)
         return [{"loss": float(x)} for x in loss]
 
     def state_dict(self) -> dict:
-        return {**super().state_dict(), "replay": self.replay.state_dict(), "steps": self.steps}
+        window = [tuple(np.copy(x) for x in step) for step in self._window]  # empty at an episode's end
+        return {**super().state_dict(), "replay": self.replay.state_dict(), "steps": self.steps, "window": window}
 
     def load_state_dict(self, state: dict) -> None:
         super().load_state_dict(state)
         self.replay.load_state_dict(state["replay"])
         self.steps = int(state["steps"])
+        self._window = collections.deque(state.get("window", []))
 
 
 class GreedyQ(_QAgent):

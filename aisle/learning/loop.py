@@ -168,6 +168,8 @@ class _Run:
         self.agent.observe(self.obs, action, reward, next_obs, float(terminated))
         self.obs, self.total_reward = next_obs, self.total_reward + reward
         self.done = terminated or truncated
+        if self.done and hasattr(self.agent, "end_episode"):  # an n-step agent closes its open rows
+            self.agent.end_episode()
 
     def end(self) -> dict:
         env, agent = self.env, self.agent
