@@ -57,8 +57,9 @@ learning:
   expert_dir: results/expert    # one expert file per scenario variant (aisle/learning/expert.py)
   workers: 2                    # processes for expert generation; its numbers do not depend on it
   episodes: 100                 # training episodes of every trained scheme (with settle_window: the least)
-  settle_window: null           # train on until the last N episodes' total EE lie within settle_tol of their mean
-  settle_tol: 0.01              #   (relative), or max_episodes; null: exactly `episodes` (docs/model.md)
+  settle_window: null           # train on until the last N greedy evaluations' total EE lie within settle_tol of their
+  settle_every: 10              #   mean (relative; one greedy episode every settle_every episodes), or max_episodes;
+  settle_tol: 0.01              #   null: exactly `episodes`, no evaluations (docs/model.md)
   max_episodes: 1000            # the cap when settling
   train_slots: null             # slots per training / expert episode (null: scenario.slots)
   train_start_xyz_m: null       # where training episodes start (null: scenario.start_xyz_m)
@@ -89,6 +90,14 @@ learning:
     climb_mps: 5.0              # vertical speed of the climb / descend moves
     loss: huber                 # TD loss: huber (smooth L1) | mse (CleanRL's)
     n_step: 1                   # returns over n steps before the bootstrap (1: one-step TD)
+  ddpg:                         # DDPG (TDQ-DDPG, TDQ's continuous half): actions in [-1, 1], CleanRL's DDPG defaults
+    lr_actor: 3.0e-4            # Adam, actor
+    lr_critic: 3.0e-4           # Adam, critic
+    tau: 0.005                  # soft target update after every update
+    noise_std: 0.1              # Gaussian exploration noise on the actor's output
+    learn_start: 0              # uniform random steps before learning (replay holds the expert's)
+    policy_frequency: 2         # critic updates per actor update
+    hidden: [64, 64]            # actor and critic hidden widths (ReLU)
 
 planning:                       # the trajectory-level scheme `planned` (aisle/planning.py)
   radius_m: 32.0                # radius of the fly-to-a-user-and-circle starts
@@ -109,6 +118,7 @@ experiments:                    # the figure pipeline (aisle/experiments/, docs/
       learning.expert_pairs: 160
       learning.episodes: 6
       learning.iq.learn_start: 40
+      learning.settle_every: 3
       planning.explore_iter: 4
       planning.rounds: 3
   readings:                     # constants the paper leaves ambiguous: every figure is made under each (docs/model.md)
@@ -120,28 +130,28 @@ experiments:                    # the figure pipeline (aisle/experiments/, docs/
 figures:                        # one section per figure: the schemes drawn, and each profile's sweep and seeds
                                 # (default_seeds: the training seeds at the default point, drawn as a spread)
   fig4_dataset_size:
-    schemes: [aisle, fsd, tdq, tps]
+    schemes: [aisle, fsd, tdq, tdq_ddpg, tps]
     line: upper_bound           # drawn as a line in every panel
     paper: {expert_pairs: [2000, 3000, 4000, 5000, 6000], seeds: [0], default_seeds: [0, 1, 2]}
     quick: {expert_pairs: [80, 160], seeds: [0], default_seeds: [0, 1, 2]}
   fig5_6_elements:
-    schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
+    schemes: [aisle, upper_bound, fsd, tdq, tdq_ddpg, tps, random, planned, circle, hover]
     paper: {elements: [50, 100, 150, 200, 250], seeds: [0], default_seeds: [0, 1, 2]}
     quick: {elements: [50, 100], seeds: [0], default_seeds: [0, 1, 2]}
   fig7_power:
-    schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
+    schemes: [aisle, upper_bound, fsd, tdq, tdq_ddpg, tps, random, planned, circle, hover]
     paper: {p_max_dbm: [20, 22, 24, 26, 28, 30], seeds: [0], default_seeds: [0, 1, 2]}
     quick: {p_max_dbm: [20, 30], seeds: [0], default_seeds: [0, 1, 2]}
   fig8_slots:                   # agents trained at the profile's T, evaluated over T slots (no time in the state)
-    schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
+    schemes: [aisle, upper_bound, fsd, tdq, tdq_ddpg, tps, random, planned, circle, hover]
     paper: {slots: [200, 400, 600, 800, 1000], seeds: [0], default_seeds: [0, 1, 2]}
     quick: {slots: [40, 80], seeds: [0], default_seeds: [0, 1, 2]}
   fig9_start:                   # agents trained from scenario.start_xyz_m, evaluated from each start
-    schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
+    schemes: [aisle, upper_bound, fsd, tdq, tdq_ddpg, tps, random, planned, circle, hover]
     paper: {starts: [[0, 0, 100], [0, 500, 100], [500, 0, 100], [500, 500, 100]], seeds: [0], default_seeds: [0, 1, 2]}
     quick: {starts: [[0, 0, 100], [500, 500, 100]], seeds: [0], default_seeds: [0, 1, 2]}
   trajectories:                 # the default point: every scheme's path
-    schemes: [aisle, upper_bound, fsd, tdq, tps, random, hover, planned]
+    schemes: [aisle, upper_bound, fsd, tdq, tdq_ddpg, tps, random, hover, circle, planned]
     paper: {seeds: [0]}
     quick: {seeds: [0]}
   qos:                          # what a per-user rate floor costs
@@ -149,11 +159,11 @@ figures:                        # one section per figure: the schemes drawn, and
     paper: {min_rate_bps_hz: [0.0, 0.0025, 0.005, 0.01, 0.02], seeds: [0]}
     quick: {min_rate_bps_hz: [0.0, 0.01], seeds: [0]}
   layouts:                      # the default point for other draws of the users (scenario.users_seed; 7 the default)
-    schemes: [aisle, upper_bound, fsd, tdq, tps, random, planned]
+    schemes: [aisle, upper_bound, fsd, tdq, tdq_ddpg, tps, random, planned, circle, hover]
     paper: {users_seeds: [7, 1, 2, 3, 4, 5, 6, 8, 9, 10], seeds: [0]}
     quick: {users_seeds: [7, 1, 2], seeds: [0]}
-  settling:                     # the default point's trained schemes trained on until they settle (learning.settle_tol,
-    schemes: [aisle, fsd, tdq, tps]   # window 20 or learning.settle_window), or to the cap, beside the fixed count
+  settling:                     # the default point's trained schemes trained on until their greedy evaluations settle
+    schemes: [aisle, fsd, tdq, tdq_ddpg, tps]   # (learning.settle_tol; window 5 or learning.settle_window), or to the cap
     paper: {max_episodes: [1000], seeds: [0]}
     quick: {max_episodes: [30], seeds: [0]}
   calibration:                  # the upper bound's claims over beta x sigma^2 x Z_min (not per reading: it sets beta)

@@ -7,10 +7,15 @@ aisle         IQ-Learn                     P2 (Dinkelbach + SCA)        P3, pena
 upper_bound   traversal (every one)        P2                           P3
 fsd           IQ-Learn                     P2                           order fixed at L0, powers
 tdq           DQN, joint with a move       the move set                 P3
+tdq_ddpg      DDPG: the actor's scores,    the actor: heading, speed,   P3
+              argmax per user              climb (continuous)
 tps           double DQN, joint, reward    the move set                 P3
               = sum rate
 random        uniform random               P2                           P3
 hover         traversal                    none: stays at L0            P3
+circle        traversal, for the move      the move set: to the user    P3
+                                           nearest L0, then an orbit
+                                           (:mod:`aisle.learning.circle`)
 planned       per slot, the best           all T positions at once      P3 (beyond the paper:
               (alternating with the        (:mod:`aisle.planning`)       issue 8)
               positions)
@@ -35,8 +40,10 @@ import torch
 
 from .config import SCHEMES, LearningConfig, PlanningConfig, Scenario, SchemeSpec
 from .learning.agents import DQN, GreedyQ, IQLearn
+from .learning.circle import CirclePlan
+from .learning.ddpg import DDPG, GreedyActor
 from .learning.env import UavEnv, move_set
-from .learning.expert import joint_transitions, load_or_generate
+from .learning.expert import continuous_transitions, joint_transitions, load_or_generate
 from .learning.log import settled, time_to_converge
 from .learning.loop import Training, greedy_episode, train, train_group
 from .model.episode import Episode
@@ -72,6 +79,7 @@ def make_env(spec: SchemeSpec, scenario: Scenario, lcfg: LearningConfig, cache=N
         time_feature=lcfg.time_feature,
         cache=cache,
         warm_start=lcfg.warm_start,
+        continuous=spec.motion == "continuous",
     )
 
 
@@ -92,8 +100,10 @@ class Trained:
     scheme : str
     seed : int
     q_state : dict
-        The Q-network's state dict (its greedy policy is the scheme's).
+        The Q-network's state dict (its greedy policy is the scheme's), or with ``policy_kind``
+        "actor" the DDPG actor's.
     obs_dim, n_actions : int
+        With an actor, ``n_actions`` is the action's dimension.
     hidden : tuple of int
     log : list of dict
         One line per training episode.
@@ -102,6 +112,7 @@ class Trained:
     expert : dict
         The expert data used (path, pairs, key, generation time).
     training_solver_failures : int
+    policy_kind : {"q", "actor"}
     """
 
     scheme: str
@@ -114,8 +125,12 @@ class Trained:
     train_wall_s: float | None
     expert: dict
     training_solver_failures: int
+    policy_kind: str = "q"
 
-    def policy(self) -> GreedyQ:
+    def policy(self):
+        """The greedy policy: argmax of the Q-network, or the DDPG actor's output."""
+        if self.policy_kind == "actor":
+            return GreedyActor.from_state(self.obs_dim, self.n_actions, self.hidden, self.q_state)
         return GreedyQ.from_state(self.obs_dim, self.n_actions, self.hidden, self.q_state)
 
 
@@ -161,6 +176,19 @@ def _prepare(name, scenario, lcfg, seed, expert=None, progress=False, cache=None
     }
     train_env = make_env(spec, train_sc, lcfg, cache=cache)
     obs_dim = train_env.observation_space.shape[0]
+    if spec.policy == "ddpg":
+        n_actions = int(train_env.action_space.shape[0])
+        agent = DDPG(
+            obs_dim,
+            n_actions,
+            continuous_transitions(expert, train_env),
+            lcfg.gamma,
+            lcfg.batch,
+            lcfg.ddpg,
+            capacity=len(expert) + lcfg.episodes * train_sc.slots,
+            generator=torch_gen,
+        )
+        return _Prepared(name, seed, train_env, agent, rng, expert_info, obs_dim, n_actions)
     n_actions = int(train_env.action_space.n)
     if spec.policy == "iq":
         iq = lcfg.iq
@@ -195,20 +223,29 @@ def _prepare(name, scenario, lcfg, seed, expert=None, progress=False, cache=None
 
 
 def _until(lcfg: LearningConfig):
-    """The stopping rule past ``learning.episodes`` (None: exactly that many)."""
+    """The stopping rule past ``learning.episodes`` (None: exactly that many): the greedy
+    evaluations settle."""
     if lcfg.settle_window is None:
         return None
-    return lambda log: settled(log, lcfg.settle_window, lcfg.settle_tol)
+    return lambda log: settled(log, lcfg.settle_window, lcfg.settle_tol, "greedy_ee")
+
+
+def _evaluate_every(lcfg: LearningConfig) -> int | None:
+    """Episodes between greedy evaluations: ``settle_every`` when settling, else none."""
+    return None if lcfg.settle_window is None else lcfg.settle_every
 
 
 def _trained(prep: _Prepared, lcfg: LearningConfig, log: list) -> Trained:
+    actor = isinstance(prep.agent, DDPG)
+    net = prep.agent.actor if actor else prep.agent.q
     return Trained(
         scheme=prep.name,
         seed=prep.seed,
-        q_state={k: v.clone() for k, v in prep.agent.q.state_dict().items()},
+        q_state={k: v.clone() for k, v in net.state_dict().items()},
         obs_dim=prep.obs_dim,
         n_actions=prep.n_actions,
-        hidden=tuple(lcfg.hidden),
+        hidden=tuple(lcfg.ddpg.hidden if actor else lcfg.hidden),
+        policy_kind="actor" if actor else "q",
         log=log,
         train_wall_s=float(log[-1]["wall_s"]) if log else 0.0,
         expert=prep.expert_info,
@@ -235,7 +272,7 @@ def train_scheme(
     Parameters
     ----------
     name : str
-        A trained scheme of :data:`SCHEMES` (aisle, fsd, tdq, tps).
+        A trained scheme of :data:`SCHEMES` (aisle, fsd, tdq, tdq_ddpg, tps).
     scenario : Scenario
         The run's scenario; training uses ``lcfg.train_scenario(scenario)``.
     expert : ExpertData, optional
@@ -265,6 +302,7 @@ def train_scheme(
         on_episode=on_episode,
         until=_until(lcfg),
         max_episodes=lcfg.max_episodes,
+        evaluate_every=_evaluate_every(lcfg),
     )
     return _trained(prep, lcfg, log)
 
@@ -283,7 +321,15 @@ def train_schemes(tasks: list) -> list[Trained]:
     lcfgs = [task[2] for task in tasks]
     logs = train_group(
         [
-            Training(p.env, p.agent, lc.episodes, p.rng, until=_until(lc), max_episodes=lc.max_episodes)
+            Training(
+                p.env,
+                p.agent,
+                lc.episodes,
+                p.rng,
+                until=_until(lc),
+                max_episodes=lc.max_episodes,
+                evaluate_every=_evaluate_every(lc),
+            )
             for p, lc in zip(preps, lcfgs, strict=True)
         ]
     )
@@ -304,7 +350,7 @@ def evaluate_scheme(
     """One evaluation episode of ``scenario.slots`` slots from ``scenario.start_xyz``.
 
     Trained schemes act greedily with ``trained``'s Q-network; the others by their rule (the
-    traversal, a uniform random association from the run's seed, hover, or the plan).
+    traversal, a uniform random association from the run's seed, hover, the circle, or the plan).
 
     Returns
     -------
@@ -331,9 +377,12 @@ def evaluate_scheme(
             from tqdm.auto import tqdm
 
             eval_env.reset()
+            circle = CirclePlan(eval_env) if spec.policy == "circle" else None
             for _ in tqdm(range(scenario.slots), desc="evaluate", unit="slot", disable=not progress, leave=False):
                 if spec.policy in ("traversal", "plan"):  # the plan starts from the greedy run
                     action = eval_env.expert_action()
+                elif circle is not None:
+                    action = circle.action(eval_env)
                 else:
                     action = int(rng.integers(eval_env.action_space.n))
                 eval_env.step(action)

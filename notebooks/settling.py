@@ -17,13 +17,15 @@
 #
 # Every figure trains each learned scheme for a fixed count (`learning.episodes`, the paper's 100).
 # A comparison with a baseline that has not settled is not a comparison, so here each trained scheme
-# runs the default point again, trained on past the fixed count until its last `settle_window`
-# (20) training episodes lie within `learning.settle_tol` (1 %) of their mean, or to the cap of
-# `figures.settling` (`learning.settle_window` and `max_episodes`; docs/model.md). The figure shows
-# the curves, the episodes each needed, and the greedy evaluation after the fixed count and after
-# settling; a hatched bar marks a training that had not settled when it stopped. The rule reads the
-# training episodes themselves: TDQ's and TPS's keep their ε-greedy exploration (ε = 0.05 at the
-# end), so their curves stay noisier than the 1 % band whatever their greedy policy does.
+# runs the default point again: its greedy policy is evaluated every `learning.settle_every` (10)
+# training episodes, and it trains on past the fixed count until its last `settle_window` (5)
+# evaluations lie within `learning.settle_tol` (1 %) of their mean, or to the cap of
+# `figures.settling` (`max_episodes`; docs/model.md). The figure shows the evaluations over the
+# training curves, the episodes each needed, and the greedy evaluation after the fixed count and
+# after settling; a hatched bar marks a training whose evaluations had not settled when it stopped.
+# The rule reads greedy evaluations, not the training curve: TDQ's and TPS's behaviour keeps ε = 0.05
+# to the end and DDPG's its noise, so their training curves stay noisier than a 1 % band whatever
+# their greedy policy does.
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
@@ -48,7 +50,10 @@ capped = [p for p in points_of if p.x is not None]
 assert capped, "figures.settling: give at least one cap in max_episodes"
 lcfg = resolve(raw, profile, capped[0]).lcfg
 fixed = resolve(raw, profile, points_of[0]).lcfg.episodes
-print(f"fixed count {fixed}; settled: window {lcfg.settle_window}, tolerance {lcfg.settle_tol:g}, cap {lcfg.max_episodes}")
+print(
+    f"fixed count {fixed}; settled: {lcfg.settle_window} greedy evaluations (one every {lcfg.settle_every} "
+    f"episodes) within {lcfg.settle_tol:g}, cap {lcfg.max_episodes}"
+)
 
 # %%
 curves, points = F.settling_data(runs, lcfg.settle_window, lcfg.settle_tol, reading)

@@ -155,3 +155,22 @@ def test_the_readme_claims_table_quotes_the_generated_numbers():
                 assert any(f"{float(g):.{digits}f}" == t for g in generated), (reading, t)
             checked += 1
     assert checked >= 25
+
+
+def test_the_floors_row_counts_the_seeds_above_each_floor():
+    """Oracle: a hand-written Fig. 5 table, the default point (the element count with the most
+    seeds) read off it, and the seeds above circle and hover counted by hand."""
+    import pandas as pd
+
+    from aisle.experiments.claims import _floors
+
+    rows = [(50, "circle", 0, 9.0), (50, "tdq", 0, 1.0)]  # another element count: not the default point
+    rows += [(100, "circle", 0, 2.0), (100, "hover", 0, 0.5)]
+    rows += [(100, "tdq", s, ee) for s, ee in enumerate((2.5, 1.0, 0.4))]
+    rows += [(100, "aisle", s, ee) for s, ee in enumerate((3.0, 2.1, 2.2))]
+    f5 = pd.DataFrame(rows, columns=["x", "scheme", "seed", "total_ee"])
+    claim, figure, paper, ours, note = _floors(f5)
+    assert ours == "AISLE 3/3 above circle, 3/3 above hover; TDQ 1/3 above circle, 2/3 above hover"
+    assert "circle 2, hover 0.5" in note and "Below circle in some seed: TDQ (mean 1.3)" in note
+    assert "AISLE (" not in note
+    assert _floors(f5[f5.scheme != "hover"]) is None

@@ -402,9 +402,9 @@ def test_the_default_point_runs_every_default_seed_once():
         for p in points:
             seeds.setdefault((p.scheme, json.dumps(p.x)), set()).add(p.seed)
         many = {k for k, v in seeds.items() if len(v) > 1}
-        assert {s for s, _ in many} == {"aisle", "fsd", "tdq", "tps", "random"} & set(raw["figures"][fig]["schemes"]), (
-            fig
-        )
+        assert {s for s, _ in many} == {"aisle", "fsd", "tdq", "tdq_ddpg", "tps", "random"} & set(
+            raw["figures"][fig]["schemes"]
+        ), fig
         assert len({x for _, x in many}) == 1, fig  # one sweep value: the default
         assert all(seeds[k] == set(want) for k in many)
     for seed in (1, 2):  # each extra seed of a trained scheme: one run shared by every figure

@@ -41,6 +41,8 @@ def test_each_claim_counts_the_layouts_where_it_holds():
         2: {"aisle": 1.0, "fsd": 2.0, "tdq": 1.5, "tps": 1.6, "upper_bound": 1.0, "random": 0.5, "planned": 1.0},
         3: {"aisle": 3.0, "fsd": 1.0, "tdq": 0.9, "tps": 0.1, "upper_bound": 3.1, "random": 1.0, "planned": 2.9},
     }
+    for layout, ddpg, circle in ((1, 1.2, 1.0), (2, 1.9, 1.55), (3, 0.5, 2.5)):
+        layouts[layout] |= {"tdq_ddpg": ddpg, "circle": circle}
     got = layout_claims(_table(layouts)).set_index("claim")
     want = {  # by hand, from the table above
         "AISLE > FSD": 2,  # layouts 1, 3
@@ -49,6 +51,11 @@ def test_each_claim_counts_the_layouts_where_it_holds():
         "AISLE within 0.8 % of the upper bound (1 %)": 2,  # 1 (0.5 %), 2 (0 %); not 3 (3.2 %)
         "AISLE > random (beyond the paper)": 2,
         "the upper bound bounds planned (beyond the paper)": 2,  # 2 (equal), 3
+        "FSD ≈ TDQ-DDPG (within 10 %; TDQ's continuous half)": 1,  # 2 (5 %); not 1 (17 %), 3
+        "TDQ > circle (beyond the paper: a floor in its own move set)": 0,  # 0.95 < 1, 1.5 < 1.55, 0.9 < 2.5
+        "TDQ-DDPG > circle (beyond the paper)": 2,  # 1, 2
+        "TPS > circle (beyond the paper: a floor in its own move set)": 1,  # 2 (1.6 > 1.55)
+        "AISLE > circle (beyond the paper)": 2,  # 1, 3
     }
     assert set(got.index) == set(ORDERINGS)
     for claim, k in want.items():

@@ -722,7 +722,9 @@ def test_trainings_in_lock_step_get_the_bits_each_gets_alone(env, monkeypatch):
     from aisle.learning.loop import Training, train_group
 
     def options(settle):
-        return {"until": (lambda log: settled(log, 3, 0.5)), "max_episodes": 40} if settle else {}
+        if not settle:
+            return {}
+        return {"until": (lambda log: settled(log, 3, 0.5, "greedy_ee")), "max_episodes": 40, "evaluate_every": 2}
 
     alone = []
     for kind, seed, episodes, settle in LOCKSTEP:

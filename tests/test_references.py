@@ -8,7 +8,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from aisle.learning.references import CLEANRL_DQN, GRID_DQN, Grid, dqn_run
+from aisle.learning.references import CLEANRL_DQN, GRID_DQN, Grid, ddpg_run, dqn_run
 
 
 def _greedy_path(agent, env) -> tuple[int, bool]:
@@ -50,3 +50,15 @@ def test_dqn_and_double_dqn_reach_the_published_cartpole_return(double):
     best = [max(v for _, v in r["curve"]) for r in runs]
     assert sum(b >= 475 for b in best) >= 3, best
     assert all(len(r["curve"]) == 10 for r in runs) and np.isfinite(best).all()
+
+
+@pytest.mark.rl_reference
+def test_ddpg_reaches_the_zoo_pendulum_return():
+    """RL Baselines3 Zoo's DDPG on Pendulum-v1 (its hyperparameters: lr 1e-3, gamma 0.98, batch
+    256, a 400-300 network, tau 0.005, Gaussian noise 0.1, 10k random steps first) reports a mean
+    return of about -150 at 20k steps (the Zoo's benchmark table). Here: the deterministic actor's
+    mean over 10 episodes after 20k steps at least -250 in at least 3 of 5 seeds
+    (benchmarks/references_ddpg.json has the curves)."""
+    finals = [ddpg_run(lambda: gym.make("Pendulum-v1"), s, 20_000)["mean"] for s in range(5)]
+    assert sum(m >= -250 for m in finals) >= 3, finals
+    assert np.isfinite(finals).all()

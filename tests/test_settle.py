@@ -6,6 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from aisle.config import SCHEMES
 from aisle.learning.log import settled, time_to_converge
 from aisle.learning.loop import train
 
@@ -17,6 +18,11 @@ def test_settled_is_the_last_window_inside_the_band():
     assert not settled(log[:2], 3, 0.5)  # fewer episodes than the window
     # the retrospective rule dates the same band from its start (last 3 episodes' mean, 1 %)
     assert time_to_converge(log, tol=0.01, last=3)[0] == 2
+    # on the greedy evaluations: only the finite values count (NaN: no evaluation that episode)
+    nan = float("nan")
+    greedy = [{"greedy_ee": v} for v in (5.0, nan, 2.0, nan, 3.0, nan, 3.01, 2.99, nan)]
+    assert settled(greedy, 3, 0.01, "greedy_ee") and not settled(greedy, 4, 0.01, "greedy_ee")
+    assert not settled(greedy[:2], 2, 10.0, "greedy_ee")  # one evaluation only
 
 
 class _Scripted:
@@ -105,19 +111,29 @@ def test_a_scheme_trains_until_settled(tiny):
     or at the cap."""
     import dataclasses
 
-    from aisle.schemes import train_scheme
+    from aisle.learning.loop import greedy_episode
+    from aisle.schemes import make_env, train_scheme
 
     raw, scenario, lcfg = tiny
-    cfg = dataclasses.replace(lcfg, settle_window=2, settle_tol=0.05, max_episodes=12)
+    cfg = dataclasses.replace(lcfg, settle_window=2, settle_every=2, settle_tol=0.05, max_episodes=12)
     tr = train_scheme("aisle", scenario, cfg, 0)
     assert cfg.episodes <= len(tr.log) <= 12
-    assert settled(tr.log, 2, 0.05) or len(tr.log) == 12
-    if len(tr.log) > cfg.episodes:  # it went on because the episodes before were not settled
-        assert not settled(tr.log[:-1], 2, 0.05)
+    assert settled(tr.log, 2, 0.05, "greedy_ee") or len(tr.log) == 12
+    if len(tr.log) > cfg.episodes:  # it went on because the evaluations before were not settled
+        assert not settled(tr.log[:-1], 2, 0.05, "greedy_ee")
+    evaluated = [row["episode"] for row in tr.log if np.isfinite(row["greedy_ee"])]
+    assert evaluated == list(range(1, len(tr.log), 2))  # after every second episode
+    if len(tr.log) % 2 == 0:  # the last evaluation is of the final weights: the evaluation episode's own
+        env = make_env(SCHEMES["aisle"], cfg.train_scenario(scenario), cfg)
+        assert tr.log[-1]["greedy_ee"] == greedy_episode(env, tr.policy())
+    # without settling, no evaluations
+    plain = train_scheme("aisle", scenario, lcfg, 0)
+    assert all(np.isnan(row["greedy_ee"]) for row in plain.log)
 
 
 def _store_point(root, figure, scheme, x, key, ees, reading="r"):
-    """One point of a hand-written run store: its training curve and its evaluation summary."""
+    """One point of a hand-written run store: its training curve (each episode's greedy
+    evaluation the same number) and its evaluation summary."""
     import csv
 
     from aisle.files import write_record
@@ -125,8 +141,8 @@ def _store_point(root, figure, scheme, x, key, ees, reading="r"):
     (root / "train" / key).mkdir(parents=True)
     with open(root / "train" / key / "training.csv", "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["episode", "total_ee"])
-        w.writerows([i, ee] for i, ee in enumerate(ees))
+        w.writerow(["episode", "total_ee", "greedy_ee"])
+        w.writerows([i, ee - 0.5, ee] for i, ee in enumerate(ees))
     (root / "eval" / key).mkdir(parents=True)
     summary = {"total_ee": 10.0 * len(ees), "avg_effective_throughput": 1.0, "converge_episode": None}
     summary |= {"training_episodes": len(ees), "solver_failures": 0, "constraint_violations": 0, "slots": 5}
@@ -137,7 +153,8 @@ def _store_point(root, figure, scheme, x, key, ees, reading="r"):
 
 def test_the_settling_figure_tells_an_early_stop_from_a_cap(tmp_path):
     """Oracle: curves written by hand, each run's label, cap, length and settledness (window 3,
-    tolerance 1 %) read off them."""
+    tolerance 1 %, on the greedy evaluations: the training curve 0.5 below them would not settle)
+    read off them."""
     import json
 
     from aisle.experiments.figures import settling_data
@@ -164,4 +181,4 @@ def test_the_settling_figure_tells_an_early_stop_from_a_cap(tmp_path):
         ("tdq", "settled"): 6,
         ("tps", "settled"): 8,
     }
-    assert 99.0 not in set(curves.total_ee)  # the other figure's and reading's curves are not in
+    assert 99.0 not in set(curves.greedy_ee)  # the other figure's and reading's curves are not in

@@ -551,10 +551,12 @@ def layouts_figure(df, reference: str = "planned"):
 
 
 def settling_figure(curves, points, fixed_episodes: int):
-    """Trained schemes until they settle: (a) each scheme's training curve under the cap (the fixed
-    count dotted, a marker where each stopped); (b) the greedy evaluation's total EE after the
-    fixed count and after settling, side by side (hatched: the training had not settled).
-    ``curves`` and ``points`` as :func:`aisle.experiments.figures.settling_data` returns them."""
+    """Trained schemes until they settle: (a) each scheme's greedy evaluations during training
+    (markers on a line; the rule judges these) over its training curve (thin, the exploring
+    policy's), under the cap (the fixed count dotted, a large marker where each stopped); (b) the
+    greedy evaluation's total EE after the fixed count and after settling, side by side (hatched:
+    the training had not settled). ``curves`` and ``points`` as
+    :func:`aisle.experiments.figures.settling_data` returns them."""
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.6), constrained_layout=True)
@@ -564,10 +566,16 @@ def settling_figure(curves, points, fixed_episodes: int):
         st = scheme_style(scheme, line=False)
         c = curves[(curves.scheme == scheme) & (curves.run == "settled")]
         for _seed, g in c.groupby("seed"):
-            ax.plot(g.episode, g.total_ee, color=st["color"], lw=1.0, label=st["label"])
+            ax.plot(g.episode, g.total_ee, color=st["color"], lw=0.6, alpha=0.35)
+            e = g[np.isfinite(g.greedy_ee)] if "greedy_ee" in g else g.iloc[:0]
+            ax.plot(e.episode, e.greedy_ee, color=st["color"], lw=1.2, marker=st["marker"], ms=3, label=st["label"])
             ax.plot(g.episode.iloc[-1], g.total_ee.iloc[-1], ls="none", marker=st["marker"], color=st["color"], ms=7)
     ax.axvline(fixed_episodes - 1, color="0.4", ls=":", lw=1.0, label=f"the figures' fixed count ({fixed_episodes})")
-    ax.set(xlabel="training episode", ylabel="total EE (bit/J/Hz)", title="(a) training until settled (marker: stop)")
+    ax.set(
+        xlabel="training episode",
+        ylabel="total EE (bit/J/Hz)",
+        title="(a) greedy evaluations (markers) over the training curve (thin)",
+    )
     ax.grid(alpha=0.3)
     ax = axes[1]
     width = 0.38

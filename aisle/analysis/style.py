@@ -47,9 +47,11 @@ SCHEME_STYLE = {
     "upper_bound": Style("k", "s", "upper bound (per-slot greedy)", "upper bound", hollow=True),
     "fsd": Style("tab:blue", "^", "FSD", "FSD"),
     "tdq": Style("tab:green", "v", "TDQ", "TDQ"),
+    "tdq_ddpg": Style("tab:pink", "<", "TDQ (DDPG)", "TDQ-DDPG"),
     "tps": Style("tab:purple", "D", "TPS", "TPS"),
     "random": Style("tab:gray", "x", "random association", "random"),
-    "hover": Style("tab:brown", "+", "hover", "hover"),
+    "hover": Style("tab:brown", "+", "hover", "hover", hollow=True),
+    "circle": Style("tab:olive", "P", "circle (fixed plan in the move set)", "circle", hollow=True),
     "planned": Style("tab:orange", "*", "planned (whole trajectory)", "planned", hollow=True),
 }
 #: Display names.

@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from .fields import ParamError, Section
-from .learning import DQNConfig, IQConfig, LearningConfig
+from .learning import DDPGConfig, DQNConfig, IQConfig, LearningConfig
 from .loading import SECTIONS, apply_overrides, load_params, parse_override, yaml_value
 from .planning import PlanningConfig
 from .scenario import Scenario, db_to_linear, dbm_to_w, w_to_dbm
@@ -38,6 +38,7 @@ __all__ = [
     "LearningConfig",
     "IQConfig",
     "DQNConfig",
+    "DDPGConfig",
     "PlanningConfig",
     "Configs",
     "load_configs",

@@ -25,7 +25,7 @@ from .fields import (
 )
 from .scenario import Scenario
 
-__all__ = ["LearningConfig", "IQConfig", "DQNConfig"]
+__all__ = ["LearningConfig", "IQConfig", "DQNConfig", "DDPGConfig"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -108,6 +108,36 @@ class DQNConfig(Section):
 
 
 @dataclasses.dataclass(frozen=True)
+class DDPGConfig(Section):
+    """DDPG (Lillicrap et al. 2016), the continuous half of TDQ's reference: ``learning.ddpg``.
+
+    Attributes
+    ----------
+    lr_actor, lr_critic : float
+        Adam learning rates.
+    tau : float
+        Soft target update: target <- tau online + (1 - tau) target, after every update.
+    noise_std : float
+        Gaussian exploration noise on the actor's output (actions in [-1, 1]).
+    learn_start : int
+        Steps of uniform random actions (and no updates) before learning (the replay already holds
+        the expert's transitions when it has them).
+    policy_frequency : int
+        Critic updates per actor update (CleanRL's; 1 in DDPG, 2 in TD3).
+    hidden : tuple of int
+        Hidden widths of the actor and of the critic (ReLU).
+    """
+
+    lr_actor: float = param(POSITIVE)
+    lr_critic: float = param(POSITIVE)
+    tau: float = param(PROBABILITY)
+    noise_std: float = param(NONNEG)
+    learn_start: int = param(Integer(0))
+    policy_frequency: int = param(Integer(1))
+    hidden: tuple = param(Integers(1))
+
+
+@dataclasses.dataclass(frozen=True)
 class LearningConfig(Section):
     """Every learning hyperparameter (``learning:`` in params.yaml).
 
@@ -148,13 +178,16 @@ class LearningConfig(Section):
         same size.
     checkpoint_every : int
         Episodes between checkpoints.
-    settle_window, settle_tol, max_episodes :
-        With ``settle_window`` set, training goes on past ``episodes`` until the last
-        ``settle_window`` episodes' total EE lie within ``settle_tol`` (relative) of their mean
-        (:func:`aisle.learning.log.settled`), or ``max_episodes`` episodes; the exploration
-        schedule keeps the length of ``episodes``. None: exactly ``episodes``.
+    settle_window, settle_every, settle_tol, max_episodes :
+        With ``settle_window`` set, the greedy policy is evaluated every ``settle_every`` training
+        episodes (one greedy episode from the training start) and training goes on past
+        ``episodes`` until the last ``settle_window`` evaluations' total EE lie within
+        ``settle_tol`` (relative) of their mean (:func:`aisle.learning.log.settled`), or
+        ``max_episodes`` episodes; the exploration schedule keeps the length of ``episodes``.
+        None: exactly ``episodes``, no evaluations.
     iq : IQConfig
     dqn : DQNConfig
+    ddpg : DDPGConfig
     """
 
     expert_sizes: tuple = param(Integers(1))
@@ -164,6 +197,7 @@ class LearningConfig(Section):
     workers: int = param(Integer(1))
     episodes: int = param(Integer(1))
     settle_window: int | None = param(Optional(Integer(2)))
+    settle_every: int = param(Integer(1))
     settle_tol: float = param(POSITIVE)
     max_episodes: int = param(Integer(1))
     train_slots: int | None = param(Optional(Integer(1)))
@@ -177,6 +211,7 @@ class LearningConfig(Section):
     checkpoint_every: int = param(Integer(1))
     iq: IQConfig = param(IQConfig)
     dqn: DQNConfig = param(DQNConfig)
+    ddpg: DDPGConfig = param(DDPGConfig)
 
     def check(self, key: str) -> None:
         if self.batch < 2:

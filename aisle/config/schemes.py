@@ -18,8 +18,8 @@ class SchemeSpec:
     Attributes
     ----------
     name : str
-    policy : {"iq", "dqn", "double_dqn", "traversal", "random", "plan"}
-    motion : {"p2", "moves", "hover"}
+    policy : {"iq", "dqn", "double_dqn", "ddpg", "traversal", "random", "plan", "circle"}
+    motion : {"p2", "moves", "hover", "continuous"}
     reward : {"ee", "sum_rate"}
     fix_order : bool
         FSD's fixed decoding order.
@@ -33,7 +33,7 @@ class SchemeSpec:
 
     @property
     def trained(self) -> bool:
-        return self.policy in ("iq", "dqn", "double_dqn")
+        return self.policy in ("iq", "dqn", "double_dqn", "ddpg")
 
 
 SCHEMES: dict[str, SchemeSpec] = {
@@ -43,9 +43,11 @@ SCHEMES: dict[str, SchemeSpec] = {
         SchemeSpec("upper_bound", "traversal", "p2"),
         SchemeSpec("fsd", "iq", "p2", fix_order=True),
         SchemeSpec("tdq", "dqn", "moves"),
+        SchemeSpec("tdq_ddpg", "ddpg", "continuous"),
         SchemeSpec("tps", "double_dqn", "moves", reward="sum_rate"),
         SchemeSpec("random", "random", "p2"),
         SchemeSpec("hover", "traversal", "hover"),
+        SchemeSpec("circle", "circle", "moves"),
         SchemeSpec("planned", "plan", "p2"),
     )
 }

@@ -56,6 +56,47 @@ def _num(x: float) -> str:
     return f"{x:g}"
 
 
+_LEARNED = ["aisle", "fsd", "tdq", "tdq_ddpg", "tps"]
+
+
+def _floors(f5: pd.DataFrame):
+    """The floors row: at the default point (the element count with the most seeds, Fig. 5's
+    ``default_seeds``), how many training seeds of each learned scheme beat ``circle`` and
+    ``hover`` (both deterministic); None without both floors there."""
+    if not {"circle", "hover"} <= set(f5.scheme):
+        return None
+    x = f5.groupby("x").seed.nunique().idxmax()
+    g = f5[f5.x == x]
+    floor = {s: float(g[g.scheme == s].total_ee.iloc[0]) for s in ("circle", "hover")}
+    parts, below = [], []
+    for s in _LEARNED:
+        ee = g[g.scheme == s].total_ee.to_numpy()
+        if len(ee) == 0:
+            continue
+        n_c, n_h = int(np.sum(ee > floor["circle"])), int(np.sum(ee > floor["hover"]))
+        parts.append(f"{_NAMES[s]} {n_c}/{len(ee)} above circle, {n_h}/{len(ee)} above hover")
+        if n_c < len(ee):
+            below.append(f"{_NAMES[s]} (mean {ee.mean():.3g})")
+    note = (
+        f"At {_num(x)}² elements: circle {floor['circle']:.3g}, hover {floor['hover']:.3g} bit/J/Hz. circle flies "
+        "to the user nearest the start in TDQ's and TPS's own move set, descends to Z_min and orbits at the "
+        "power-minimising speed, the association chosen each slot as the traversal does (aisle/learning/circle.py). "
+    )
+    note += (
+        "Below circle in some seed: " + ", ".join(below) + ": a learned scheme there does worse than a plan it "
+        "can represent (TDQ, TPS) or than the simplest flight (docs/model.md, floors)."
+        if below
+        else "Every learned scheme beats both floors in every seed."
+    )
+    return (
+        "learned schemes above the floors circle and hover (beyond the paper)",
+        "5, trajectories",
+        "-",
+        "; ".join(parts),
+        note,
+    )
+
+
 def claims_table(figures_dir: str | Path) -> pd.DataFrame:
     """The claims table (columns claim, figure, paper, ours, note); every number in a note is read
     from the figures' CSVs and metrics. A claim whose points or schemes the figures lack is left out."""
@@ -283,6 +324,10 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             if ratio > 1
             else "The trajectory-level plan does not beat the per-slot greedy run here.",
         )
+    # the floors: the fixed circle plan and hover, against every seed of each learned scheme
+    floors = _floors(pd.read_csv(d / "fig5_6_elements.csv"))
+    if floors is not None:
+        add(*floors)
     # the ordering once every trained scheme has trained until it settled (the settling figure)
     if (d / "settling.csv").is_file():
         st = pd.read_csv(d / "settling.csv")

@@ -154,9 +154,17 @@ def sweep_data(runs_dir: str | Path, figure: str, reading: str | None = None) ->
 
 
 def training_curve(runs_dir: Path, train_key: str) -> list[dict]:
-    """A stored training's curve: one {episode, total_ee} per training episode."""
+    """A stored training's curve: one {episode, total_ee, greedy_ee} per training episode
+    (``greedy_ee`` NaN where no greedy evaluation was made)."""
     with open(Path(runs_dir) / "train" / train_key / "training.csv", newline="") as fh:
-        return [{"episode": int(row["episode"]), "total_ee": float(row["total_ee"])} for row in csv.DictReader(fh)]
+        return [
+            {
+                "episode": int(row["episode"]),
+                "total_ee": float(row["total_ee"]),
+                "greedy_ee": float(row.get("greedy_ee") or "nan"),
+            }
+            for row in csv.DictReader(fh)
+        ]
 
 
 def fig4_data(runs_dir: str | Path, reading: str | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
@@ -178,7 +186,13 @@ def fig4_data(runs_dir: str | Path, reading: str | None = None) -> tuple[pd.Data
     curves = []
     for _, r in df[df.train_key.notna()].iterrows():
         curves += [
-            {"scheme": r.scheme, "expert_pairs": r.x, "seed": r.seed, **row}
+            {
+                "scheme": r.scheme,
+                "expert_pairs": r.x,
+                "seed": r.seed,
+                "episode": row["episode"],
+                "total_ee": row["total_ee"],
+            }
             for row in training_curve(runs_dir, r.train_key)
         ]
     points = df.rename(columns={"x": "expert_pairs"})[
@@ -189,15 +203,16 @@ def fig4_data(runs_dir: str | Path, reading: str | None = None) -> tuple[pd.Data
 
 def settling_data(runs_dir: str | Path, window: int, tol: float, reading: str | None = None):
     """The settling figure: each trained scheme at the default point trained for the fixed count
-    (``learning.episodes``) and until it settled (or the cap), its training curve and its greedy
-    evaluation. ``settled``: the last ``window`` training episodes lie within ``tol`` of their
-    mean (:func:`aisle.learning.log.settled`, the rule that stops the capped training), checked on
-    each run's own curve.
+    (``learning.episodes``) and until it settled (or the cap), its training curve, the greedy
+    evaluations made during training, and its final greedy evaluation. ``settled``: the last
+    ``window`` greedy evaluations lie within ``tol`` of their mean (:func:`aisle.learning.log.settled`
+    on ``greedy_ee``, the rule that stops the capped training), checked on each run's own log.
 
     Returns
     -------
     curves : DataFrame
-        scheme, run ("fixed" or "settled"), seed, episode, total_ee.
+        scheme, run ("fixed" or "settled"), seed, episode, total_ee, greedy_ee (NaN between
+        evaluations).
     points : DataFrame
         scheme, run, seed, cap (None for the fixed count), training_episodes, settled, total_ee.
     """
@@ -219,7 +234,7 @@ def settling_data(runs_dir: str | Path, window: int, tol: float, reading: str | 
                 "seed": r.seed,
                 "cap": None if fixed else int(r.x),
                 "training_episodes": int(r.training_episodes),
-                "settled": settled(log, window, tol),
+                "settled": settled(log, window, tol, "greedy_ee"),
                 "total_ee": r.total_ee,
             }
         )

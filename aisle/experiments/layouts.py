@@ -45,6 +45,20 @@ ORDERINGS = {
         ("planned", "upper_bound"),
         lambda e: e["planned"] <= e["upper_bound"],
     ),
+    "FSD ≈ TDQ-DDPG (within 10 %; TDQ's continuous half)": (
+        ("fsd", "tdq_ddpg"),
+        lambda e: abs(e["fsd"] - e["tdq_ddpg"]) <= 0.1 * max(e["fsd"], e["tdq_ddpg"]),
+    ),
+    "TDQ > circle (beyond the paper: a floor in its own move set)": (
+        ("tdq", "circle"),
+        lambda e: e["tdq"] > e["circle"],
+    ),
+    "TDQ-DDPG > circle (beyond the paper)": (("tdq_ddpg", "circle"), lambda e: e["tdq_ddpg"] > e["circle"]),
+    "TPS > circle (beyond the paper: a floor in its own move set)": (
+        ("tps", "circle"),
+        lambda e: e["tps"] > e["circle"],
+    ),
+    "AISLE > circle (beyond the paper)": (("aisle", "circle"), lambda e: e["aisle"] > e["circle"]),
 }
 
 

@@ -18,8 +18,9 @@ fig9_start          ``scenario.start_xyz_m = x``, ``learning.train_start_xyz_m``
 trajectories        nothing (the default point)
 qos                 ``noma.min_rate_bps_hz = x``
 layouts             ``scenario.users_seed = x`` (the default point for another draw of the users)
-settling            ``learning.settle_window`` = 20 (or params.yaml's), ``learning.max_episodes = x``:
-                    trained until settled or x episodes, beside the default point (its fixed count)
+settling            ``learning.settle_window`` = 5 (or params.yaml's), ``learning.max_episodes = x``:
+                    trained until the last 5 greedy evaluations (one every ``learning.settle_every``
+                    episodes) settle, or x episodes, beside the default point (its fixed count)
 calibration         x = {beta, noise_dbm, z_min_m, elements, p_max_dbm}: each its parameter
 ==================  =====================================================================
 
@@ -80,8 +81,9 @@ FIGURES = {
 }
 #: figures whose points include the default point beside their sweep (the sweep does not hold it)
 WITH_DEFAULT = ("settling",)
-#: the settling figure's window (episodes) where ``learning.settle_window`` is null
-SETTLE_WINDOW = 20
+#: the settling figure's window (greedy evaluations, one every ``learning.settle_every`` episodes)
+#: where ``learning.settle_window`` is null
+SETTLE_WINDOW = 5
 
 
 @dataclasses.dataclass(frozen=True)

@@ -13,7 +13,7 @@ together in one worker, :func:`aisle.schemes.train_schemes`, which changes no tr
 then evaluations (one per evaluation key), both in parallel
 (:func:`aisle.experiments.executor.parallel_map`). The store, ``results/<profile>/runs/``:
 
-- ``train/<key>/``: ``q.pt`` (the Q-network), ``training.csv``, ``trained.json``;
+- ``train/<key>/``: ``q.pt`` (the Q-network, or the DDPG actor), ``training.csv``, ``trained.json``;
 - ``eval/<key>/``: ``slots.csv`` and ``summary.json`` (the schema of ``aisle run``);
 - beside a file, its wall-clock times (``summary.timing.json``: :func:`aisle.results.write_record`),
   which DVC does not hash: a rerun writes every other file byte for byte the same;
@@ -117,6 +117,7 @@ class Store:
                 "obs_dim": tr.obs_dim,
                 "n_actions": tr.n_actions,
                 "hidden": list(tr.hidden),
+                "policy_kind": tr.policy_kind,
                 "train_wall_s": tr.train_wall_s,
                 "converge_episode": conv_ep,
                 "converge_wall_s": conv_wall,
@@ -152,6 +153,7 @@ class Store:
             train_wall_s=meta.get("train_wall_s"),
             expert=meta["expert"],
             training_solver_failures=meta["training_solver_failures"],
+            policy_kind=meta.get("policy_kind", "q"),
         )
 
     def prune(self, train_keys: set, eval_keys: set) -> int:

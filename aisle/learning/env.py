@@ -11,6 +11,11 @@ Two kinds of motion share one class:
 - ``moves`` an array of displacements (TDQ, TPS, hover): an action is a pair (association, move),
   index ``assoc * M + move``; the position is the move (clipped to the area and to C6), P3 alone
   runs there (:func:`aisle.slot.run.run_fixed_slot`).
+- ``continuous=True`` (TDQ's DDPG, ``tdq_ddpg``): an action is a vector in [-1, 1]^(3 + N S):
+  heading, horizontal speed and climb (within C4-C6, :meth:`UavEnv.continuous_target`), then one
+  score per user and IRS; the association is the allowed one of the highest total score (each
+  user's highest-scoring IRS when C3 does not bind; :meth:`UavEnv.continuous_association`). P3
+  alone runs at the position, as with moves.
 
 Rewards are scaled (``reward_scale``) so that Q values are O(1): the slot EE is ~1e-3 bit/J/Hz
 here. Without ``time_feature`` the state holds no time, so the end of an episode is a truncation
@@ -32,12 +37,13 @@ import numpy as np
 from ..config import Scenario
 from ..model.associations import all_associations, best_index
 from ..model.channel import composite_gain
+from ..model.decide import argmax_tied
 from ..model.energy import flight_power, min_power_speed
 from ..model.noma import order_by_gain
 from ..slot.pool import SlotJob
 from ..slot.run import SlotRecord
 
-__all__ = ["UavEnv", "normalise_position", "move_set", "HEADINGS"]
+__all__ = ["UavEnv", "normalise_position", "move_set", "move_index", "HEADINGS"]
 
 #: Horizontal headings of the move set (rad).
 HEADINGS = np.arange(8) * (np.pi / 4)
@@ -74,6 +80,14 @@ def move_set(scenario: Scenario, climb_mps: float) -> np.ndarray:
     return np.array(out)
 
 
+def move_index(heading: int, fast: bool, vertical: int) -> int:
+    """Index in :func:`move_set` of heading ``heading`` (into :data:`HEADINGS`), at V_max if
+    ``fast`` else the power-minimising speed, climbing (``vertical`` 0), level (1) or descending (2)."""
+    if not 0 <= heading < len(HEADINGS) or vertical not in (0, 1, 2):
+        raise ValueError(f"heading, vertical: must lie in [0, 8) and {{0, 1, 2}} (got {heading}, {vertical})")
+    return (heading * 2 + int(bool(fast))) * 3 + vertical
+
+
 class UavEnv(gym.Env):
     """One UAV, T slots, an association (and, with ``moves``, a move) per slot.
 
@@ -107,6 +121,8 @@ class UavEnv(gym.Env):
         paper's initial point (``learning.warm_start``): an action evaluated at the last state starts
         from its own solution there (in the traversal, every association from its own), any other
         from the solution taken.
+    continuous : bool
+        Continuous actions (see the module docstring); ``moves`` must then be None.
     """
 
     metadata = {"render_modes": []}
@@ -124,9 +140,13 @@ class UavEnv(gym.Env):
         cache: collections.OrderedDict | None = None,
         pool=None,
         warm_start: bool = False,
+        continuous: bool = False,
     ):
         if reward not in ("ee", "sum_rate"):
             raise ValueError(f"reward: must be 'ee' or 'sum_rate' (got {reward!r})")
+        if continuous and moves is not None:
+            raise ValueError("moves: must be None with continuous actions")
+        self.continuous = continuous
         self.scenario = scenario
         self.assocs = all_associations(scenario)
         self.moves = None if moves is None else np.asarray(moves, dtype=float).reshape(-1, 3)
@@ -138,7 +158,11 @@ class UavEnv(gym.Env):
         self.reward_factor = reward_scale if reward == "ee" else reward_scale / p_min
         self.time_feature = time_feature
         self.observation_space = gym.spaces.Box(0.0, 1.0, shape=(4 if time_feature else 3,), dtype=np.float32)
-        self.action_space = gym.spaces.Discrete(len(self.assocs) * self.n_moves)
+        if continuous:
+            dim = 3 + scenario.n_users * scenario.n_irs
+            self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(dim,), dtype=np.float32)
+        else:
+            self.action_space = gym.spaces.Discrete(len(self.assocs) * self.n_moves)
         self.cache: collections.OrderedDict = collections.OrderedDict() if cache is None else cache
         self._cache_size = cache_size
         self.pool = pool
@@ -179,11 +203,15 @@ class UavEnv(gym.Env):
 
         ``info["record"]`` is the slot's :class:`~aisle.slot.run.SlotRecord`.
         """
-        if not self.action_space.contains(action):
+        if self.continuous:
+            action = np.asarray(action, dtype=np.float64)
+            if action.shape != self.action_space.shape or not np.all(np.abs(action) <= 1.0):
+                raise ValueError(f"action: must be a vector in [-1, 1]^{self.action_space.shape[0]} (got {action!r})")
+        elif not self.action_space.contains(action):
             raise ValueError(f"action: must be an integer in [0, {self.action_space.n}) (got {action!r})")
         if self.t >= self.scenario.slots:
             raise RuntimeError("episode is over: call reset()")
-        rec = self.slot_record(int(action))
+        rec = self.continuous_record(action) if self.continuous else self.slot_record(int(action))
         self.records.append(rec)
         self._before, self._here, self._last = self._here, {}, rec
         self.uav = rec.position.copy()
@@ -231,6 +259,68 @@ class UavEnv(gym.Env):
         return np.array(
             [min(max(p[0], 0.0), s.area_m[0]), min(max(p[1], 0.0), s.area_m[1]), min(max(p[2], s.z_min_m), s.z_max_m)]
         )
+
+    # ------------------------------------------------------------------ continuous actions
+    def continuous_target(self, action: np.ndarray, uav: np.ndarray | None = None) -> np.ndarray:
+        """Where a continuous action's first three components take the UAV from ``uav`` (default:
+        now): heading pi a0, climb dz = tau V_max a2 (|dz| <= tau V_max), horizontal step
+        min(tau V_max (a1 + 1) / 2, sqrt((tau V_max)^2 - dz^2)) (so the whole step keeps C4), then
+        clipped to the area and to [Z_min, Z_max] (C5, C6; a clip only shortens the step)."""
+        s = self.scenario
+        uav = self.uav if uav is None else np.asarray(uav, dtype=float)
+        a = np.clip(np.asarray(action, dtype=float)[:3], -1.0, 1.0)
+        step = s.max_step_m
+        dz = step * a[2]
+        rho = min(step * (a[1] + 1.0) / 2.0, math.sqrt(max(step**2 - dz**2, 0.0)))
+        theta = math.pi * a[0]
+        p = uav + np.array([rho * math.cos(theta), rho * math.sin(theta), dz])
+        return np.array(
+            [min(max(p[0], 0.0), s.area_m[0]), min(max(p[1], 0.0), s.area_m[1]), min(max(p[2], s.z_min_m), s.z_max_m)]
+        )
+
+    def continuous_association(self, action: np.ndarray) -> int:
+        """Index into :attr:`assocs` of the allowed association (C1-C3) whose scores, one per user
+        and IRS (``action[3:]``, user-major), sum highest (ties: the first)."""
+        s = self.scenario
+        scores = np.asarray(action, dtype=float)[3:].reshape(s.n_users, s.n_irs)
+        total = scores[np.arange(s.n_users), self.assocs].sum(axis=1)
+        return argmax_tied(total, 1e-12)
+
+    def encode_continuous(self, assoc_index: int, displacement: np.ndarray) -> np.ndarray:
+        """The continuous action that takes the UAV by ``displacement`` (within C4) with the
+        association ``assocs[assoc_index]`` (score +1 for each user's IRS, -1 elsewhere): the inverse
+        of :meth:`continuous_target` and :meth:`continuous_association`, for expert transitions."""
+        s = self.scenario
+        d = np.asarray(displacement, dtype=float)
+        step = s.max_step_m
+        out = np.full(3 + s.n_users * s.n_irs, -1.0)
+        out[0] = math.atan2(d[1], d[0]) / math.pi
+        out[1] = min(2.0 * math.hypot(d[0], d[1]) / step - 1.0, 1.0)
+        out[2] = min(max(d[2] / step, -1.0), 1.0)
+        onehot = np.full((s.n_users, s.n_irs), -1.0)
+        onehot[np.arange(s.n_users), self.assocs[assoc_index]] = 1.0
+        out[3:] = onehot.ravel()
+        return out.astype(np.float32)
+
+    def continuous_record(self, action: np.ndarray) -> SlotRecord:
+        """The record a continuous action gives from the current state (memoised on its target and
+        association)."""
+        k = self.continuous_association(action)
+        target = self.continuous_target(action)
+        assoc = self.assocs[k]
+        order = self.episode_order(assoc) if self.fix_order else None
+        start = None if not self.warm_start or self._last is None else (self._last.order, self._last.powers_w)
+        key = (
+            self.uav.tobytes(),
+            ("continuous", k, target.tobytes()),
+            None if order is None else order.tobytes(),
+            None if start is None else start[0].tobytes() + start[1].tobytes(),
+        )
+        rec = self._lookup(key)
+        if rec is None:
+            rec = SlotJob("fixed", self.uav, target, assoc, self.p3_method, order, start).run(self.scenario)
+            self._remember(key, rec)
+        return rec
 
     def episode_order(self, assoc: np.ndarray) -> np.ndarray:
         """FSD's order: fixed at the first slot (ascending gain at the start, first association)."""
@@ -299,11 +389,18 @@ class UavEnv(gym.Env):
         self._here.update(enumerate(recs))
         return recs
 
-    def expert_action(self) -> int:
+    def expert_action(self, move: int | None = None) -> int:
         """The traversal's choice: the action of highest slot EE among those meeting the rate floor
-        (:func:`aisle.model.associations.best_index`; ties: the lowest index)."""
-        recs = self.all_records()
-        return best_index([r.ee for r in recs], [r.min_rate_met for r in recs])
+        (:func:`aisle.model.associations.best_index`; ties: the lowest index); with ``move``, among
+        the actions of that move only (every association with it)."""
+        if move is None:
+            recs = self.all_records()
+            return best_index([r.ee for r in recs], [r.min_rate_met for r in recs])
+        if not 0 <= move < self.n_moves:
+            raise ValueError(f"move: must be an integer in [0, {self.n_moves}) (got {move!r})")
+        actions = [k * self.n_moves + move for k in range(len(self.assocs))]
+        recs = [self.slot_record(a) for a in actions]
+        return actions[best_index([r.ee for r in recs], [r.min_rate_met for r in recs])]
 
     @property
     def total_ee(self) -> float:

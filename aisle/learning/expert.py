@@ -59,6 +59,7 @@ __all__ = [
     "episode_start",
     "expert_episode",
     "joint_transitions",
+    "continuous_transitions",
 ]
 
 _ARRAYS = ("pos", "prev_velocity", "action", "next_pos", "reward_ee", "sum_rate", "done", "episode", "t")
@@ -285,3 +286,34 @@ def joint_transitions(expert: ExpertData, env: UavEnv) -> dict[str, np.ndarray]:
         out["done"].append(float(env.time_feature and expert.t[k] + 1 >= sc.slots))
     dt = {"action": np.int64}
     return {k: np.asarray(v, dtype=dt.get(k, np.float32)) for k, v in out.items()}
+
+
+def continuous_transitions(expert: ExpertData, env: UavEnv) -> dict[str, np.ndarray]:
+    """The expert's transitions as true transitions of a continuous-action env (``tdq_ddpg``).
+
+    Each expert slot (L[t], association, L[t+1]) becomes the action that flies the expert's step
+    with the expert's association (:meth:`UavEnv.encode_continuous`, in float32 as the replay keeps
+    it); the next state and the reward are recomputed where that action goes (P3 there, the env's
+    reward), so the replay holds only transitions the env itself would produce.
+
+    Returns
+    -------
+    dict of ndarrays
+        ``obs``, ``action`` (M, 3 + N S), ``reward``, ``next_obs``, ``done``.
+    """
+    if not env.continuous:
+        raise ValueError("env: continuous transitions need a continuous-action env")
+    sc = env.scenario
+    out = {k: [] for k in ("obs", "action", "reward", "next_obs", "done")}
+    for k in range(len(expert)):
+        env.set_state(expert.pos[k], None, int(expert.t[k]))
+        action = env.encode_continuous(int(expert.action[k]), expert.next_pos[k] - expert.pos[k])
+        obs = env.observation()
+        rec = env.continuous_record(action)
+        env.set_state(rec.position, None, int(expert.t[k]) + 1)
+        out["obs"].append(obs)
+        out["action"].append(action)
+        out["reward"].append(env.reward_of(rec))
+        out["next_obs"].append(env.observation())
+        out["done"].append(float(env.time_feature and expert.t[k] + 1 >= sc.slots))
+    return {k: np.asarray(v, dtype=np.float32) for k, v in out.items()}

@@ -12,7 +12,17 @@ import numpy as np
 __all__ = ["LOG_COLUMNS", "format_row", "settled", "time_to_converge"]
 
 #: Columns of training.csv.
-LOG_COLUMNS = ("episode", "total_ee", "total_reward", "wall_s", "updates", "loss", "epsilon", "solver_failures")
+LOG_COLUMNS = (
+    "episode",
+    "total_ee",
+    "total_reward",
+    "wall_s",
+    "updates",
+    "loss",
+    "epsilon",
+    "solver_failures",
+    "greedy_ee",
+)
 
 
 def format_row(values) -> str:
@@ -20,13 +30,16 @@ def format_row(values) -> str:
     return ",".join(repr(float(v)) if isinstance(v, (float, np.floating)) else str(v) for v in values)
 
 
-def settled(log: Sequence[dict], window: int, tol: float) -> bool:
-    """Whether training has settled: the last ``window`` episodes' total EE all lie within ``tol``
-    (relative) of their mean (the on-line stopping rule of ``learning.settle_window``; its
-    retrospective counterpart is :func:`time_to_converge`)."""
-    if len(log) < window:
+def settled(log: Sequence[dict], window: int, tol: float, column: str = "total_ee") -> bool:
+    """Whether training has settled: the last ``window`` finite values of ``column`` all lie
+    within ``tol`` (relative) of their mean. ``learning.settle_window``'s stopping rule reads
+    ``greedy_ee``, the greedy evaluations (one every ``learning.settle_every`` episodes); the
+    training curve's own retrospective rule is :func:`time_to_converge`."""
+    ee = np.array([row.get(column, np.nan) for row in log], dtype=float)
+    ee = ee[np.isfinite(ee)]
+    if len(ee) < window:
         return False
-    ee = np.array([row["total_ee"] for row in log[-window:]])
+    ee = ee[-window:]
     ref = float(np.mean(ee))
     return bool(np.all(np.abs(ee - ref) <= tol * abs(ref)))
 

@@ -83,6 +83,7 @@ class Training:
     on_episode: Callable[[int, dict], None] | None = None
     until: Callable[[list[dict]], bool] | None = None
     max_episodes: int | None = None
+    evaluate_every: int | None = None
 
 
 def train(env, agent, episodes: int, rng: np.random.Generator, *, progress: bool = False, **options) -> list[dict]:
@@ -92,7 +93,8 @@ def train(env, agent, episodes: int, rng: np.random.Generator, *, progress: bool
     Each step: the agent acts (its exploration policy), the transition is stored, and once the
     agent is ready it makes one update. An episode's line records its total EE (the behaviour
     policy's, the paper's training curve), its total reward, the cumulative training wall time,
-    the updates so far, the mean loss, the exploration rate and the rejected solver steps.
+    the updates so far, the mean loss, the exploration rate, the rejected solver steps and, with
+    ``evaluate_every``, the greedy policy's total EE.
 
     Parameters
     ----------
@@ -119,6 +121,10 @@ def train(env, agent, episodes: int, rng: np.random.Generator, *, progress: bool
         The stopping rule past ``episodes`` (e.g. :func:`aisle.learning.log.settled`).
     max_episodes : int, optional
         The cap with ``until`` (default: ``episodes``).
+    evaluate_every : int, optional
+        After every this many episodes, one greedy episode from the training start
+        (:func:`greedy_episode`; it changes neither the agent nor the Generator): its total EE is
+        the log's ``greedy_ee`` (NaN in the other lines, and in all without this option).
 
     Returns
     -------
@@ -182,7 +188,11 @@ class _Run:
             "loss": float(np.mean(self.losses)) if self.losses else math.nan,
             "epsilon": float(getattr(agent, "epsilon", 0.0)),
             "solver_failures": int(sum(r.rejected for r in getattr(env, "records", ()))),
+            "greedy_ee": math.nan,
         }
+        every = self.t.evaluate_every
+        if every and (self.episode + 1) % every == 0:  # the training env: the next episode resets it
+            row["greedy_ee"] = greedy_episode(env, agent, self.t.start_xyz)
         self.log.append(row)
         if self.log_file is not None:
             self.log_file.write(format_row(row[c] for c in LOG_COLUMNS) + "\n")

@@ -19,7 +19,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-__all__ = ["QNetwork", "QStack", "stacked_empty", "aligned", "stack_views"]
+__all__ = ["QNetwork", "QStack", "Actor", "Critic", "stacked_empty", "aligned", "stack_views"]
 
 
 def stacked_empty(k: int, shape, dtype=torch.float32) -> torch.Tensor:
@@ -137,6 +137,61 @@ class QNetwork(nn.Module):
             if k > 0:
                 delta = (delta @ layer.weight) * (x + 1.0).clamp_(max=1.0)  # x = ELU of the layer below
         return grads[::-1]
+
+
+def _mlp(widths, generator: torch.Generator) -> nn.Sequential:
+    """Linear layers with ReLU between them, initialised from ``generator`` by PyTorch's default
+    scheme (U(-1/sqrt(fan_in), 1/sqrt(fan_in)) for weights and biases)."""
+    layers: list[nn.Module] = []
+    for k, (w_in, w_out) in enumerate(zip(widths[:-1], widths[1:], strict=False)):
+        layers.append(nn.Linear(w_in, w_out))
+        if k < len(widths) - 2:
+            layers.append(nn.ReLU())
+    with torch.no_grad():
+        for layer in layers:
+            if isinstance(layer, nn.Linear):
+                bound = 1.0 / math.sqrt(layer.in_features)
+                layer.weight.uniform_(-bound, bound, generator=generator)
+                layer.bias.uniform_(-bound, bound, generator=generator)
+    return nn.Sequential(*layers)
+
+
+class Actor(nn.Module):
+    """mu(s): obs_dim -> hidden... -> act_dim, ReLU between layers, tanh at the end: an action in
+    [-1, 1]^act_dim (DDPG's actor; the caller scales it to the action's range).
+
+    Parameters
+    ----------
+    obs_dim, act_dim : int
+    hidden : sequence of int
+    generator : torch.Generator
+    """
+
+    def __init__(self, obs_dim: int, act_dim: int, hidden, generator: torch.Generator):
+        super().__init__()
+        self.net = _mlp([obs_dim, *hidden, act_dim], generator)
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return torch.tanh(self.net(obs))
+
+
+class Critic(nn.Module):
+    """Q(s, a): obs_dim + act_dim -> hidden... -> 1, ReLU between layers (DDPG's critic).
+
+    Parameters
+    ----------
+    obs_dim, act_dim : int
+    hidden : sequence of int
+    generator : torch.Generator
+    """
+
+    def __init__(self, obs_dim: int, act_dim: int, hidden, generator: torch.Generator):
+        super().__init__()
+        self.net = _mlp([obs_dim + act_dim, *hidden, 1], generator)
+
+    def forward(self, obs: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+        """Q values, shape (batch,)."""
+        return self.net(torch.cat([obs, action], dim=-1)).squeeze(-1)
 
 
 class QStack:

@@ -14,6 +14,12 @@ task is blamed on the task, its core must reach the published results on standar
   1 at the goal and 0 elsewhere; the optimal policy takes the 10 steps of a shortest path, which
   both learners must find (:data:`GRID_DQN`: 3000 steps, about 5 s a run).
 
+- **DDPG on Pendulum-v1** (:func:`ddpg_run`, :data:`ZOO_DDPG`): RL Baselines3 Zoo's DDPG settings
+  for it (lr 1e-3 for both networks, gamma 0.98, 10,000 random steps first, Gaussian noise 0.1 on
+  the scaled action, a 400-300 network, batch 256, tau 0.005), on
+  :class:`~aisle.learning.ddpg.DDPG`. The Zoo reports a return of about -150 at 20k steps; the
+  check asks a mean of at least -250 over 10 episodes in at least 3 of 5 seeds.
+
 Everything is seeded through explicit Generators; ``tests/test_references.py`` runs them.
 """
 
@@ -25,10 +31,25 @@ import gymnasium as gym
 import numpy as np
 import torch
 
-from ..config import DQNConfig
+from ..config import DDPGConfig, DQNConfig
 from .agents import DQN
+from .ddpg import DDPG
 
-__all__ = ["CLEANRL_DQN", "GRID_DQN", "DQNSettings", "dqn_run", "greedy_mean", "Grid"]
+__all__ = [
+    "CLEANRL_DQN",
+    "GRID_DQN",
+    "ZOO_DDPG",
+    "DQNSettings",
+    "dqn_run",
+    "ddpg_run",
+    "greedy_mean",
+    "Grid",
+]
+
+#: RL Baselines3 Zoo's DDPG settings for Pendulum-v1 (its gamma 0.98, batch 256, buffer 200k).
+ZOO_DDPG = DDPGConfig(
+    lr_actor=1e-3, lr_critic=1e-3, tau=0.005, noise_std=0.1, learn_start=10_000, policy_frequency=1, hidden=(400, 300)
+)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -112,9 +133,7 @@ def dqn_run(
         "next_obs": np.zeros((0, obs_dim), np.float32),
         "done": np.zeros(0, np.float32),
     }
-    ss_np, ss_torch = np.random.SeedSequence(seed).spawn(2)
-    rng = np.random.default_rng(ss_np)
-    gen = torch.Generator().manual_seed(int(ss_torch.generate_state(1)[0]))
+    rng, gen = _seeded(seed)
     agent = DQN(obs_dim, n_actions, empty, s.gamma, s.batch, s.hidden, cfg, s.buffer, double, total_steps, gen)
     obs, _ = env.reset(seed=seed)
     ep_return, returns, curve = 0.0, [], []
@@ -134,6 +153,62 @@ def dqn_run(
         if evaluate_every and step % evaluate_every == 0:
             curve.append((step, greedy_mean(eval_env, agent.greedy)))
     return {"greedy": greedy_mean(eval_env, agent.greedy), "curve": curve, "episode_returns": returns, "agent": agent}
+
+
+def _seeded(seed: int) -> tuple[np.random.Generator, torch.Generator]:
+    ss_np, ss_torch = np.random.SeedSequence(seed).spawn(2)
+    return np.random.default_rng(ss_np), torch.Generator().manual_seed(int(ss_torch.generate_state(1)[0]))
+
+
+def ddpg_run(
+    make_env,
+    seed: int,
+    total_steps: int,
+    cfg: DDPGConfig = ZOO_DDPG,
+    gamma: float = 0.98,
+    batch: int = 256,
+    buffer: int = 200_000,
+    evaluate_every: int | None = None,
+) -> dict:
+    """Train DDPG on ``make_env()`` (a Box action space, actions scaled from [-1, 1]) for
+    ``total_steps`` steps, one update a step from ``cfg.learn_start`` on; then the mean return of
+    the deterministic actor over 10 episodes.
+
+    Returns
+    -------
+    dict
+        ``mean``: that return; ``curve``: (step, mean) every ``evaluate_every`` steps; ``agent``.
+    """
+    env, eval_env = make_env(), make_env()
+    low, high = env.action_space.low.astype(np.float64), env.action_space.high.astype(np.float64)
+
+    def scaled(a):
+        return (low + (np.asarray(a) + 1.0) * 0.5 * (high - low)).astype(np.float32)
+
+    obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]
+    empty = {
+        "obs": np.zeros((0, obs_dim), np.float32),
+        "action": np.zeros((0, act_dim), np.float32),
+        "reward": np.zeros(0, np.float32),
+        "next_obs": np.zeros((0, obs_dim), np.float32),
+        "done": np.zeros(0, np.float32),
+    }
+    rng, gen = _seeded(seed)
+    agent = DDPG(obs_dim, act_dim, empty, gamma, batch, cfg, buffer, gen)
+    obs, _ = env.reset(seed=seed)
+    curve = []
+    for step in range(1, total_steps + 1):
+        action = agent.act(obs, rng)
+        nxt, r, term, trunc, _ = env.step(scaled(action))
+        agent.observe(obs, action, r, nxt, float(term))
+        obs = nxt
+        if term or trunc:
+            obs, _ = env.reset()
+        if agent.ready():
+            agent.update(rng)
+        if evaluate_every and step % evaluate_every == 0:
+            curve.append((step, greedy_mean(eval_env, lambda o: scaled(agent.greedy(o)))))
+    return {"mean": greedy_mean(eval_env, lambda o: scaled(agent.greedy(o))), "curve": curve, "agent": agent}
 
 
 class Grid(gym.Env):

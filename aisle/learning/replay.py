@@ -18,16 +18,21 @@ class ReplayBuffer:
     obs_dim : int
     discount : bool
         Keep a ``discount`` column (the bootstrap's discount of each row).
+    action_dim : int, optional
+        Continuous actions of this many components (float32), instead of discrete ones (int64).
     """
 
     FIELDS = ("obs", "action", "reward", "next_obs", "done")
 
-    def __init__(self, capacity: int, obs_dim: int, discount: bool = False):
+    def __init__(self, capacity: int, obs_dim: int, discount: bool = False, action_dim: int | None = None):
         if capacity < 1:
             raise ValueError(f"capacity: must be >= 1 (got {capacity})")
         self.capacity = int(capacity)
         self.obs = np.zeros((capacity, obs_dim), np.float32)
-        self.action = np.zeros(capacity, np.int64)
+        if action_dim is None:
+            self.action = np.zeros(capacity, np.int64)
+        else:
+            self.action = np.zeros((capacity, action_dim), np.float32)
         self.reward = np.zeros(capacity, np.float32)
         self.next_obs = np.zeros((capacity, obs_dim), np.float32)
         self.done = np.zeros(capacity, np.float32)
