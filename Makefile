@@ -6,13 +6,15 @@
 #   make test-all  the quick pipeline, then lint and every test: the slow ones, and those that read
 #                the quick pipeline's outputs (CI runs all of these)
 #   make rl-reference  the learners against published results on standard tasks (minutes; not CI)
+#   make tune    the tuning search of every learned scheme (tuning/dvc.yaml, figures/tuning.*; about an
+#                hour, not part of `make repro`: its winners are in params.yaml's learning.tuned)
 #   make push    send the run stores and expert data of both profiles to the DVC remote (.dvc/config)
 #   make pull    fetch them: `dvc repro` then redraws a figure without recomputing its runs
 #   make metrics every figure's headline numbers as small tables (both profiles)
 VENV ?= .venv
 BIN := $(VENV)/bin
 
-.PHONY: install lock repro quick test test-all rl-reference lint push pull metrics
+.PHONY: install lock repro quick tune test test-all rl-reference lint push pull metrics
 
 install: $(VENV)/.installed
 
@@ -44,6 +46,9 @@ repro: install
 
 quick: install
 	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro quick/dvc.yaml
+
+tune: install
+	PATH="$(abspath $(BIN)):$$PATH" $(BIN)/dvc repro tuning/dvc.yaml
 
 lint: install
 	$(BIN)/ruff check aisle tests benchmarks notebooks

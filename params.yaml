@@ -99,6 +99,9 @@ learning:
     policy_frequency: 2         # critic updates per actor update
     hidden: [64, 64]            # actor and critic hidden widths (ReLU)
 
+  tuned: {}                     # per learned scheme, dotted overrides of this section: the tuning search's winners
+                                #   (figures/tuning.csv, `make tune`; docs/model.md, tuning)
+
 planning:                       # the trajectory-level scheme `planned` (aisle/planning.py)
   radius_m: 32.0                # radius of the fly-to-a-user-and-circle starts
   explore_iter: 12              # position steps each start gets in its first round
@@ -185,6 +188,57 @@ figures:                        # one section per figure: the schemes drawn, and
       p_max_dbm: [20.0, 30.0]
       trap_elements: [50, 100, 250]
       seeds: [0]
+
+  tuning:                       # the tuning search (issue 25; aisle/experiments/tuning.py): `make tune`, tuning/dvc.yaml,
+    reading: free-space         #   never part of `dvc repro`; every configuration at learning.episodes on the tuning
+    search:                     #   layouts, scored by the greedy evaluation; the rule (fixed before the search ran): the
+      aisle:                    #   highest mean total EE wins, within 1 % is a tie, a tie goes to the one listed first
+        default: {}
+        lr-3e-4: {iq.lr: 3.0e-4}
+        lr-3e-5: {iq.lr: 3.0e-5}
+        target-4: {iq.target: true, iq.target_update: 4}
+        target-100: {iq.target: true, iq.target_update: 100}
+        temperature-0.1: {iq.temperature: 0.1}
+        temperature-0.001: {iq.temperature: 0.001}
+        wide: {hidden: [128, 128]}
+      fsd:
+        default: {}
+        lr-3e-4: {iq.lr: 3.0e-4}
+        lr-3e-5: {iq.lr: 3.0e-5}
+        target-4: {iq.target: true, iq.target_update: 4}
+        target-100: {iq.target: true, iq.target_update: 100}
+        temperature-0.1: {iq.temperature: 0.1}
+        temperature-0.001: {iq.temperature: 0.001}
+        wide: {hidden: [128, 128]}
+      tdq:
+        default: {}
+        n10: {dqn.n_step: 10}
+        n10-lr-3e-4: {dqn.n_step: 10, dqn.lr: 3.0e-4}
+        n10-target-100: {dqn.n_step: 10, dqn.target_update: 100}
+        n10-eps-0.2: {dqn.n_step: 10, dqn.eps_fraction: 0.2}
+        n10-wide: {dqn.n_step: 10, hidden: [128, 128]}
+        n5-mse: {dqn.n_step: 5, dqn.loss: mse}
+        n20: {dqn.n_step: 20}
+      tdq_ddpg:
+        default: {}
+        lr-1e-4: {ddpg.lr_actor: 1.0e-4, ddpg.lr_critic: 1.0e-4}
+        critic-1e-3: {ddpg.lr_actor: 1.0e-4, ddpg.lr_critic: 1.0e-3}
+        tau-0.02: {ddpg.tau: 0.02}
+        noise-0.2: {ddpg.noise_std: 0.2}
+        noise-0.05: {ddpg.noise_std: 0.05}
+        every-update: {ddpg.policy_frequency: 1}
+        wide: {ddpg.hidden: [128, 128]}
+      tps:
+        default: {}
+        n10: {dqn.n_step: 10}
+        n10-lr-3e-4: {dqn.n_step: 10, dqn.lr: 3.0e-4}
+        n10-target-100: {dqn.n_step: 10, dqn.target_update: 100}
+        n10-eps-0.2: {dqn.n_step: 10, dqn.eps_fraction: 0.2}
+        n10-wide: {dqn.n_step: 10, hidden: [128, 128]}
+        n5-mse: {dqn.n_step: 5, dqn.loss: mse}
+        n20: {dqn.n_step: 20}
+    paper: {users_seeds: [11, 12], seeds: [0, 1], configs: null}   # 5 schemes x 8 configurations x 2 layouts x 2 seeds
+    quick: {users_seeds: [11], seeds: [0], configs: 2}             # the tests' tiny search
 
 notebooks:
   scenario:

@@ -32,7 +32,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .config import SCHEMES, ParamError, load_configs, parse_override
+from .config import SCHEMES, ParamError, load_configs, load_params, parse_override, tuned_overrides
 
 __all__ = ["main", "run_keys"]
 
@@ -69,11 +69,13 @@ def _build_parser() -> argparse.ArgumentParser:
         a.add_argument("--profile", default="paper", help="paper or quick (default: paper)")
         a.add_argument("--out", required=True, help="output directory")
         a.add_argument("--quiet", action="store_true", help="no progress bars")
+        a.add_argument(
+            "--study",
+            default="figures",
+            help="figures (every figure's points), calibration or tuning (the tuning search; default: figures)",
+        )
         if action == "runs":
             a.add_argument("--expert", required=True, help="the expert stage's directory")
-            a.add_argument(
-                "--study", default="figures", help="figures (every figure's points) or calibration (default: figures)"
-            )
     cmp_ = exsub.add_parser("compare", help="compare two run stores point by point (exit 1 beyond --rtol)")
     cmp_.add_argument("a", help="a run store (results/<profile>/runs), or a figures directory")
     cmp_.add_argument("b", help="another run store, or figures directory")
@@ -148,8 +150,9 @@ def run_keys(configs, scheme: str, seed: int) -> tuple[str | None, str]:
     )
 
 
-def _load(args):
-    """Params with the reading's and the ``--set`` overrides -> Configs; ParamError on bad input."""
+def _load(args, scheme: str | None = None):
+    """Params with ``scheme``'s ``learning.tuned`` values, then the reading's and the ``--set``
+    overrides -> Configs; ParamError on bad input."""
     overrides = dict(parse_override(item) for item in args.overrides)
     if args.expert_dir is not None:
         overrides = {"learning.expert_dir": args.expert_dir, **overrides}
@@ -157,6 +160,8 @@ def _load(args):
         from .experiments.points import load, reading_overrides
 
         overrides = {**reading_overrides(load(args.params), args.reading), **overrides}
+    if scheme is not None:
+        overrides = {**tuned_overrides(load_params(args.params), scheme), **overrides}
     return load_configs(args.params, overrides)
 
 
@@ -217,7 +222,7 @@ def _cmd_run(args) -> int:
     if args.seed < 0:
         return _fail(f"--seed: must be >= 0 (got {args.seed})")
     try:
-        configs = _load(args)
+        configs = _load(args, args.scheme)
     except ParamError as err:
         return _fail(str(err))
     scenario = configs.scenario
@@ -431,8 +436,12 @@ def _cmd_experiments(args) -> int:
     if refused:
         return _fail(refused)
 
+    from .experiments.points import STUDIES
+
+    if args.study not in STUDIES:
+        return _fail(f"--study: unknown study {args.study!r}; choose one of {list(STUDIES)}")
     if args.action == "expert":
-        for row in expert_stage(args.params, args.profile, args.out, progress=not args.quiet):
+        for row in expert_stage(args.params, args.profile, args.out, progress=not args.quiet, study=args.study):
             print(f"{row['path']}: {row['pairs']} pairs ({row['episodes']} episodes) in {row['wall_s']:.1f} s")
         return 0
     try:

@@ -56,7 +56,16 @@ __all__ = [
 #: Learning parameters that change how a run is computed, not its numbers (expert files are made
 #: by any number of workers with the same numbers; sizes and the directory name files, checkpoints
 #: only save), and those the training scenario already holds.
-NEUTRAL_LEARNING = ("workers", "expert_dir", "expert_sizes", "checkpoint_every", "train_slots", "train_start_xyz_m")
+#: ``tuned`` holds other schemes' values too: a run's own are already in its other keys.
+NEUTRAL_LEARNING = (
+    "workers",
+    "expert_dir",
+    "expert_sizes",
+    "checkpoint_every",
+    "train_slots",
+    "train_start_xyz_m",
+    "tuned",
+)
 #: The expert file format; bump it when what an expert file holds changes.
 EXPERT_FORMAT = 1
 #: Modules whose code decides a run's numbers (with every module they import).
@@ -70,7 +79,7 @@ _EXPERT_IGNORED = ("r_min_bps_hz",)
 #: The params sections a run's numbers come from (the others say which runs to make and how to show them).
 RUN_SECTIONS = ("scenario", "channel", "energy", "noma", "metrics", "learning", "planning")
 #: Learning parameters that say only how a run is computed or filed (a subset of NEUTRAL_LEARNING).
-HOW_LEARNING = ("workers", "expert_dir", "expert_sizes", "checkpoint_every")
+HOW_LEARNING = ("workers", "expert_dir", "expert_sizes", "checkpoint_every", "tuned")
 
 
 def recorded_params(raw: dict, trained: bool = True, planned: bool = False) -> dict:

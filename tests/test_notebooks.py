@@ -44,6 +44,7 @@ def test_every_notebook_is_a_dvc_stage():
     stages = {
         **yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"],
         **{f"quick:{k}": v for k, v in yaml.safe_load((ROOT / "quick" / "dvc.yaml").read_text())["stages"].items()},
+        **{f"tuning:{k}": v for k, v in yaml.safe_load((ROOT / "tuning" / "dvc.yaml").read_text())["stages"].items()},
     }
     deps = {d for st in stages.values() for d in st["deps"]}
     for nb in NOTEBOOKS:
@@ -159,16 +160,31 @@ def on_quick_outputs(test):
 
 
 FIGURES = {
-    "fig4_dataset_size": ("expert_pairs", {"aisle", "fsd", "tdq", "tps", "upper_bound"}),
-    "fig5_6_elements": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
-    "fig7_power": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
-    "fig8_slots": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
-    "fig9_start": ("x_label", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
-    "trajectories": (None, {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "hover", "planned"}),
+    "fig4_dataset_size": ("expert_pairs", {"aisle", "fsd", "tdq", "tdq_ddpg", "tps", "upper_bound"}),
+    "fig5_6_elements": (
+        "x",
+        {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"},
+    ),
+    "fig7_power": (
+        "x",
+        {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"},
+    ),
+    "fig8_slots": (
+        "x",
+        {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"},
+    ),
+    "fig9_start": (
+        "x_label",
+        {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"},
+    ),
+    "trajectories": (
+        None,
+        {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"},
+    ),
     "qos": ("min_rate_bps_hz", {"aisle", "upper_bound"}),
-    "fading": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
-    "layouts": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tps", "random", "planned"}),
-    "settling": ("cap", {"aisle", "fsd", "tdq", "tps"}),
+    "fading": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"}),
+    "layouts": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"}),
+    "settling": ("cap", {"aisle", "fsd", "tdq", "tdq_ddpg", "tps"}),
 }
 
 

@@ -615,3 +615,29 @@ def settling_figure(curves, points, fixed_episodes: int):
     key = Patch(facecolor="none", edgecolor="0.3", hatch="//", label="hatched: training not settled at its end")
     legend_outside(fig, axes, where="right", extra=[key])
     return fig
+
+
+def tuning_figure(runs, table):
+    """The tuning search (:mod:`aisle.experiments.tuning`): one panel per learned scheme, each
+    configuration's runs (dots: every layout and seed) and their mean (a bar; filled: the winner
+    by the rule). ``runs`` as :func:`aisle.experiments.tuning.tuning_data` returns them, ``table``
+    as :func:`aisle.experiments.tuning.search_table`."""
+    import matplotlib.pyplot as plt
+
+    schemes = list(dict.fromkeys(table.scheme))
+    fig, axes = plt.subplots(1, len(schemes), figsize=(3.3 * len(schemes), 4.2), constrained_layout=True, squeeze=False)
+    for ax, scheme in zip(axes[0], schemes, strict=True):
+        st = scheme_style(scheme, line=False)
+        t = table[table.scheme == scheme].sort_values("order")
+        r = runs[runs.scheme == scheme]
+        for k, row in enumerate(t.itertuples()):
+            ax.bar(
+                k, row.mean_total_ee, 0.7, color=st["color"] if row.winner else "none", edgecolor=st["color"], lw=1.2
+            )
+            ee = r[r.config == row.config].total_ee.to_numpy()
+            ax.plot(np.full(len(ee), k), ee, ls="none", marker=".", color="0.2", ms=5)
+        ax.set_xticks(range(len(t)), list(t.config), rotation=60, ha="right", fontsize=7)
+        ax.set(title=short_label(scheme), ylabel="total EE, greedy evaluation (bit/J/Hz)" if ax is axes[0, 0] else None)
+        ax.grid(alpha=0.3, axis="y")
+    fig.suptitle("Tuning search: each configuration's mean (bar; filled: the winner) and its runs (dots)", fontsize=10)
+    return fig

@@ -42,6 +42,7 @@ __all__ = [
     "PlanningConfig",
     "Configs",
     "load_configs",
+    "tuned_overrides",
     "load_params",
     "apply_overrides",
     "parse_override",
@@ -83,4 +84,18 @@ def load_configs(source: str | Path | Mapping, overrides: Mapping[str, Any] | No
     """
     raw = apply_overrides(source, overrides) if isinstance(source, Mapping) else load_params(source, overrides)
     scenario = Scenario.from_dict(raw)
-    return Configs(raw, scenario, LearningConfig.from_dict(raw, scenario), PlanningConfig.from_dict(raw))
+    learning = LearningConfig.from_dict(raw, scenario)
+    for scheme in learning.tuned:  # every scheme's tuned values are valid values of their keys
+        try:
+            LearningConfig.from_dict(apply_overrides(raw, tuned_overrides(raw, scheme)), scenario)
+        except ParamError as err:
+            raise ParamError(f"learning.tuned.{scheme}.{err.key.removeprefix('learning.')}", err.rule) from None
+    return Configs(raw, scenario, learning, PlanningConfig.from_dict(raw))
+
+
+def tuned_overrides(raw: Mapping, scheme: str) -> dict:
+    """The dotted overrides (``learning.<key>``) that ``learning.tuned.<scheme>`` sets: what a run of
+    ``scheme`` applies before its profile's, reading's and point's own overrides. Empty for a
+    scheme with no entry."""
+    entry = ((raw.get("learning") or {}).get("tuned") or {}).get(scheme) or {}
+    return {f"learning.{k}": v for k, v in entry.items()}

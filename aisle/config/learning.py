@@ -12,6 +12,7 @@ from .fields import (
     POSITIVE,
     PROBABILITY,
     UNIT,
+    AnyMapping,
     Choice,
     Flag,
     Integer,
@@ -188,6 +189,10 @@ class LearningConfig(Section):
     iq : IQConfig
     dqn : DQNConfig
     ddpg : DDPGConfig
+    tuned : dict
+        Per learned scheme, dotted overrides of this section (``{"dqn.n_step": 10}``): the tuning
+        search's winners (:func:`aisle.config.tuned_overrides` applies them to a scheme's run;
+        docs/model.md, tuning). Compared and hashed by nothing: a run's own values carry them.
     """
 
     expert_sizes: tuple = param(Integers(1))
@@ -212,8 +217,17 @@ class LearningConfig(Section):
     iq: IQConfig = param(IQConfig)
     dqn: DQNConfig = param(DQNConfig)
     ddpg: DDPGConfig = param(DDPGConfig)
+    tuned: dict = param(AnyMapping(), compare=False, hash=False)
 
     def check(self, key: str) -> None:
+        from .schemes import SCHEMES
+
+        for scheme, ov in self.tuned.items():
+            if scheme not in SCHEMES or not SCHEMES[scheme].trained:
+                trained = sorted(n for n, sp in SCHEMES.items() if sp.trained)
+                raise ParamError(f"{key}.tuned.{scheme}", f"not a learned scheme; one of {trained}")
+            if not isinstance(ov, dict) or any(k == "tuned" or str(k).startswith("tuned.") for k in ov):
+                raise ParamError(f"{key}.tuned.{scheme}", "must be a mapping of dotted learning keys to values")
         if self.batch < 2:
             raise ParamError(f"{key}.batch", f"must be >= 2 (half expert, half online; got {self.batch})")
         if self.max_episodes < self.episodes:

@@ -1,6 +1,7 @@
 """The DVC pipeline, written from one description: ``dvc.yaml`` (the paper profile, and the
-scenario, solver and planning notebooks) and ``quick/dvc.yaml`` (the figure pipeline at the quick
-profile's sizes, into ``figures/quick/``). ``aisle experiments pipeline`` rewrites both;
+scenario, solver and planning notebooks), ``quick/dvc.yaml`` (the figure pipeline at the quick
+profile's sizes, into ``figures/quick/``) and ``tuning/dvc.yaml`` (the tuning search, ``make
+tune``, never part of ``dvc repro``). ``aisle experiments pipeline`` rewrites them;
 ``tests/test_experiments.py`` checks that the committed files are what it writes.
 
 Every stage's code deps cover the files its commands import, transitively
@@ -264,14 +265,60 @@ def pipeline(profile: str) -> dict:
     return doc
 
 
+def tuning_pipeline() -> dict:
+    """``tuning/dvc.yaml``: the tuning search at the paper profile's sizes (issue 25;
+    :mod:`aisle.experiments.tuning`): its expert data (the tuning layouts'), its run store and its
+    table, into ``figures/tuning.*``. Not part of ``dvc repro``: ``make tune`` runs it."""
+    res = "results/paper"
+    run_deps = code_deps(["aisle.experiments.runner", "aisle.cli"])
+    study = ["experiments", "figures.tuning"]
+    stages = {
+        "tuning_expert": {
+            "cmd": f"aisle experiments expert --profile paper --study tuning --out {res}/tuning_expert --quiet",
+            "deps": run_deps,
+            "params": _MODEL_SECTIONS + study,
+            "outs": [{f"{res}/tuning_expert": {"persist": True}}],
+        },
+        "tuning_runs": {
+            "cmd": f"aisle experiments runs --profile paper --study tuning --expert {res}/tuning_expert"
+            f" --out {res}/tuning --quiet",
+            "deps": [f"{res}/tuning_expert"] + run_deps,
+            "params": _MODEL_SECTIONS + study,
+            "outs": [{f"{res}/tuning": {"persist": True}}],
+        },
+        "tuning": {
+            "cmd": _notebook_cmd(
+                "tuning",
+                "paper",
+                {
+                    "params_path": "../params.yaml",
+                    "profile": "paper",
+                    "runs_dir": f"../{res}/tuning",
+                    "out_dir": "../figures",
+                },
+            ),
+            "deps": _notebook_deps("tuning") + [f"{res}/tuning"],
+            "params": ["figures.tuning"],
+            "outs": [{f"figures/tuning.{ext}": {"cache": False}} for ext in ("png", "pdf", "csv")],
+            "metrics": [{"figures/tuning.json": {"cache": False}}],
+        },
+    }
+    for st in stages.values():
+        st["wdir"] = ".."
+    return {"vars": ["../params.yaml"], "stages": stages, "plots": ["../figures/tuning.png"]}
+
+
 def render(profile: str) -> str:
-    """The file's text (a header comment, then the YAML)."""
+    """The file's text (a header comment, then the YAML); ``profile`` "tuning" gives the tuning
+    search's pipeline (:func:`tuning_pipeline`)."""
     where = "dvc.yaml" if profile == "paper" else f"{profile}/dvc.yaml"
+    what = "the tuning search's pipeline (`make tune`)" if profile == "tuning" else f"the {profile} profile's pipeline"
     head = (
-        f"# {where}: the {profile} profile's pipeline. Written by `aisle experiments pipeline`\n"
+        f"# {where}: {what}. Written by `aisle experiments pipeline`\n"
         f"# (aisle/experiments/pipeline.py): edit that, not this file.\n"
     )
-    return head + yaml.safe_dump(pipeline(profile), sort_keys=False, width=120)
+    doc = tuning_pipeline() if profile == "tuning" else pipeline(profile)
+    return head + yaml.safe_dump(doc, sort_keys=False, width=120)
 
 
 #: One line under each figure in the index: what it shows, and why a scheme can beat the paper's
@@ -341,6 +388,7 @@ def figure_index() -> str:
 GENERATED = {
     "dvc.yaml": lambda: render("paper"),
     "quick/dvc.yaml": lambda: render("quick"),
+    "tuning/dvc.yaml": lambda: render("tuning"),
     "figures/README.md": figure_index,
 }
 

@@ -22,7 +22,13 @@ settling            ``learning.settle_window`` = 5 (or params.yaml's), ``learnin
                     trained until the last 5 greedy evaluations (one every ``learning.settle_every``
                     episodes) settle, or x episodes, beside the default point (its fixed count)
 calibration         x = {beta, noise_dbm, z_min_m, elements, p_max_dbm}: each its parameter
+tuning              x = {config, order, users_seed}: the configuration's ``learning`` overrides
+                    and ``scenario.users_seed`` (the tuning search, :class:`TuningSpec`)
 ==================  =====================================================================
+
+A scheme's ``learning.tuned`` values (the tuning search's winners) apply before all of these,
+to every point but the tuning search's own (which compares configurations from params.yaml's
+learning section itself).
 
 ``calibration`` (:class:`CalibrationSpec`) is the one figure not made per reading: it sets β itself.
 Its grid is β x σ² x Z_min; in every cell the upper bound runs at each element count (at the first
@@ -42,7 +48,7 @@ import re
 from pathlib import Path
 from typing import Any
 
-from ..config import SCHEMES, Configs, ParamError, load_configs, load_params
+from ..config import SCHEMES, Configs, ParamError, load_configs, load_params, tuned_overrides
 from ..config.fields import AnyMapping, Integer, Integers, Names, Numbers, Optional, Points, Section, Text, param
 from ..identity import evaluation_key, training_key
 
@@ -52,6 +58,7 @@ __all__ = [
     "Point",
     "Resolved",
     "figure_points",
+    "tuning_points",
     "all_points",
     "resolve",
     "keys",
@@ -153,6 +160,10 @@ class FigureSpec:
 
 #: the calibration study's figure name (not in FIGURES: it is not made per reading)
 CALIBRATION = "calibration"
+#: the tuning search's (not in FIGURES: one reading, its own store and pipeline)
+TUNING = "tuning"
+#: the studies of :func:`all_points`
+STUDIES = ("figures", CALIBRATION, TUNING)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -195,12 +206,55 @@ class CalibrationSpec(Section):
 
 
 @dataclasses.dataclass(frozen=True)
+class TuningBlock(Section):
+    """One profile's runs of ``figures.tuning``: the tuning layouts (users seeds no figure
+    reports), the training seeds, and how many of each scheme's configurations (null: all)."""
+
+    users_seeds: tuple = param(Integers(0))
+    seeds: tuple = param(Integers(0))
+    configs: int | None = param(Optional(Integer(1)))
+
+
+@dataclasses.dataclass(frozen=True)
+class TuningSpec(Section):
+    """``figures.tuning``: the tuning search (issue 25; :mod:`aisle.experiments.tuning`).
+
+    Attributes
+    ----------
+    reading : str
+        The reading the search runs under.
+    search : dict
+        Learned scheme -> {configuration name: {dotted ``learning`` key: value}}; each has a
+        ``default``, with no overrides, which comes first (the others follow as written).
+    paper, quick : TuningBlock
+    """
+
+    reading: str = param(Text())
+    search: dict = param(AnyMapping())
+    paper: TuningBlock = param(TuningBlock)
+    quick: TuningBlock = param(TuningBlock)
+
+    def check(self, key: str) -> None:
+        for scheme, configs in self.search.items():
+            if scheme not in SCHEMES or not SCHEMES[scheme].trained:
+                raise ParamError(f"{key}.search.{scheme}", "not a learned scheme")
+            if not isinstance(configs, dict) or "default" not in configs:
+                raise ParamError(f"{key}.search.{scheme}", "a mapping of configurations, one of them `default`")
+            if configs["default"]:
+                raise ParamError(f"{key}.search.{scheme}.default", "the default sets nothing (got overrides)")
+            for name, ov in configs.items():
+                if not isinstance(ov, dict):
+                    raise ParamError(f"{key}.search.{scheme}.{name}", "must be a mapping of dotted learning keys")
+
+
+@dataclasses.dataclass(frozen=True)
 class ExperimentsConfig:
     """The validated ``experiments`` and ``figures`` sections."""
 
     experiments: ExperimentsSection
     figures: dict  # name -> FigureSpec
     calibration: CalibrationSpec
+    tuning: TuningSpec | None  # None: no tuning search declared
 
 
 def experiments_config(raw: dict) -> ExperimentsConfig:
@@ -210,17 +264,30 @@ def experiments_config(raw: dict) -> ExperimentsConfig:
     if not isinstance(figs, dict):
         raise ParamError("figures", "missing section")
     for name in figs:
-        if name not in FIGURES and name != CALIBRATION:
-            raise ParamError(f"figures.{name}", f"unknown figure; known: {sorted([*FIGURES, CALIBRATION])}")
+        if name not in FIGURES and name not in (CALIBRATION, TUNING):
+            raise ParamError(f"figures.{name}", f"unknown figure; known: {sorted([*FIGURES, CALIBRATION, TUNING])}")
     for name, ov in ex.readings.items():  # every override names a parameter and gives it a valid value
         try:
             load_configs(raw, ov)
         except ParamError as err:
             raise ParamError(f"experiments.readings.{name}.{err.key}", err.rule) from None
+    tuning = None
+    if figs.get(TUNING) is not None:
+        tuning = TuningSpec.parse(figs[TUNING], f"figures.{TUNING}")
+        if tuning.reading not in ex.readings:
+            raise ParamError(f"figures.{TUNING}.reading", f"unknown reading; one of {list(ex.readings)}")
+        for scheme, configs in tuning.search.items():  # every override names a learning key, validly
+            for name, ov in configs.items():
+                try:
+                    load_configs(raw, {f"learning.{k}": v for k, v in ov.items()})
+                except ParamError as err:
+                    where = f"figures.{TUNING}.search.{scheme}.{name}.{err.key.removeprefix('learning.')}"
+                    raise ParamError(where, err.rule) from None
     return ExperimentsConfig(
         ex,
         {name: FigureSpec.parse(name, figs.get(name)) for name in FIGURES},
         CalibrationSpec.parse(figs.get(CALIBRATION), f"figures.{CALIBRATION}"),
+        tuning,
     )
 
 
@@ -386,16 +453,39 @@ def calibration_points(raw: dict, profile: str) -> list[Point]:
     return out
 
 
+def tuning_points(raw: dict, profile: str) -> list[Point]:
+    """The tuning search's points: every learned scheme of ``figures.tuning.search`` x its
+    configurations (the profile's first ``configs``) x the tuning layouts x the training seeds, at
+    the default point of the search's reading (see :mod:`aisle.experiments.tuning`)."""
+    spec = experiments_config(raw).tuning
+    if spec is None:
+        raise ParamError(f"figures.{TUNING}", "missing section (the tuning search)")
+    grid = getattr(spec, profile)
+    out = []
+    for scheme, configs in spec.search.items():
+        names = ["default"] + [n for n in configs if n != "default"]  # the default first, the rest as written
+        for order, name in enumerate(names[: grid.configs]):
+            ov = {f"learning.{k}": v for k, v in configs[name].items()}
+            for users_seed in grid.users_seeds:
+                items = tuple(sorted({**ov, "scenario.users_seed": int(users_seed)}.items()))
+                x = {"config": name, "order": order, "users_seed": int(users_seed)}
+                out += [Point(TUNING, x, scheme, int(seed), items, spec.reading) for seed in grid.seeds]
+    return out
+
+
 def all_points(raw: dict, profile: str, study: str = "figures") -> list[Point]:
     """Every figure's points under every reading, reading by reading in figure order
-    (``study="figures"``), or the calibration study's (``study="calibration"``)."""
+    (``study="figures"``), the calibration study's (``study="calibration"``) or the tuning
+    search's (``study="tuning"``)."""
     experiments_config(raw)
     if profile not in PROFILES:
         raise ParamError("--profile", f"unknown profile {profile!r}; choose one of {list(PROFILES)}")
     if study == CALIBRATION:
         return calibration_points(raw, profile)
+    if study == TUNING:
+        return tuning_points(raw, profile)
     if study != "figures":
-        raise ParamError("--study", f"unknown study {study!r}; choose one of ['figures', '{CALIBRATION}']")
+        raise ParamError("--study", f"unknown study {study!r}; choose one of {list(STUDIES)}")
     return [p for rd in readings(raw) for fig in FIGURES for p in figure_points(raw, profile, fig, rd)]
 
 
@@ -424,8 +514,10 @@ class Resolved:
 
 
 def resolve(raw: dict, profile: str, point: Point, expert_dir: str | Path | None = None) -> Resolved:
-    """The point's parameters: params.yaml, then the profile's overrides, the reading's, the point's."""
+    """The point's parameters: params.yaml, then its scheme's ``learning.tuned`` values (not for
+    the tuning search's own points), the profile's overrides, the reading's, the point's."""
     ov = {
+        **(tuned_overrides(raw, point.scheme) if point.figure != TUNING else {}),
         **(raw["experiments"]["profiles"][profile] or {}),
         **reading_overrides(raw, point.reading),
         **dict(point.overrides),

@@ -170,9 +170,15 @@ class Store:
 
 
 def expert_stage(
-    params_path: str | Path, profile: str, out_dir: str | Path, workers: int | None = None, progress: bool = False
+    params_path: str | Path,
+    profile: str,
+    out_dir: str | Path,
+    workers: int | None = None,
+    progress: bool = False,
+    study: str = "figures",
 ) -> list[dict]:
-    """Make every expert file the profile's trained points need (see the module docstring).
+    """Make every expert file the trained points of the profile's ``study`` need (see the module
+    docstring; the tuning search's layouts have a directory of their own).
 
     Returns
     -------
@@ -181,7 +187,7 @@ def expert_stage(
     """
     raw = load(params_path)
     need: dict[str, tuple] = {}
-    for point in all_points(raw, profile):
+    for point in all_points(raw, profile, study):
         if not SCHEMES[point.scheme].trained:
             continue
         r = resolve(raw, profile, point, expert_dir=out_dir)
