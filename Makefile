@@ -67,6 +67,7 @@ rl-reference: install
 push: install
 	$(BIN)/dvc push
 	$(BIN)/dvc push quick/dvc.yaml
+	$(BIN)/dvc push tuning/dvc.yaml
 
 # the remote must exist and hold objects: dvc pull from a missing one says "Everything is up to
 # date" and exits 0 having fetched nothing
@@ -74,6 +75,7 @@ pull: install
 	$(BIN)/aisle experiments remote
 	$(BIN)/dvc pull --allow-missing
 	$(BIN)/dvc pull --allow-missing quick/dvc.yaml
+	$(BIN)/dvc pull --allow-missing tuning/dvc.yaml
 
 metrics: install
 	$(BIN)/aisle experiments metrics --profile paper

@@ -90,7 +90,8 @@ learning:
     climb_mps: 5.0              # vertical speed of the climb / descend moves
     loss: huber                 # TD loss: huber (smooth L1) | mse (CleanRL's)
     n_step: 1                   # returns over n steps before the bootstrap (1: one-step TD)
-  ddpg:                         # DDPG (TDQ-DDPG, TDQ's continuous half): actions in [-1, 1], CleanRL's DDPG defaults
+  ddpg:                         # DDPG (TDQ-DDPG, TDQ's continuous half): actions in [-1, 1]; lr, tau, noise and
+                                #   policy_frequency CleanRL's DDPG defaults, widths and batch the other learners' 
     lr_actor: 3.0e-4            # Adam, actor
     lr_critic: 3.0e-4           # Adam, critic
     tau: 0.005                  # soft target update after every update
@@ -99,8 +100,12 @@ learning:
     policy_frequency: 2         # critic updates per actor update
     hidden: [64, 64]            # actor and critic hidden widths (ReLU)
 
-  tuned: {}                     # per learned scheme, dotted overrides of this section: the tuning search's winners
-                                #   (figures/tuning.csv, `make tune`; docs/model.md, tuning)
+  tuned:                        # per learned scheme, dotted overrides of this section: the tuning search's winners
+                                #   (figures/tuning.csv and .json, `make tune`; the rule: docs/model.md, tuning);
+                                #   AISLE's and FSD's own default won (every configuration within 1 % of the best)
+    tdq: {dqn.n_step: 20}
+    tdq_ddpg: {ddpg.noise_std: 0.2}
+    tps: {dqn.n_step: 20}
 
 planning:                       # the trajectory-level scheme `planned` (aisle/planning.py)
   radius_m: 32.0                # radius of the fly-to-a-user-and-circle starts
@@ -131,27 +136,28 @@ experiments:                    # the figure pipeline (aisle/experiments/, docs/
       channel.beta: 1.0e-4
 
 figures:                        # one section per figure: the schemes drawn, and each profile's sweep and seeds
-                                # (default_seeds: the training seeds at the default point, drawn as a spread)
+                                # (default_seeds: the training seeds at the default point, drawn as a spread; the
+                                #  claims' ordering at the default point compares their means with intervals)
   fig4_dataset_size:
     schemes: [aisle, fsd, tdq, tdq_ddpg, tps]
     line: upper_bound           # drawn as a line in every panel
-    paper: {expert_pairs: [2000, 3000, 4000, 5000, 6000], seeds: [0], default_seeds: [0, 1, 2]}
+    paper: {expert_pairs: [2000, 3000, 4000, 5000, 6000], seeds: [0], default_seeds: [0, 1, 2, 3, 4]}
     quick: {expert_pairs: [80, 160], seeds: [0], default_seeds: [0, 1, 2]}
   fig5_6_elements:
     schemes: [aisle, upper_bound, fsd, tdq, tdq_ddpg, tps, random, planned, circle, hover]
-    paper: {elements: [50, 100, 150, 200, 250], seeds: [0], default_seeds: [0, 1, 2]}
+    paper: {elements: [50, 100, 150, 200, 250], seeds: [0], default_seeds: [0, 1, 2, 3, 4]}
     quick: {elements: [50, 100], seeds: [0], default_seeds: [0, 1, 2]}
   fig7_power:
     schemes: [aisle, upper_bound, fsd, tdq, tdq_ddpg, tps, random, planned, circle, hover]
-    paper: {p_max_dbm: [20, 22, 24, 26, 28, 30], seeds: [0], default_seeds: [0, 1, 2]}
+    paper: {p_max_dbm: [20, 22, 24, 26, 28, 30], seeds: [0], default_seeds: [0, 1, 2, 3, 4]}
     quick: {p_max_dbm: [20, 30], seeds: [0], default_seeds: [0, 1, 2]}
   fig8_slots:                   # agents trained at the profile's T, evaluated over T slots (no time in the state)
     schemes: [aisle, upper_bound, fsd, tdq, tdq_ddpg, tps, random, planned, circle, hover]
-    paper: {slots: [200, 400, 600, 800, 1000], seeds: [0], default_seeds: [0, 1, 2]}
+    paper: {slots: [200, 400, 600, 800, 1000], seeds: [0], default_seeds: [0, 1, 2, 3, 4]}
     quick: {slots: [40, 80], seeds: [0], default_seeds: [0, 1, 2]}
   fig9_start:                   # agents trained from scenario.start_xyz_m, evaluated from each start
     schemes: [aisle, upper_bound, fsd, tdq, tdq_ddpg, tps, random, planned, circle, hover]
-    paper: {starts: [[0, 0, 100], [0, 500, 100], [500, 0, 100], [500, 500, 100]], seeds: [0], default_seeds: [0, 1, 2]}
+    paper: {starts: [[0, 0, 100], [0, 500, 100], [500, 0, 100], [500, 500, 100]], seeds: [0], default_seeds: [0, 1, 2, 3, 4]}
     quick: {starts: [[0, 0, 100], [500, 500, 100]], seeds: [0], default_seeds: [0, 1, 2]}
   trajectories:                 # the default point: every scheme's path
     schemes: [aisle, upper_bound, fsd, tdq, tdq_ddpg, tps, random, hover, circle, planned]

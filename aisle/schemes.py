@@ -349,7 +349,8 @@ def evaluate_scheme(
 ) -> tuple[Episode, float, dict]:
     """One evaluation episode of ``scenario.slots`` slots from ``scenario.start_xyz``.
 
-    Trained schemes act greedily with ``trained``'s Q-network; the others by their rule (the
+    Trained schemes act greedily with ``trained``'s policy (the argmax of its Q-network, or the
+    DDPG actor's output); the others by their rule (the
     traversal, a uniform random association from the run's seed, hover, the circle, or the plan).
 
     Returns

@@ -70,7 +70,7 @@ QUICK = [
     "planning.rounds=3",
     "learning.workers=1",
 ]
-SCHEMES = ("aisle", "upper_bound", "fsd", "tdq", "tps", "random", "hover", "planned")
+SCHEMES = ("aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "hover", "circle", "planned")
 
 
 def schemes(cpu: str, tmp: Path) -> list[dict]:

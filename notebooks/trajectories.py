@@ -46,6 +46,15 @@ default = resolve(raw, profile, figure_points(raw, profile, "trajectories", read
 episodes = F.trajectories_data(runs, default.start_xyz, reading)
 fig = plots.trajectories_figure(default, episodes)
 table = F.episode_table(episodes)
-metrics = {name: {"total_ee": ep.total_ee, "last_position_m": ep.positions[-1].tolist()} for name, ep in episodes.items()}
+metrics = {
+    name: {
+        "total_ee": ep.total_ee,
+        "last_position_m": ep.positions[-1].tolist(),
+        "end_to_nearest_site_m": F.nearest_site_m(default, ep.positions[-1]),  # horizontally, to a user or an IRS
+    }
+    for name, ep in episodes.items()
+}
+if "planned" in metrics:  # the planner's starts (its continuous circle starts among them), as made and after a round
+    metrics["planned"]["starts"] = F.planning_starts(runs, reading)
 F.write_outputs(out_dir, "trajectories", fig, table, metrics, reading=reading)
 pd.DataFrame(metrics).T

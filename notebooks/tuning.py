@@ -28,7 +28,7 @@
 # params.yaml, shows the search's results and writes nothing (`make tune` makes them, about an hour).
 params_path = "../params.yaml"
 profile = "paper"  # whose grid of figures.tuning: "paper" (make tune) or "quick"
-runs_dir = None  # default: ../results/tuning/runs
+runs_dir = None  # default: ../results/<profile>/tuning
 out_dir = None  # where to write tuning.png/.pdf/.csv/.json; None: write nothing
 
 # %%

@@ -93,6 +93,10 @@ def test_the_distance_is_the_rms_relative_error():
     assert C.distance(claims) == pytest.approx(1.0)
     claims = {"power_gain_pct": 1.5 * C.PAPER["power_gain_pct"]}
     assert C.distance(claims) == pytest.approx(0.5)
+    # unequal errors 0.3 and -0.1: RMS sqrt(0.05) = 0.2236, which the mean absolute error (0.2) and
+    # the plain mean (0.1) are not
+    claims = {"power_gain_pct": 1.3 * C.PAPER["power_gain_pct"], "settled_slot_ee": 0.9 * C.PAPER["settled_slot_ee"]}
+    assert C.distance(claims) == pytest.approx(np.sqrt(0.05))
     assert np.isnan(C.distance({}))
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -174,3 +175,43 @@ def test_the_floors_row_counts_the_seeds_above_each_floor():
     assert "circle 2, hover 0.5" in note and "Below circle in some seed: TDQ (mean 1.3)" in note
     assert "AISLE (" not in note
     assert _floors(f5[f5.scheme != "hover"]) is None
+    starts = {"greedy": {"start": 9.0}, "circle_user0": {"start": 1.5}, "circle_user1": {"start": 1.75}}
+    note = _floors(f5, {"planned": {"starts": starts}})[4]
+    assert "give 1.75 at best (user1; seed 0)" in note  # the best circle start, not the greedy one
+
+
+def test_the_seed_ordering_row_reads_means_and_t_intervals():
+    """Oracle: the mean and 95 % Student-t half-width by hand (t(0.975, 2) = 4.302653), the pairs
+    judged on whether the intervals lie apart."""
+    import numpy as np
+    import pandas as pd
+
+    from aisle.experiments.claims import _seed_ordering
+
+    rows = [(100, "aisle", s, ee) for s, ee in enumerate((3.0, 3.1, 3.2))]
+    rows += [(100, "fsd", s, ee) for s, ee in enumerate((2.0, 2.1, 2.2))]
+    rows += [(100, "tdq", s, ee) for s, ee in enumerate((1.0, 2.0, 3.0))]
+    rows += [(100, "tps", s, ee) for s, ee in enumerate((0.5, 0.6, 0.7))]
+    rows += [(100, "upper_bound", 0, 4.0), (50, "aisle", 0, 9.0)]
+    f5 = pd.DataFrame(rows, columns=["x", "scheme", "seed", "total_ee"])
+    _, _, _, ours, note = _seed_ordering(f5)
+    half = 4.302653 * 0.1 / np.sqrt(3)  # sd 0.1 over 3 seeds
+    assert ours.startswith("upper bound 4 > AISLE 3.1 ± ")
+    assert f"AISLE 3.1 ± {half:.2g} (n = 3)" in ours
+    assert "AISLE > FSD: holds" in note  # 3.1 - 0.25 > 2.1 + 0.25
+    assert "FSD ≈ TDQ: holds (means within 10 %)" in note  # 2.1 against 2.0
+    assert "TDQ > TPS: not separated" in note  # TDQ's interval (sd 1) reaches below TPS's
+    assert _seed_ordering(f5[f5.seed == 0]) is None
+
+
+def test_the_end_of_a_path_is_measured_to_the_nearest_user_or_irs(scenario):
+    """Oracle: distances by hand from a point beside IRS 0 and from the area's corner."""
+    from aisle.experiments.figures import nearest_site_m
+
+    sc = scenario.replace(
+        users_xyz=np.array([[100.0, 0.0, 0.0], [400.0, 400.0, 0.0], [0.0, 400.0, 0.0]]),
+        irs_xyz=np.array([[250.0, 250.0, 30.0], [250.0, 0.0, 30.0]]),
+    )
+    assert nearest_site_m(sc, [253.0, 254.0, 80.0]) == pytest.approx(5.0)  # IRS 0: 3-4-5, altitude aside
+    assert nearest_site_m(sc, [0.0, 0.0, 100.0]) == pytest.approx(100.0)  # user 0
+    assert nearest_site_m(sc, [500.0, 500.0, 50.0]) == pytest.approx(np.hypot(100.0, 100.0))  # user 1

@@ -45,7 +45,8 @@ def _filled(seed=0, n=64, cfg=CFG):
 
 def test_one_update_is_the_hand_computed_ddpg_step():
     """Oracle: the critic's loss is the mean squared error to r + gamma (1 - d) Q'(s', mu'(s'))
-    and its step Adam's first (lr times the sign of the gradient); the targets move by tau."""
+    and its step Adam's first, lr g / (|g| + eps); the actor's the same against the gradient of
+    -Q(s, mu(s)) under the updated critic; both targets move by tau."""
     agent, rng = _filled()
     before = copy.deepcopy(agent)
     idx = agent.replay.indices(copy.deepcopy(rng), agent.batch)
@@ -60,11 +61,20 @@ def test_one_update_is_the_hand_computed_ddpg_step():
     res = agent.update(rng)
     assert res["loss"] == pytest.approx(float(loss.detach()), rel=1e-6)
     for p0, p, g in zip(before.critic.parameters(), agent.critic.parameters(), critic.parameters(), strict=True):
-        step = -CFG.lr_critic * torch.sign(g.grad) * (g.grad.abs() > 1e-12)
+        step = -CFG.lr_critic * g.grad / (g.grad.abs() + 1e-8)  # Adam's first step (m = g, v = g^2)
         assert torch.allclose(p - p0, step, atol=1e-7)
-    for net, tgt, tgt0 in ((agent.critic, agent.critic_target, before.critic_target),):
+    for net, tgt, tgt0 in (
+        (agent.critic, agent.critic_target, before.critic_target),
+        (agent.actor, agent.actor_target, before.actor_target),
+    ):
         for p, tp, tp0 in zip(net.parameters(), tgt.parameters(), tgt0.parameters(), strict=True):
             assert torch.allclose(tp, (1 - CFG.tau) * tp0 + CFG.tau * p, atol=1e-7)
+    # the actor's step: Adam's first, against the gradient of -Q(s, mu(s)) under the updated critic
+    actor = copy.deepcopy(before.actor)
+    (-agent.critic(b["obs"], actor(b["obs"])).mean()).backward()
+    for p0, p, g in zip(before.actor.parameters(), agent.actor.parameters(), actor.parameters(), strict=True):
+        step = -CFG.lr_actor * g.grad / (g.grad.abs() + 1e-8)
+        assert torch.allclose(p - p0, step, atol=1e-7)
     assert res["actor_loss"] is not None
 
 

@@ -130,7 +130,9 @@ def test_a_second_run_computes_nothing_and_a_new_point_only_itself(tiny_run, tmp
     runner.expert_stage(more, "quick", root / "expert", workers=1)
     grown = runner.runs_stage(more, "quick", root / "expert", store, workers=1)
     schemes = yaml.safe_load(more.read_text())["figures"]["fig7_power"]["schemes"]
-    trained = sum(1 for s in schemes if s in ("aisle", "fsd", "tdq", "tps"))
+    from aisle.config import SCHEMES
+
+    trained = sum(1 for s in schemes if SCHEMES[s].trained)
     n = len(readings(load(more)))  # the new power under every reading
     assert grown["evaluations"] == n * len(schemes) and grown["trainings"] == n * trained and grown["pruned"] == 0
     fewer = tiny_params(tmp_path / "params2.yaml", {"fig7_power": {"p_max_dbm": [20]}})
@@ -222,8 +224,8 @@ def test_dask_cluster_gives_the_serial_numbers(tmp_path):
 
     params = tiny_params(tmp_path / "params.yaml")
     raw = yaml.safe_load(params.read_text())
-    for fig in raw["figures"]:  # every other figure: only the cheap hover scheme
-        if fig != "fig7_power":
+    for fig in raw["figures"]:  # every other figure: only the cheap hover scheme (the tuning search: not run)
+        if fig not in ("fig7_power", "tuning"):
             raw["figures"][fig]["schemes"] = ["hover"]
     raw["figures"]["fig4_dataset_size"]["line"] = "hover"
     params.write_text(yaml.safe_dump(raw, sort_keys=False))
@@ -332,23 +334,31 @@ def test_every_stage_depends_on_every_module_it_imports(tiny_run):
         missing = _uncovered(loaded, stages[stage]["deps"])
         assert not missing, (stage, missing)
     quick = yaml.safe_load((ROOT / "quick" / "dvc.yaml").read_text())["stages"]
+    tuning = yaml.safe_load((ROOT / "tuning" / "dvc.yaml").read_text())["stages"]
     for stage in ("expert", "runs"):
         assert set(quick[stage]["deps"]) - {d for d in quick[stage]["deps"] if d.startswith("results/")} == set(
             stages[stage]["deps"]
         ) - {d for d in stages[stage]["deps"] if d.startswith("results/")}
-    # notebook -> what the stage's runner and the notebook's imports load (the same for each
-    # reading and profile); two interpreters at a time
-    notebook_stages = [
-        (name, st)
-        for name, st in list(stages.items()) + list(quick.items())
-        if "aisle.experiments.notebook" in st["cmd"]
-    ]
-    # every stage that depends on a notebook runs it through the runner
-    with_notebook = {
-        name
-        for name, st in list(stages.items()) + list(quick.items())
-        if any(d.startswith("notebooks/") for d in st["deps"])
+        code = {d for d in stages[stage]["deps"] if not d.startswith("results/")}
+        assert {d for d in tuning[f"tuning_{stage}"]["deps"] if not d.startswith("results/")} == code
+
+
+def _all_stages() -> dict:
+    return {
+        **yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"],
+        **{f"quick:{k}": v for k, v in yaml.safe_load((ROOT / "quick" / "dvc.yaml").read_text())["stages"].items()},
+        **{f"tuning:{k}": v for k, v in yaml.safe_load((ROOT / "tuning" / "dvc.yaml").read_text())["stages"].items()},
     }
+
+
+def test_every_notebook_stage_depends_on_every_module_it_imports():
+    """Independent of the source reading that writes the deps: what a fresh interpreter really
+    loads importing the stage's runner and the notebook's imports must all be in the stage's deps
+    (the same for each reading and profile; two interpreters at a time)."""
+    stages = _all_stages()
+    notebook_stages = [(name, st) for name, st in stages.items() if "aisle.experiments.notebook" in st["cmd"]]
+    # every stage that depends on a notebook runs it through the runner
+    with_notebook = {name for name, st in stages.items() if any(d.startswith("notebooks/") for d in st["deps"])}
     assert notebook_stages and with_notebook == {name for name, _ in notebook_stages}
 
     def loads(notebook):
@@ -358,12 +368,35 @@ def test_every_stage_depends_on_every_module_it_imports(tiny_run):
 
     from concurrent.futures import ThreadPoolExecutor
 
-    names = sorted({name.split(".")[0] for name, _ in notebook_stages})  # <figure>.<reading>
+    def notebook_of(name):  # [quick:|tuning:]<figure>[.<reading>]
+        return name.split(":")[-1].split(".")[0]
+
+    names = sorted({notebook_of(name) for name, _ in notebook_stages})
     with ThreadPoolExecutor(max_workers=2) as pool:
         loaded_by = dict(zip(names, pool.map(loads, names), strict=True))
     for name, st in notebook_stages:
-        missing = _uncovered(loaded_by[name.split(".")[0]], st["deps"])
+        missing = _uncovered(loaded_by[notebook_of(name)], st["deps"])
         assert not missing, (name, missing)
+
+
+def test_every_figure_stage_passes_the_reading_its_name_carries():
+    """A figure stage ``<figure>.<reading>`` (both profiles) runs its notebook with that reading and
+    writes into that reading's folder; its params name that reading's overrides."""
+    readings_ = list(readings(load(PARAMS)))
+    seen = 0
+    for name, st in _all_stages().items():
+        stage = name.split(":")[-1]
+        if "." not in stage:
+            continue
+        reading = stage.split(".", 1)[1]
+        assert reading in readings_, name
+        if stage.startswith("claims."):
+            continue
+        seen += 1
+        assert f"-p reading {reading} " in st["cmd"] + " ", name
+        assert f"-p out_dir ../figures/{'quick/' if name.startswith('quick:') else ''}{reading}" in st["cmd"], name
+        assert f"experiments.readings.{reading}" in st["params"], name
+    assert seen >= 2 * len(readings_)
 
 
 def test_a_layer_folder_dep_covers_the_files_of_that_folder_and_no_other():

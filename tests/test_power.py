@@ -176,3 +176,24 @@ def test_bad_arguments(scenario):
         solve_p3(scenario, np.ones(3) * 1e-11, "fixed_order", order=np.array([0, 0, 1]))
     with pytest.raises(ValueError, match="init"):
         solve_p3(scenario, np.ones(3) * 1e-11, init=(np.array([2, 2, 0]), np.full(3, 0.03)))
+
+
+def test_the_default_start_is_the_weakest_user_first(scenario):
+    """Oracle: the paper's initial order written by hand (users by ascending gain, the weakest
+    decoded first) and equal powers. Without an order, fixed_order keeps that one, and the
+    penalty SCA's first iterate is the one it makes from that start; the reversed order (strongest
+    first) gives other numbers, so a default that reversed it would be seen."""
+    rng = np.random.default_rng(5)
+    for _ in range(5):
+        s = scenario_n(scenario, 3, rng)
+        gains = random_gains(rng, 3)
+        by_hand = np.array(sorted(range(3), key=lambda i: gains[i]))  # ascending gain
+        fixed = solve_p3(s, gains, "fixed_order")
+        assert fixed.order.tolist() == by_hand.tolist()
+        assert np.array_equal(fixed.powers_w, solve_p3(s, gains, "fixed_order", order=by_hand).powers_w)
+        reversed_ = solve_p3(s, gains, "fixed_order", order=by_hand[::-1])
+        assert not np.array_equal(fixed.powers_w, reversed_.powers_w)
+        equal = np.full(3, s.p_max_w / 3)
+        sca = solve_p3(s, gains, "penalty_sca")
+        assert sca.history[0] == solve_p3(s, gains, "penalty_sca", init=(by_hand, equal)).history[0]
+        assert sca.history[0] != solve_p3(s, gains, "penalty_sca", init=(by_hand[::-1], equal)).history[0]

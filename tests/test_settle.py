@@ -126,9 +126,13 @@ def test_a_scheme_trains_until_settled(tiny):
     if len(tr.log) % 2 == 0:  # the last evaluation is of the final weights: the evaluation episode's own
         env = make_env(SCHEMES["aisle"], cfg.train_scenario(scenario), cfg)
         assert tr.log[-1]["greedy_ee"] == greedy_episode(env, tr.policy())
-    # without settling, no evaluations
+    # without settling, no evaluations, and the same training up to the fixed count (evaluating
+    # changes neither the weights nor the Generator): the settling figure judges the fixed count on
+    # the capped run's evaluations
     plain = train_scheme("aisle", scenario, lcfg, 0)
     assert all(np.isnan(row["greedy_ee"]) for row in plain.log)
+    same = ("total_ee", "total_reward", "loss", "updates", "epsilon")
+    assert [[r[c] for c in same] for r in plain.log] == [[r[c] for c in same] for r in tr.log[: len(plain.log)]]
 
 
 def _store_point(root, figure, scheme, x, key, ees, reading="r"):

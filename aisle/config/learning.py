@@ -124,7 +124,9 @@ class DDPGConfig(Section):
         Steps of uniform random actions (and no updates) before learning (the replay already holds
         the expert's transitions when it has them).
     policy_frequency : int
-        Critic updates per actor update (CleanRL's; 1 in DDPG, 2 in TD3).
+        Critic updates per actor update (CleanRL's DDPG and TD3 use 2; Lillicrap et al. 1). The
+        targets move after every critic update either way (Lillicrap et al.'s; CleanRL moves them
+        with the actor only).
     hidden : tuple of int
         Hidden widths of the actor and of the critic (ReLU).
     """

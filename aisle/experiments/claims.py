@@ -59,7 +59,7 @@ def _num(x: float) -> str:
 _LEARNED = ["aisle", "fsd", "tdq", "tdq_ddpg", "tps"]
 
 
-def _floors(f5: pd.DataFrame):
+def _floors(f5: pd.DataFrame, tj: dict | None = None):
     """The floors row: at the default point (the element count with the most seeds, Fig. 5's
     ``default_seeds``), how many training seeds of each learned scheme beat ``circle`` and
     ``hover`` (both deterministic); None without both floors there."""
@@ -88,12 +88,66 @@ def _floors(f5: pd.DataFrame):
         if below
         else "Every learned scheme beats both floors in every seed."
     )
+    starts = {k: v["start"] for k, v in ((tj or {}).get("planned", {}).get("starts") or {}).items() if "circle" in k}
+    if starts:
+        best = max(starts, key=starts.get)
+        note += (
+            " For reference only (not a floor): the planner's continuous circle starts (a V_max leg, then a circle; "
+            f"planning.radius_m) with their initial allocation, before any improvement, give {starts[best]:.3g} at "
+            f"best ({best.removeprefix('circle_')}; seed 0)."
+        )
     return (
         "learned schemes above the floors circle and hover (beyond the paper)",
         "5, trajectories",
         "-",
         "; ".join(parts),
         note,
+    )
+
+
+def _seed_ordering(f5: pd.DataFrame):
+    """The ordering row at the default point (the element count with the most seeds): each
+    scheme's mean total EE over its training seeds with a 95 % Student-t interval of the mean
+    (a deterministic scheme: its one value), the paper's pairs judged on the intervals; None with
+    fewer than two seeds there."""
+    from scipy import stats
+
+    x = f5.groupby("x").seed.nunique().idxmax()
+    g = f5[f5.x == x]
+    if g.seed.nunique() < 2:
+        return None
+    est = {}
+    for scheme, h in g.groupby("scheme", sort=False):
+        ee = h.total_ee.to_numpy(float)
+        half = stats.t.ppf(0.975, len(ee) - 1) * ee.std(ddof=1) / np.sqrt(len(ee)) if len(ee) > 1 else 0.0
+        est[scheme] = (float(ee.mean()), float(half), len(ee))
+    order = sorted(est, key=lambda k: -est[k][0])
+
+    def fmt(k):
+        m, h, n = est[k]
+        return f"{_NAMES.get(k, k)} {m:.3g}" + (f" ± {h:.2g} (n = {n})" if n > 1 else "")
+
+    def apart(a, b):  # a above b with the intervals apart
+        return est[a][0] - est[a][1] > est[b][0] + est[b][1]
+
+    pairs = []
+    for a, b, rel in (("aisle", "fsd", ">"), ("fsd", "tdq", "≈"), ("fsd", "tdq_ddpg", "≈"), ("tdq", "tps", ">")):
+        if a not in est or b not in est:
+            continue
+        if rel == ">":
+            verdict = "holds" if apart(a, b) else ("reversed" if apart(b, a) else "not separated")
+        else:
+            close = abs(est[a][0] - est[b][0]) <= 0.1 * max(est[a][0], est[b][0])
+            verdict = "holds (means within 10 %)" if close else "does not hold (means more than 10 % apart)"
+        pairs.append(f"{_NAMES[a]} {rel} {_NAMES[b]}: {verdict}")
+    return (
+        "scheme ordering at the default point over training seeds (Fig. 5)",
+        "5",
+        "AISLE > FSD ≈ TDQ > TPS",
+        " > ".join(fmt(k) for k in order),
+        f"At {_num(x)}² elements, each seeded scheme (the learned ones over their training seeds, random over its "
+        "draws: the figures' default_seeds) as the mean and a 95 % Student-t interval of it; the others are "
+        "deterministic. " + "; ".join(pairs) + " (a '>' holds when the intervals lie apart).",
     )
 
 
@@ -108,7 +162,9 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
 
     f4 = json.loads((d / "fig4_dataset_size.json").read_text())
     conv = {s: {int(k): v.get("converge_episode") for k, v in by.items()} for s, by in f4["by_size"].items()}
-    unsettled = [_NAMES[s] for s in ("tdq", "tps") if s in conv and all(v is None for v in conv[s].values())]
+    unsettled = [
+        _NAMES[s] for s in ("tdq", "tdq_ddpg", "tps") if s in conv and all(v is None for v in conv[s].values())
+    ]
     # ordering over Figs. 5-8
     sweeps = {f: _sweep(d, f) for f in ("fig5_6_elements", "fig7_power", "fig8_slots")}
     means = pd.concat(sweeps.values()).groupby("scheme").total_ee.mean().dropna().sort_values(ascending=False)
@@ -119,7 +175,11 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
         if order == _PAPER_ORDER:
             note += "The order matches."
         elif "aisle" in means:
-            above = [_NAMES[s] for s in means.index if s in ("fsd", "random", "planned") and means[s] > means["aisle"]]
+            above = [
+                _NAMES[s]
+                for s in means.index
+                if s in ("fsd", "random", "planned", "circle") and means[s] > means["aisle"]
+            ]
             if above and "upper_bound" in means:
                 note += (
                     f"AISLE imitates the per-slot greedy expert (upper bound {means['upper_bound']:.2f}), which "
@@ -325,15 +385,37 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             else "The trajectory-level plan does not beat the per-slot greedy run here.",
         )
     # the floors: the fixed circle plan and hover, against every seed of each learned scheme
-    floors = _floors(pd.read_csv(d / "fig5_6_elements.csv"))
+    f5_all = pd.read_csv(d / "fig5_6_elements.csv")
+    floors = _floors(f5_all, tj)
     if floors is not None:
         add(*floors)
+    # the ordering at the default point, over the training seeds
+    seeded = _seed_ordering(f5_all)
+    if seeded is not None:
+        add(*seeded)
+    # where the learned schemes' greedy paths end (issue 25: within 60 m of a user or an IRS)
+    ends = {s: tj[s]["end_to_nearest_site_m"] for s in _LEARNED if "end_to_nearest_site_m" in tj.get(s, {})}
+    if ends:
+        far = [_NAMES[s] for s, v in ends.items() if v > 60.0]
+        add(
+            "learned greedy paths end beside a user or an IRS (beyond the paper; within 60 m)",
+            "trajectories",
+            "-",
+            ", ".join(f"{_NAMES[s]} {v:.0f} m" for s, v in ends.items()),
+            "The horizontal distance from each learned scheme's last position to the nearest user or IRS at the "
+            "default point (seed 0). "
+            + (
+                f"{', '.join(far)} end{'s' if len(far) == 1 else ''} farther than 60 m: a path that serves no one."
+                if far
+                else "Every one ends within 60 m."
+            ),
+        )
     # the ordering once every trained scheme has trained until it settled (the settling figure)
     if (d / "settling.csv").is_file():
         st = pd.read_csv(d / "settling.csv")
         done = st[st.run == "settled"].groupby("scheme", sort=False)
         ee = done.total_ee.mean()
-        order = [s for s in ee.sort_values(ascending=False).index if s in _PAPER_ORDER]
+        order = [s for s in ee.sort_values(ascending=False).index if s in _LEARNED]
         if order:
             eps = done.training_episodes.max()
             ok = done.settled.all()
@@ -345,9 +427,10 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
                 "settling",
                 "AISLE > FSD ≈ TDQ > TPS",
                 " > ".join(_NAMES[s] for s in order),
-                f"Total EE after training on until the last episodes settle or the cap: {how}. "
-                "Settled is judged on the training episodes (window 20, 1 %), which keep TDQ's and TPS's "
-                "exploration; one training seed, one layout (figures.settling, docs/model.md).",
+                f"Total EE after training on until the greedy evaluations settle or the cap: {how}. "
+                "Settled is judged on greedy evaluations made during training (learning.settle_every, "
+                "learning.settle_window, 1 %), not on the exploring training curve; one training seed, one "
+                "layout (figures.settling, docs/model.md).",
             )
     # the orderings across user layouts (the layouts figure), k of K with a 95 % interval
     if (d / "layouts_claims.csv").is_file():

@@ -206,7 +206,9 @@ def settling_data(runs_dir: str | Path, window: int, tol: float, reading: str | 
     (``learning.episodes``) and until it settled (or the cap), its training curve, the greedy
     evaluations made during training, and its final greedy evaluation. ``settled``: the last
     ``window`` greedy evaluations lie within ``tol`` of their mean (:func:`aisle.learning.log.settled`
-    on ``greedy_ee``, the rule that stops the capped training), checked on each run's own log.
+    on ``greedy_ee``, the rule that stops the capped training), checked on each run's own log; the
+    fixed count makes no evaluations, so it is judged on the capped run's evaluations over its first
+    ``learning.episodes`` episodes (the same training up to there: evaluating changes nothing).
 
     Returns
     -------
@@ -221,12 +223,18 @@ def settling_data(runs_dir: str | Path, window: int, tol: float, reading: str | 
     runs_dir = Path(runs_dir)
     df = load_index(runs_dir, reading)
     df = df[(df.figure == "settling") & df.train_key.notna()]
+    is_fixed = df.x.map(lambda x: x is None or (isinstance(x, float) and np.isnan(x)))
+    logs = {r.train_key: training_curve(runs_dir, r.train_key) for r in df.itertuples()}
     curves, points = [], []
-    for _, r in df.iterrows():
-        log = training_curve(runs_dir, r.train_key)
-        fixed = r.x is None or (isinstance(r.x, float) and np.isnan(r.x))
+    for (_, r), fixed in zip(df.iterrows(), is_fixed, strict=True):
+        log = logs[r.train_key]
         run = "fixed" if fixed else "settled"
         curves += [{"scheme": r.scheme, "run": run, "seed": r.seed, **row} for row in log]
+        if fixed:  # no evaluations of its own: the capped run's, over the same first episodes (the same training)
+            capped = df[~is_fixed & (df.scheme == r.scheme) & (df.seed == r.seed)]
+            judged = logs[capped.train_key.iloc[0]][: len(log)] if len(capped) else []
+        else:
+            judged = log
         points.append(
             {
                 "scheme": r.scheme,
@@ -234,7 +242,7 @@ def settling_data(runs_dir: str | Path, window: int, tol: float, reading: str | 
                 "seed": r.seed,
                 "cap": None if fixed else int(r.x),
                 "training_episodes": int(r.training_episodes),
-                "settled": settled(log, window, tol, "greedy_ee"),
+                "settled": settled(judged, window, tol, "greedy_ee"),
                 "total_ee": r.total_ee,
             }
         )
@@ -243,6 +251,12 @@ def settling_data(runs_dir: str | Path, window: int, tol: float, reading: str | 
     points = pd.DataFrame(points)
     points["cap"] = points["cap"].astype("Int64")  # integers, empty for the fixed count
     return pd.DataFrame(curves), points
+
+
+def nearest_site_m(scenario, xyz) -> float:
+    """The horizontal distance (m) from ``xyz`` to the nearest user or IRS of ``scenario``."""
+    sites = np.vstack([scenario.users_xyz[:, :2], scenario.irs_xyz[:, :2]])
+    return float(np.min(np.linalg.norm(sites - np.asarray(xyz, float)[:2], axis=1)))
 
 
 def trajectories_data(runs_dir: str | Path, start_xyz, reading: str | None = None) -> dict[str, Episode]:
@@ -266,6 +280,22 @@ def trajectories_data(runs_dir: str | Path, start_xyz, reading: str | None = Non
             solver_failures=int(r.solver_failures),
         )
     return out
+
+
+def planning_starts(runs_dir: str | Path, reading: str | None = None) -> dict:
+    """The trajectories figure's ``planned`` run (seed 0 or the first): each of the planner's
+    starts' total EE as made (the greedy run, and each user's continuous circle start with its
+    initial allocation) and after its first round; empty without one."""
+    runs_dir = Path(runs_dir)
+    df = load_index(runs_dir, reading)
+    df = df[(df.figure == "trajectories") & (df.scheme == "planned")].sort_values("seed")
+    if df.empty:
+        return {}
+    summary = read_record(runs_dir / "eval" / df.eval_key.iloc[0] / "summary.json")
+    return {
+        name: {"start": v[0], "first_round": v[1]}
+        for name, v in (summary.get("planning") or {}).get("starts", {}).items()
+    }
 
 
 def episode_table(episodes: dict[str, Episode]) -> pd.DataFrame:

@@ -344,6 +344,8 @@ CAPTIONS = {
     "ordering claim in claims.md is counted over these layouts.",
     "settling": "The trained schemes at the default point trained on until they settle (or the cap), beside the "
     "fixed count every other figure uses: the episodes each needed and what settling changes.",
+    "tuning": "The tuning search (make tune, not part of dvc repro): each learned scheme's configurations, their "
+    "mean total EE over the tuning layouts and seeds, and the winner by the rule fixed before the search.",
     "calibration": "The upper bound's claims over beta x sigma^2 x Z_min against the paper's numbers, the distance "
     "that picks the headline reading, and the trap (planned over greedy) over beta x elements.",
 }
@@ -366,7 +368,7 @@ def figure_index() -> str:
         "| figure | reading | what it shows | notebook | params | tables |",
         "|---|---|---|---|---|---|",
     ]
-    for name, st in pipeline("paper")["stages"].items():
+    for name, st in {**pipeline("paper")["stages"], **tuning_pipeline()["stages"]}.items():
         outs = [next(iter(o)) for o in st.get("outs", [])]
         png = [o for o in outs if o.endswith(".png")]
         if not png:

@@ -7,7 +7,9 @@ to be read top to bottom, as CleanRL's ``ddpg_continuous_action.py`` is.
   the first ``learn_start`` steps;
 - update, on a uniform batch of the replay: the critic by the squared error to
   y = r + gamma (1 - done) Q'(s', mu'(s')); every ``policy_frequency`` updates the actor by
-  -mean Q(s, mu(s)); then both targets softly, theta' <- tau theta + (1 - tau) theta'.
+  -mean Q(s, mu(s)); then both targets softly, theta' <- tau theta + (1 - tau) theta', after
+  every update (Lillicrap et al.'s schedule; CleanRL moves the targets only with the actor, so with
+  ``policy_frequency`` 2 its targets move half as often).
 
 Actions live in [-1, 1]^d; an environment maps them to its own range. The replay can start with
 transitions (the expert's, in this action space). Every random draw comes from the run's numpy

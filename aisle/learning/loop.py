@@ -99,7 +99,7 @@ def train(env, agent, episodes: int, rng: np.random.Generator, *, progress: bool
     Parameters
     ----------
     env : UavEnv or any gymnasium env with ``total_ee`` (else the return is logged as total_ee)
-    agent : IQLearn or DQN
+    agent : IQLearn, DQN or DDPG
     episodes : int
     rng : numpy Generator
         Actions and replay sampling; its state is checkpointed.
@@ -124,7 +124,8 @@ def train(env, agent, episodes: int, rng: np.random.Generator, *, progress: bool
     evaluate_every : int, optional
         After every this many episodes, one greedy episode from the training start
         (:func:`greedy_episode`; it changes neither the agent nor the Generator): its total EE is
-        the log's ``greedy_ee`` (NaN in the other lines, and in all without this option).
+        the log's ``greedy_ee`` (NaN in the other lines, and in all without this option). Its time
+        counts in the training's ``wall_s``.
 
     Returns
     -------
