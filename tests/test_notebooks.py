@@ -159,31 +159,18 @@ def on_quick_outputs(test):
     return pytest.mark.slow(pytest.mark.quick_outputs(test))
 
 
+#: every scheme Figs. 5-9, the fading view, the layouts and the trajectories draw
+EVERY = {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"}
 FIGURES = {
     "fig4_dataset_size": ("expert_pairs", {"aisle", "fsd", "tdq", "tdq_ddpg", "tps", "upper_bound"}),
-    "fig5_6_elements": (
-        "x",
-        {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"},
-    ),
-    "fig7_power": (
-        "x",
-        {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"},
-    ),
-    "fig8_slots": (
-        "x",
-        {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"},
-    ),
-    "fig9_start": (
-        "x_label",
-        {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"},
-    ),
-    "trajectories": (
-        None,
-        {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"},
-    ),
+    "fig5_6_elements": ("x", EVERY),
+    "fig7_power": ("x", EVERY),
+    "fig8_slots": ("x", EVERY),
+    "fig9_start": ("x_label", EVERY),
+    "trajectories": (None, EVERY),
     "qos": ("min_rate_bps_hz", {"aisle", "upper_bound"}),
-    "fading": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"}),
-    "layouts": ("x", {"aisle", "upper_bound", "fsd", "tdq", "tdq_ddpg", "tps", "random", "planned", "circle", "hover"}),
+    "fading": ("x", EVERY),
+    "layouts": ("x", EVERY),
     "settling": ("cap", {"aisle", "fsd", "tdq", "tdq_ddpg", "tps"}),
 }
 

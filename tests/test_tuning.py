@@ -47,6 +47,7 @@ def test_a_tuned_value_reaches_its_schemes_runs_only():
     own, and the keys follow the values, not the tuned table (a run whose values are untouched
     keeps its key)."""
     raw = load(PARAMS)
+    raw["learning"]["tuned"] = {}  # the untuned base (params.yaml's own winners aside)
     tuned = copy.deepcopy(raw)
     tuned["learning"]["tuned"] = {"tdq": {"dqn.n_step": 4, "hidden": [32, 32]}}
     point = {p.scheme: p for p in figure_points(raw, "quick", "trajectories")}
@@ -159,3 +160,15 @@ def test_the_quick_search_runs_end_to_end(tmp_path):
         best = means.max()
         first_tied = next(c for c in ("default", *means.index) if means[c] >= best - 0.01 * abs(best))
         assert T.winners(table)[scheme] == first_tied
+
+
+def test_params_yaml_holds_the_committed_search_s_winners():
+    """The winners in learning.tuned are the ones the committed search table names (a scheme whose
+    default won has no entry), each set to its winning configuration's values."""
+    import json
+
+    raw = load(PARAMS)
+    won = json.loads((PARAMS.parent / "figures" / "tuning.json").read_text())
+    search = raw["figures"]["tuning"]["search"]
+    want = {s: search[s][w["winner"]] for s, w in won.items() if search[s][w["winner"]]}
+    assert raw["learning"]["tuned"] == want
