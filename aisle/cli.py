@@ -153,16 +153,18 @@ def run_keys(configs, scheme: str, seed: int) -> tuple[str | None, str]:
 def _load(args, scheme: str | None = None):
     """Params with ``scheme``'s ``learning.tuned`` values, then the reading's and the ``--set``
     overrides -> Configs; ParamError on bad input."""
+    raw = load_params(args.params)  # read once: the reading's and the scheme's values come from it too
     overrides = dict(parse_override(item) for item in args.overrides)
     if args.expert_dir is not None:
         overrides = {"learning.expert_dir": args.expert_dir, **overrides}
     if args.reading is not None:
-        from .experiments.points import load, reading_overrides
+        from .experiments.points import experiments_config, reading_overrides
 
-        overrides = {**reading_overrides(load(args.params), args.reading), **overrides}
+        experiments_config(raw)
+        overrides = {**reading_overrides(raw, args.reading), **overrides}
     if scheme is not None:
-        overrides = {**tuned_overrides(load_params(args.params), scheme), **overrides}
-    return load_configs(args.params, overrides)
+        overrides = {**tuned_overrides(raw, scheme), **overrides}
+    return load_configs(raw, overrides)
 
 
 def _fail(message: str) -> int:

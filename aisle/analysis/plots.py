@@ -567,7 +567,7 @@ def settling_figure(curves, points, fixed_episodes: int):
         c = curves[(curves.scheme == scheme) & (curves.run == "settled")]
         for _seed, g in c.groupby("seed"):
             ax.plot(g.episode, g.total_ee, color=st["color"], lw=0.6, alpha=0.35)
-            e = g[np.isfinite(g.greedy_ee)] if "greedy_ee" in g else g.iloc[:0]
+            e = g[np.isfinite(g.greedy_ee)]
             ax.plot(e.episode, e.greedy_ee, color=st["color"], lw=1.2, marker=st["marker"], ms=3, label=st["label"])
             ax.plot(g.episode.iloc[-1], g.total_ee.iloc[-1], ls="none", marker=st["marker"], color=st["color"], ms=7)
     ax.axvline(fixed_episodes - 1, color="0.4", ls=":", lw=1.0, label=f"the figures' fixed count ({fixed_episodes})")
