@@ -442,6 +442,8 @@ stages:
         cache: false
     - figures/as-printed/settling.csv:
         cache: false
+    - figures/as-printed/settling_curves.csv:
+        cache: false
     metrics:
     - figures/as-printed/settling.json:
         cache: false
@@ -737,6 +739,8 @@ stages:
     - figures/free-space/settling.pdf:
         cache: false
     - figures/free-space/settling.csv:
+        cache: false
+    - figures/free-space/settling_curves.csv:
         cache: false
     metrics:
     - figures/free-space/settling.json:

@@ -46,14 +46,12 @@ from aisle.experiments import figures as F
 from aisle.experiments.points import load, readings
 
 runs = F.runs_path(params_path, profile, runs_dir, store="calibration")
-print(f"profile {profile}; runs from {runs}")
+print(F.describe(runs))
 raw = load(params_path)
 sc = load_configs(raw, raw["experiments"]["profiles"][profile] or {}).raw
 
 # %%
-df = C.calibration_data(runs)
-claims = C.cell_claims(df, default_elements=int(sc["scenario"]["rows"]))
-trap = C.trap_table(df, raw["figures"]["calibration"]["trap"])
+claims, trap = C.calibration_tables(runs, int(sc["scenario"]["rows"]), raw["figures"]["calibration"]["trap"])
 defaults = {
     "beta": sc["channel"]["beta"],
     "noise_dbm": sc["scenario"]["noise_dbm"],
@@ -77,5 +75,5 @@ metrics = {
     "nearest_reading": ranked["best"],
     "trap": [{k: float(v) for k, v in r.items()} for r in trap.to_dict("records")],
 }
-F.write_outputs(out_dir, "calibration", fig, claims, metrics, {"trap": trap})
+F.write_outputs(out_dir, "calibration", fig, claims, metrics, {"trap": trap}, profile=F.store_profile(runs))
 claims.sort_values("distance")

@@ -29,7 +29,7 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
-reading = "as-printed"       # which constants (experiments.readings): "as-printed" or "free-space"
+reading = "free-space"       # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write fading.png/.pdf/.csv/.json; None: write nothing
 
@@ -40,7 +40,7 @@ from aisle.experiments.points import load
 
 runs = F.runs_path(params_path, profile, runs_dir)
 cfg = load(params_path)["notebooks"]["fading"]
-print(f"profile {profile}, reading {reading}; runs from {runs}; {cfg['draws']} draws, seed {cfg['seed']}")
+print(f"{F.describe(runs, reading)}; {cfg['draws']} draws, seed {cfg['seed']}")
 
 # %%
 df = F.fading_data(runs, reading, draws=cfg["draws"], seed=cfg["seed"])
@@ -52,5 +52,5 @@ metrics = {
         for r in g.itertuples()}
     for s, g in df.groupby("scheme", sort=False)
 }
-F.write_outputs(out_dir, "fading", fig, df, metrics, reading=reading)
+F.write_outputs(out_dir, "fading", fig, df, metrics, reading=reading, profile=F.store_profile(runs))
 df

@@ -30,18 +30,20 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
-reading = "as-printed"       # which constants (experiments.readings): "as-printed" or "free-space"
+reading = "free-space"       # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
 # %%
+import pandas as pd
+
 from aisle.analysis import plots
 from aisle.experiments import figures as F
 from aisle.experiments.points import load
 
 raw = load(params_path)
 runs = F.runs_path(params_path, profile, runs_dir)
-print(f"profile {profile}, reading {reading}; runs from {runs}")
+print(F.describe(runs, reading))
 
 # %%
 curves, points = F.fig4_data(runs, reading)
@@ -56,6 +58,6 @@ for (scheme, size), g in plots.common_seeds(points[points.expert_pairs.notna()],
         "total_ee": float(g.total_ee.mean()), "gap_to_upper_bound_pct": float(100 * (ub - g.total_ee.mean()) / ub),
         "converge_episode": None if g.converge_episode.isna().all() else float(g.converge_episode.mean()),
         "training_episodes": int(g.training_episodes.max())}
-table = curves.assign(kind="curve").merge(points.assign(kind="point"), how="outer")
-F.write_outputs(out_dir, "fig4_dataset_size", fig, table, metrics, reading=reading)
+table = pd.concat([curves.assign(kind="curve"), points.assign(kind="point")], ignore_index=True)  # curves, then points
+F.write_outputs(out_dir, "fig4_dataset_size", fig, table, metrics, reading=reading, profile=F.store_profile(runs))
 points

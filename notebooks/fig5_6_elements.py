@@ -16,7 +16,9 @@
 # # Figs. 5 and 6: total EE and average effective throughput against the number of elements
 #
 # Each IRS has J_b = J_I elements per side (`figures.fig5_6_elements`); every scheme runs at every
-# size, the trained ones trained at that size. One greedy evaluation episode per scheme and seed; the mean over seeds is drawn.
+# size, the trained ones trained at that size. One greedy evaluation episode per scheme and seed. Lines and the
+# table's first columns: the mean over the seeds every point has; the default point has more training
+# seeds (`default_seeds`), whose mean, min and max (the error bar) are the table's last columns.
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
@@ -24,7 +26,7 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
-reading = "as-printed"       # which constants (experiments.readings): "as-printed" or "free-space"
+reading = "free-space"       # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
@@ -32,8 +34,8 @@ out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: 
 from aisle.experiments import figures as F
 
 runs = F.runs_path(params_path, profile, runs_dir)
-print(f"profile {profile}, reading {reading}; runs from {runs}")
+print(F.describe(runs, reading))
 
 # %%
 df = F.sweep_outputs(runs, "fig5_6_elements", out_dir, panels=("total_ee", "avg_effective_throughput"), reading=reading)
-df.pivot_table(index="scheme", columns="x_label", values="total_ee", sort=False)
+F.sweep_table(df)

@@ -15,7 +15,9 @@
 # %% [markdown]
 # # Fig. 7: total EE against the transmit power
 #
-# p_max of `figures.fig7_power`; trained schemes trained at each power. One greedy evaluation episode per scheme and seed; the mean over seeds is drawn.
+# p_max of `figures.fig7_power`; trained schemes trained at each power. One greedy evaluation episode per scheme and seed. Lines and the
+# table's first columns: the mean over the seeds every point has; the default point has more training
+# seeds (`default_seeds`), whose mean, min and max (the error bar) are the table's last columns.
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
@@ -23,7 +25,7 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
-reading = "as-printed"       # which constants (experiments.readings): "as-printed" or "free-space"
+reading = "free-space"       # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
@@ -31,8 +33,8 @@ out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: 
 from aisle.experiments import figures as F
 
 runs = F.runs_path(params_path, profile, runs_dir)
-print(f"profile {profile}, reading {reading}; runs from {runs}")
+print(F.describe(runs, reading))
 
 # %%
 df = F.sweep_outputs(runs, "fig7_power", out_dir, reading=reading)
-df.pivot_table(index="scheme", columns="x_label", values="total_ee", sort=False)
+F.sweep_table(df)

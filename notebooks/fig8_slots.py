@@ -16,7 +16,12 @@
 # # Fig. 8: total EE against the number of slots
 #
 # The trained agents are those of the profile's T (the state holds no time, `learning.time_feature`
-# off), evaluated over each T of `figures.fig8_slots`; the untrained schemes run over each T. One greedy evaluation episode per scheme and seed; the mean over seeds is drawn.
+# off), evaluated over each T of `figures.fig8_slots`; the untrained schemes run over each T. The
+# paper's axes (total EE against T, left) put the schemes near the upper bound on one line; the right
+# panel divides each by the upper bound's total EE at that T, where they come apart. One greedy
+# evaluation episode per scheme and seed. Lines and the
+# table's first columns: the mean over the seeds every point has; the default point has more training
+# seeds (`default_seeds`), whose mean, min and max (the error bar) are the table's last columns.
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
@@ -24,7 +29,7 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
-reading = "as-printed"       # which constants (experiments.readings): "as-printed" or "free-space"
+reading = "free-space"       # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
@@ -32,8 +37,8 @@ out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: 
 from aisle.experiments import figures as F
 
 runs = F.runs_path(params_path, profile, runs_dir)
-print(f"profile {profile}, reading {reading}; runs from {runs}")
+print(F.describe(runs, reading))
 
 # %%
-df = F.sweep_outputs(runs, "fig8_slots", out_dir, reading=reading)
-df.pivot_table(index="scheme", columns="x_label", values="total_ee", sort=False)
+df = F.sweep_outputs(runs, "fig8_slots", out_dir, panels=("total_ee", "vs_upper_bound"), reading=reading)
+F.sweep_table(df)

@@ -26,7 +26,7 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"  # whose results: "paper" (make repro) or "quick" (make quick)
-reading = "as-printed"  # which constants (experiments.readings): "as-printed" or "free-space"
+reading = "free-space"  # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None  # default: ../results/<profile>/runs
 out_dir = None  # where to write layouts.png/.pdf/.csv/.json; None: write nothing
 
@@ -36,7 +36,7 @@ from aisle.experiments import figures as F
 from aisle.experiments import layouts as L
 
 runs = F.runs_path(params_path, profile, runs_dir)
-print(f"profile {profile}, reading {reading}; runs from {runs}")
+print(F.describe(runs, reading))
 
 # %%
 df = F.sweep_data(runs, "layouts", reading)
@@ -48,5 +48,5 @@ metrics = {
         r.claim: {"holds": r.holds, "layouts": r.layouts, "low": r.low, "high": r.high} for r in claims.itertuples()
     },
 }
-F.write_outputs(out_dir, "layouts", fig, df, metrics, {"claims": claims}, reading=reading)
+F.write_outputs(out_dir, "layouts", fig, df, metrics, {"claims": claims}, reading=reading, profile=F.store_profile(runs))
 claims

@@ -73,8 +73,10 @@ totals = pd.DataFrame([{"scheme": name, "total EE (bit/J/Hz)": ep.total_ee,
 totals
 
 # %%
-fig = trajectories_figure(scenario, episodes, "Per-slot greedy (the paper's upper bound) and the planned trajectory")
-save_figure(fig, out_png, "planning, reading as-printed", F.episode_table(episodes), out_csv)
+table = F.episode_table(episodes)
+totals = {name: ep.total_ee for name, ep in episodes.items()}
+fig = trajectories_figure(scenario, table, totals, "Per-slot greedy (the paper's upper bound) and the planned trajectory")
+save_figure(fig, out_png, "planning, reading as-printed", table, out_csv)
 
 # %% [markdown]
 # ## What it means for the paper's upper bound

@@ -30,7 +30,7 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
-reading = "as-printed"       # which constants (experiments.readings): "as-printed" or "free-space"
+reading = "free-space"       # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
@@ -39,7 +39,7 @@ from aisle.analysis import plots
 from aisle.experiments import figures as F
 
 runs = F.runs_path(params_path, profile, runs_dir)
-print(f"profile {profile}, reading {reading}; runs from {runs}")
+print(F.describe(runs, reading))
 
 # %%
 df = F.qos_data(runs, reading)
@@ -47,5 +47,5 @@ fig = plots.qos_figure(df)
 metrics = {s: {str(r.min_rate_bps_hz): {"total_ee": r.total_ee, "weakest_user_mean_rate": r.weakest_user_mean_rate,
                                          "slots_floor_met": r.slots_floor_met}
                for r in g.itertuples()} for s, g in df.groupby("scheme")}
-F.write_outputs(out_dir, "qos", fig, df, metrics, reading=reading)
+F.write_outputs(out_dir, "qos", fig, df, metrics, reading=reading, profile=F.store_profile(runs))
 df

@@ -33,7 +33,7 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"  # whose results: "paper" (make repro) or "quick" (make quick)
-reading = "as-printed"  # which constants (experiments.readings): "as-printed" or "free-space"
+reading = "free-space"  # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None  # default: ../results/<profile>/runs
 out_dir = None  # where to write settling.png/.pdf/.csv/.json; None: write nothing
 
@@ -44,7 +44,7 @@ from aisle.experiments.points import figure_points, load, resolve
 
 raw = load(params_path)
 runs = F.runs_path(params_path, profile, runs_dir)
-print(f"profile {profile}, reading {reading}; runs from {runs}")
+print(F.describe(runs, reading))
 points_of = figure_points(raw, profile, "settling", reading)  # the default point's, then each cap's
 capped = [p for p in points_of if p.x is not None]
 assert capped, "figures.settling: give at least one cap in max_episodes"
@@ -65,5 +65,5 @@ metrics = {
     .reset_index()
     .itertuples()
 }
-F.write_outputs(out_dir, "settling", fig, points, metrics, reading=reading)
+F.write_outputs(out_dir, "settling", fig, points, metrics, {"curves": curves}, reading=reading, profile=F.store_profile(runs))
 points

@@ -24,7 +24,7 @@
 # has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
 params_path = "../params.yaml"
 profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
-reading = "as-printed"       # which constants (experiments.readings): "as-printed" or "free-space"
+reading = "free-space"       # which constants (experiments.readings): "as-printed" or "free-space"
 runs_dir = None              # default: ../results/<profile>/runs
 out_dir = None               # where to write <name>.png/.pdf/.csv/.json; None: write nothing
 
@@ -35,7 +35,7 @@ from aisle.experiments.points import load
 
 raw = load(params_path)
 runs = F.runs_path(params_path, profile, runs_dir)
-print(f"profile {profile}, reading {reading}; runs from {runs}")
+print(F.describe(runs, reading))
 
 # %%
 import pandas as pd
@@ -43,18 +43,9 @@ import pandas as pd
 from aisle.experiments.points import figure_points, resolve
 
 default = resolve(raw, profile, figure_points(raw, profile, "trajectories", reading)[0]).scenario
-episodes = F.trajectories_data(runs, default.start_xyz, reading)
-fig = plots.trajectories_figure(default, episodes)
-table = F.episode_table(episodes)
-metrics = {
-    name: {
-        "total_ee": ep.total_ee,
-        "last_position_m": ep.positions[-1].tolist(),
-        "end_to_nearest_site_m": F.nearest_site_m(default, ep.positions[-1]),  # horizontally, to a user or an IRS
-    }
-    for name, ep in episodes.items()
-}
-if "planned" in metrics:  # the planner's starts (its continuous circle starts among them), as made and after a round
-    metrics["planned"]["starts"] = F.planning_starts(runs, reading)
-F.write_outputs(out_dir, "trajectories", fig, table, metrics, reading=reading)
+# the episodes as drawn, and per scheme its total EE, last position and the horizontal distance from there
+# to the nearest user or IRS (the planner's starts beside `planned`'s)
+table, metrics = F.trajectories_view(runs, default, reading)
+fig = plots.trajectories_figure(default, table, {name: m["total_ee"] for name, m in metrics.items()})
+F.write_outputs(out_dir, "trajectories", fig, table, metrics, reading=reading, profile=F.store_profile(runs))
 pd.DataFrame(metrics).T

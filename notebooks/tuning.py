@@ -43,7 +43,7 @@ from aisle.experiments.points import experiments_config, load
 raw = load(params_path)
 spec = experiments_config(raw).tuning
 runs = F.runs_path(params_path, profile, runs_dir, store="tuning")
-print(f"profile {profile}, reading {spec.reading}; runs from {runs}")
+print(F.describe(runs, spec.reading))
 
 # %%
 runs_df = T.tuning_data(runs, spec.reading)
@@ -54,5 +54,5 @@ metrics = {
     s: {"winner": c, "mean_total_ee": float(table[(table.scheme == s) & (table.config == c)].mean_total_ee.iloc[0])}
     for s, c in won.items()
 }
-F.write_outputs(out_dir, "tuning", fig, table, metrics)
+F.write_outputs(out_dir, "tuning", fig, table, metrics, {"runs": runs_df}, reading=spec.reading, profile=F.store_profile(runs))
 table

@@ -370,6 +370,8 @@ stages:
         cache: false
     - figures/quick/as-printed/settling.csv:
         cache: false
+    - figures/quick/as-printed/settling_curves.csv:
+        cache: false
     metrics:
     - figures/quick/as-printed/settling.json:
         cache: false
@@ -675,6 +677,8 @@ stages:
     - figures/quick/free-space/settling.pdf:
         cache: false
     - figures/quick/free-space/settling.csv:
+        cache: false
+    - figures/quick/free-space/settling_curves.csv:
         cache: false
     metrics:
     - figures/quick/free-space/settling.json:

@@ -92,3 +92,16 @@ def test_lines_and_claims_compare_points_on_their_common_seeds():
     assert sorted(kept[kept.scheme == "aisle"].seed) == [0, 0]
     assert sorted(kept[kept.scheme == "random"].seed) == [0, 0, 1, 1]
     assert common_seeds(df.iloc[:0]).empty
+
+
+def test_a_sweep_table_shows_the_line_and_the_default_points_spread_apart():
+    """The table of a sweep notebook holds what its plot draws: the line at the default point is
+    seed 0's value (the seed every point has), not the mean of its three seeds, and the default
+    point's three seeds appear as their own mean, min, max and count."""
+    from aisle.experiments.figures import sweep_table
+
+    rows = [("aisle", x, s, 1.0 + s + (x == "30")) for x in ("20", "30") for s in ((0, 1, 2) if x == "20" else (0,))]
+    table = sweep_table(pd.DataFrame(rows, columns=["scheme", "x_label", "seed", "total_ee"]))
+    line, spread = table["seeds every point has"], table["default point"]
+    assert line.loc["aisle", "20"] == 1.0 and line.loc["aisle", "30"] == 2.0
+    assert spread.loc["aisle"].to_dict() == {"spread at": "20", "mean": 2.0, "min": 1.0, "max": 3.0, "seeds": 3}

@@ -79,12 +79,14 @@ def test_the_stage_command_refuses_an_unknown_notebook_and_types_values_as_paper
 
 
 @pytest.mark.slow
-def test_a_notebook_run_by_hand_writes_nothing(tmp_path):
-    """Defaults come from params.yaml and go nowhere: only the executed copy appears."""
-    before = sorted(p.name for p in (ROOT / "figures").iterdir()) if (ROOT / "figures").is_dir() else []
+def test_a_notebook_run_by_hand_writes_nothing(tmp_path, capfd):
+    """Defaults come from params.yaml and go nowhere: only the executed copy appears, and the
+    kernel (over Unix sockets, not TCP) prints no warning about unencrypted TCP traffic."""
+    listing = {d: sorted(p.name for p in (ROOT / d).iterdir()) for d in ("figures", "notebooks")}
     _run("scenario", tmp_path, params_path=str(PARAMS), grid_n=5)
-    after = sorted(p.name for p in (ROOT / "figures").iterdir()) if (ROOT / "figures").is_dir() else []
-    assert before == after and sorted(p.name for p in tmp_path.iterdir()) == ["scenario.ipynb"]
+    assert listing == {d: sorted(p.name for p in (ROOT / d).iterdir()) for d in ("figures", "notebooks")}
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["scenario.ipynb"]
+    assert "WARNING" not in capfd.readouterr().err
     code = [c for c in json.loads((tmp_path / "scenario.ipynb").read_text())["cells"] if c["cell_type"] == "code"]
     printed = "".join("".join(o.get("text", "")) for c in code for o in c.get("outputs", []))
     assert "N=3 users" in printed
@@ -186,7 +188,7 @@ def test_figure_notebook_writes_png_csv_metrics(name, reading, quick_outputs):
     out = out / reading
     assert (out / f"{name}.png").read_bytes().startswith(PNG_MAGIC)
     assert (out / f"{name}.pdf").read_bytes().startswith(b"%PDF")
-    assert f"reading {reading}".encode() in (out / f"{name}.png").read_bytes()  # the PNG's Title
+    assert f"{name}, quick profile, reading {reading}".encode() in (out / f"{name}.png").read_bytes()  # its Title
     metrics = json.loads((out / f"{name}.json").read_text())
     assert metrics
     table = pd.read_csv(out / f"{name}.csv")
@@ -310,25 +312,74 @@ def test_a_jupyterlab_save_leaves_the_source_as_it_is(path, tmp_path):
 
 
 def test_a_notebook_by_hand_reads_the_store_there_is(tmp_path, capsys):
-    """On a clone without the paper store a figure notebook run by hand shows the quick one and
-    says so; with no store at all it stops with one line naming the command that makes one; the
-    pipeline's explicit store is used as given."""
-    from aisle.experiments.figures import runs_path
+    """On a clone without the run store a figure notebook run by hand draws the profile's
+    committed tables and says so (its header names the profile); with neither it stops with one
+    line naming the command that makes the store; the pipeline's explicit store is used as given."""
+    from aisle.experiments.figures import Committed, describe, runs_path
 
     params = tmp_path / "params.yaml"
     with pytest.raises(FileNotFoundError, match=r"no run store at .*paper/runs: run `make repro` first"):
         runs_path(params, "paper")
-    quick = tmp_path / "results" / "quick" / "runs"
-    quick.mkdir(parents=True)
-    (quick / "index.json").write_text("{}")
-    assert runs_path(params, "paper") == quick
-    assert "showing the quick profile's instead" in capsys.readouterr().out
-    assert runs_path(params, "quick") == quick and capsys.readouterr().out == ""
+    (tmp_path / "figures" / "free-space").mkdir(parents=True)
+    (tmp_path / "figures" / "free-space" / "fig7_power.csv").write_text("scheme,total_ee\naisle,1.0\n")
+    got = runs_path(params, "paper")
+    assert got == Committed("paper", tmp_path / "figures")
+    assert "drawing the committed tables in" in capsys.readouterr().out
+    assert describe(got, "free-space").startswith("profile paper, reading free-space; drawn from the committed tables")
+    with pytest.raises(FileNotFoundError, match="no run store at .*quick/runs"):  # no quick figures here
+        runs_path(params, "quick")
     paper = tmp_path / "results" / "paper" / "runs"
     paper.mkdir(parents=True)
-    (paper / "index.json").write_text("{}")
-    assert runs_path(params, "paper") == paper
+    (paper / "index.json").write_text('{"profile": "paper"}')
+    assert runs_path(params, "paper") == paper and capsys.readouterr().out == ""
+    assert describe(paper, "free-space") == f"profile paper, reading free-space; runs from {paper}"
     assert runs_path(params, "paper", tmp_path / "elsewhere") == tmp_path / "elsewhere"
+
+
+@on_quick_outputs
+@pytest.mark.parametrize("reading", READINGS)
+def test_a_figure_redraws_from_its_committed_tables_what_its_store_gives(reading, quick_outputs):
+    """Oracle: the run store. Every figure's data read back from the committed CSVs (and JSON)
+    equal those the data functions compute from the store, value for value: a figure drawn on a
+    clone without the store draws the same numbers."""
+    from aisle.experiments import figures as F
+    from aisle.experiments.calibration import calibration_tables
+    from aisle.experiments.points import figure_points, load, resolve
+
+    params, out, runs = quick_outputs
+    committed = F.Committed("quick", out)
+    raw = load(params)
+
+    def same(a, b):
+        pd.testing.assert_frame_equal(
+            a.reset_index(drop=True), b.reset_index(drop=True), check_dtype=False, check_exact=True
+        )
+
+    for figure in ("fig5_6_elements", "fig7_power", "fig8_slots", "fig9_start", "layouts"):
+        same(F.sweep_data(runs, figure, reading), F.sweep_data(committed, figure, reading))
+    for a, b in zip(F.fig4_data(runs, reading), F.fig4_data(committed, reading), strict=True):
+        same(a, b)
+    lcfg = resolve(raw, "quick", [p for p in figure_points(raw, "quick", "settling", reading) if p.x][0]).lcfg
+    for a, b in zip(
+        F.settling_data(runs, lcfg.settle_window, lcfg.settle_tol, reading),
+        F.settling_data(committed, lcfg.settle_window, lcfg.settle_tol, reading),
+        strict=True,
+    ):
+        same(a, b)
+    same(F.qos_data(runs, reading), F.qos_data(committed, reading))
+    cfg = raw["notebooks"]["fading"]
+    same(F.fading_data(runs, reading, cfg["draws"], cfg["seed"]), F.fading_data(committed, reading))
+    default = resolve(raw, "quick", figure_points(raw, "quick", "trajectories", reading)[0]).scenario
+    (table, metrics), (table_c, metrics_c) = (F.trajectories_view(r, default, reading) for r in (runs, committed))
+    same(table, table_c)
+    assert metrics == metrics_c
+    elements = int(yaml.safe_load(params.read_text())["scenario"]["rows"])
+    trap = raw["figures"]["calibration"]["trap"]
+    calib = ROOT / "results" / "quick" / "calibration"
+    for a, b in zip(
+        calibration_tables(calib, elements, trap), calibration_tables(committed, elements, trap), strict=True
+    ):
+        same(a, b)
 
 
 @pytest.mark.slow

@@ -100,3 +100,22 @@ def test_a_settling_cap_at_or_below_the_fixed_count_is_refused():
     raw["figures"]["settling"]["quick"]["max_episodes"] = [raw["experiments"]["profiles"]["quick"]["learning.episodes"]]
     with pytest.raises(ParamError, match=r"figures\.settling\.quick\.max_episodes"):
         figure_points(raw, "quick", "settling")
+
+
+def test_a_bar_chart_says_its_bars_agree_not_that_a_line_hides_another():
+    """Fig. 9 (starts, a categorical sweep) is drawn as bars: two schemes within 1 % are two bars of
+    one height there, while a numeric sweep's lines hide one another."""
+    from aisle.analysis.plots import sweep_figure
+
+    def notes(x):
+        rows = [("aisle", v, 0, ee) for v, ee in zip(x, (1.0, 2.0), strict=True)] + [
+            ("fsd", v, 0, ee) for v, ee in zip(x, (1.0, 2.001), strict=True)
+        ]
+        df = pd.DataFrame(rows, columns=["scheme", "x", "seed", "total_ee"]).assign(x_label=lambda d: d.x.map(str))
+        fig = sweep_figure(df, "x")
+        return [t.get_text() for t in fig.texts if "agree within" in t.get_text()]
+
+    assert notes([[0, 0], [100, 100]]) == [
+        "AISLE and FSD agree within 1% at every point (their bars are of one height)"
+    ]
+    assert notes([10, 20]) == ["AISLE and FSD agree within 1% at every point (one line hides the other)"]

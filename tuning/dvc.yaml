@@ -95,6 +95,8 @@ stages:
         cache: false
     - figures/tuning.csv:
         cache: false
+    - figures/tuning_runs.csv:
+        cache: false
     metrics:
     - figures/tuning.json:
         cache: false

@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 
 from ..config import Scenario
-from ..model.decide import argmax_tied
 from ..model.energy import flight_power, min_power_speed
 from .maps import AltitudeMap
 from .style import SCHEME_LABEL, legend_outside, notes_below, scheme_style, short_label, sweep_notes
@@ -59,14 +58,28 @@ def _draw_sites(ax, scenario: Scenario, labels: bool = False, irs_altitude: bool
     if not labels:
         return
     for i, u in enumerate(scenario.users_xyz):
-        ax.annotate(f"user {i}", u[:2], textcoords="offset points", xytext=(5, 5))
+        ax.annotate(f"user {i}", u[:2], **_label_place(u[:2], scenario.area_m, up=True))
     for s, r in enumerate(scenario.irs_xyz):
         ax.annotate(
             f"IRS {s} ({r[2]:g} m)" if irs_altitude else f"IRS {s}",
             r[:2],
-            textcoords="offset points",
-            xytext=(6, 6) if irs_altitude else (6, -12),
+            **_label_place(r[:2], scenario.area_m, up=irs_altitude),
         )
+
+
+def _label_place(xy, area_m, up: bool) -> dict:
+    """Where a site's label goes: beside it (above with ``up``, else below), turned inward near
+    an edge of the area so that it crosses no spine."""
+    (x, y), (w, h) = xy, area_m
+    up = up if 0.1 * h < y < 0.9 * h else y <= 0.1 * h  # near the bottom: above; near the top: below
+    right = x < 0.85 * w
+    return dict(
+        textcoords="offset points",
+        xytext=(6 if right else -6, 6 if up else -12),
+        ha="left" if right else "right",
+        bbox=dict(boxstyle="square,pad=0.1", fc="white", ec="none", alpha=0.7),
+        zorder=6,
+    )
 
 
 def scenario_figure(scenario: Scenario, amap: AltitudeMap, speeds_mps: np.ndarray | None = None):
@@ -222,14 +235,19 @@ def slot_solvers_figure(traces: dict, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
     return fig
 
 
-def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
-    """Each scheme's path on the area map with users and IRSs, its altitude, the user it serves
-    (the one with the highest rate) and its slot EE against time; one legend below the panels.
+def trajectories_figure(scenario: Scenario, table, totals: dict, title: str = ""):
+    """Each scheme's path on the area map with users and IRSs (the area's edge dotted, a margin
+    outside it), its altitude, the user it serves in each slot (the one with the highest rate: a
+    row per scheme, a colour per user) and its slot EE against time; one legend below the panels.
 
     Parameters
     ----------
     scenario : Scenario
-    episodes : dict of scheme name (``aisle.schemes.SCHEMES``) -> Episode
+        The layout; every path starts at its ``start_xyz``.
+    table : DataFrame
+        One row per scheme and slot (:func:`aisle.experiments.figures.episode_table`): scheme, t,
+        the position after the slot x, y, z (m), served_user, ee (bit/J/Hz).
+    totals : dict of scheme name -> total EE (bit/J/Hz), written in the legend
     title : str
 
     Returns
@@ -237,41 +255,57 @@ def trajectories_figure(scenario: Scenario, episodes: dict, title: str = ""):
     matplotlib.figure.Figure
     """
     import matplotlib.pyplot as plt
+    from matplotlib.colors import ListedColormap
 
     fig, axes = plt.subplots(2, 2, figsize=(12, 9.5), constrained_layout=True)
     ax = axes[0, 0]
     _draw_sites(ax, scenario, labels=True)
-    shift = 0.25 / max(1, len(episodes))
-    for k, (name, ep) in enumerate(episodes.items()):
+    schemes = list(dict.fromkeys(table.scheme))
+    slots = int(table.t.max()) + 1 if len(table) else 1
+    served = np.full((len(schemes), slots), np.nan)
+    for k, name in enumerate(schemes):
+        g = table[table.scheme == name].sort_values("t")
         st = scheme_style(name)
         kw = {k: st[k] for k in ("color", "ls", "lw")}  # the scheme's line; its marker only at the end
-        label = f"{st['label']}: {ep.total_ee:.3f} bit/J/Hz"
-        p = ep.positions
+        label = f"{st['label']}: {totals[name]:.3f} bit/J/Hz"
+        p = np.vstack([np.asarray(scenario.start_xyz, float)[None], g[["x", "y", "z"]].to_numpy(float)])
         ax.plot(p[:, 0], p[:, 1], label=label, **kw)
-        ax.plot(p[-1, 0], p[-1, 1], ls="none", marker=st["marker"], color=st["color"], ms=7)
-        t = np.arange(1, ep.slots + 1)
-        axes[0, 1].plot(t, ep.positions[1:, 2], label=label, **kw)
-        served = np.array([argmax_tied(r) for r in ep.rates_bps_hz])  # rates within the tie band: the first user
-        axes[1, 0].step(t, served + (k - (len(episodes) - 1) / 2) * shift, where="post", label=label, **kw)
-        axes[1, 1].plot(t, ep.ee, label=label, **kw)
+        end = dict(ls="none", marker=st["marker"], color=st["color"], ms=8, mec="k", mew=0.6, zorder=5, clip_on=False)
+        ax.plot(p[-1, 0], p[-1, 1], **end)  # over the sites (an end at an IRS stays visible), never clipped
+        t = g.t.to_numpy() + 1
+        axes[0, 1].plot(t, p[1:, 2], label=label, **kw)
+        served[k, g.t.to_numpy()] = g.served_user.to_numpy()
+        axes[1, 1].plot(t, g.ee.to_numpy(float), label=label, **kw)
+    pad = 0.05 * max(scenario.area_m)  # room for a path along an edge and for the markers on it
     ax.set(
-        xlim=(-10, scenario.area_m[0] + 10),
-        ylim=(-10, scenario.area_m[1] + 10),
+        xlim=(-pad, scenario.area_m[0] + pad),
+        ylim=(-pad, scenario.area_m[1] + pad),
         xlabel="x (m)",
         ylabel="y (m)",
         title="Paths (marker: last position)",
         aspect="equal",
     )
+    ax.add_patch(
+        plt.Rectangle((0, 0), *scenario.area_m, fill=False, ls=":", lw=0.8, ec="0.5", zorder=1)
+    )  # the area's edge
     axes[0, 1].set(
         xlabel="slot", ylabel="altitude (m)", title="Altitude", ylim=(scenario.z_min_m - 5, scenario.z_max_m + 5)
     )
-    axes[1, 0].set(
-        xlabel="slot",
-        ylabel="user",
-        title="Served user (highest rate; schemes offset apart)",
-        yticks=range(scenario.n_users),
-        ylim=(-0.5, scenario.n_users - 0.5),
+    ax = axes[1, 0]  # one row per scheme, one colour per user: who is served in each slot
+    users = ListedColormap([plt.get_cmap("tab10")(i % 10) for i in range(scenario.n_users)])
+    img = ax.imshow(
+        np.ma.masked_invalid(served),
+        aspect="auto",
+        interpolation="nearest",
+        cmap=users,
+        vmin=-0.5,
+        vmax=scenario.n_users - 0.5,
+        extent=(0.5, slots + 0.5, len(schemes) - 0.5, -0.5),
     )
+    ax.set_yticks(range(len(schemes)), [short_label(n) for n in schemes])
+    ax.set(xlabel="slot", title="Served user (the highest rate) in each slot")
+    bar = fig.colorbar(img, ax=ax, ticks=range(scenario.n_users), fraction=0.05, pad=0.02)
+    bar.ax.set_yticklabels([f"user {i}" for i in range(scenario.n_users)])
     axes[1, 1].set(xlabel="slot", ylabel="slot EE (bit/J/Hz)", title="Slot energy efficiency")
     legend_outside(fig, axes, ncol=3)
     if title:
@@ -307,32 +341,34 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), constrained_layout=True, squeeze=False)
     axes = axes.ravel()
     line_ee = points[points.scheme == line].total_ee.mean() if (points.scheme == line).any() else None
+    banded = []
     for k, size in enumerate(sizes):
         ax = axes[k]
+        if line_ee is not None:  # under the curves: a curve that reaches it stays visible on it
+            ax.axhline(line_ee, color="0.45", ls=(0, (4, 3)), lw=0.9, zorder=1, label=SCHEME_LABEL.get(line, line))
         for scheme, g in curves[curves.expert_pairs == size].groupby("scheme", sort=False):
             seeds = g.seed.nunique()
             g = g.groupby("episode").total_ee
             st = scheme_style(scheme)
-            ax.plot(g.mean().index, g.mean().values, color=st["color"], lw=1.1, label=st["label"])
+            ax.plot(g.mean().index, g.mean().values, color=st["color"], lw=1.1, label=st["label"], zorder=3)
             if seeds > 1:  # the band: min to max over the training seeds
                 ax.fill_between(g.min().index, g.min().values, g.max().values, color=st["color"], alpha=0.18, lw=0)
-                ax.set_title(f"({chr(97 + k)}) {size} expert pairs, {seeds} seeds (band: min-max)", fontsize=9)
-        if line_ee is not None:
-            ax.axhline(line_ee, color="k", ls="--", lw=1.0, label=SCHEME_LABEL.get(line, line))
-        if not ax.get_title():
-            ax.set_title(f"({chr(97 + k)}) {size} expert pairs")
-        ax.set(xlabel="training episode", ylabel="total EE (bit/J/Hz)")
+                banded.append((chr(97 + k), seeds))
+        ax.set(xlabel="training episode", ylabel="total EE (bit/J/Hz)", title=f"({chr(97 + k)}) {size} expert pairs")
     ax = axes[len(sizes)]
+    trained = list(dict.fromkeys(points[points.expert_pairs.notna()].scheme))
+    step = 0.012 * (max(sizes) - min(sizes) if len(sizes) > 1 else max(sizes))
     for scheme, g in points[points.expert_pairs.notna()].groupby("scheme", sort=False):
         g = g.astype({"converge_episode": float}).groupby("expert_pairs")
         g = g.agg(conv=("converge_episode", "mean"), episodes=("training_episodes", "mean"))
         st = scheme_style(scheme)
         conv = g.conv.to_numpy(float)
-        ax.plot(g.index, conv, **st)
+        x = g.index.to_numpy(float) + (trained.index(scheme) - (len(trained) - 1) / 2) * step  # dodged
+        ax.plot(x, conv, **st)
         miss = np.isnan(conv)
         if miss.any():  # never settled: drawn hollow at the whole training
             ax.plot(
-                g.index[miss],
+                x[miss],
                 g.episodes.to_numpy(float)[miss],
                 ls="none",
                 marker=st["marker"],
@@ -350,7 +386,12 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
     ax.yaxis.set_major_locator(MaxNLocator(integer=True))
     for ax in axes[n:]:
         ax.set_visible(False)
-    legend_outside(fig, axes[:n])
+    legend_outside(fig, axes[:n], where="right")
+    notes = [f"({p}): the mean of {n_seeds} training seeds, the band min to max" for p, n_seeds in dict(banded).items()]
+    notes.append(
+        f"({chr(97 + len(sizes))}): each scheme's markers shifted a little sideways so that none hides another"
+    )
+    notes_below(fig, notes)
     return fig
 
 
@@ -402,7 +443,8 @@ def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),)
         fig.suptitle(title)
     import pandas as pd
 
-    notes = sweep_notes(pd.DataFrame(means)) if means else []
+    hidden = "their bars are of one height" if categorical else "one line hides the other"
+    notes = sweep_notes(pd.DataFrame(means), hidden=hidden) if means else []
     seeds = int(df.groupby(["scheme", "x_label"]).seed.nunique().max()) if len(df) else 1
     if seeds > 1:
         notes.append(
@@ -415,11 +457,16 @@ def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),)
 
 def qos_figure(df):
     """What a rate floor costs: total EE, the weakest user's mean rate and the share of slots in which
-    every user gets the floor, against the floor."""
+    every user gets the floor, against the floor. Where every slot of every run meets its floor
+    (C11 held throughout) the last panel would be a flat line at 1: a note under the panels says
+    so instead."""
     import matplotlib.pyplot as plt
 
     cols = ["total_ee", "weakest_user_mean_rate", "slots_floor_met"]
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2), constrained_layout=True)
+    always = bool((df.slots_floor_met == 1.0).all())
+    if always:
+        cols = cols[:2]
+    fig, axes = plt.subplots(1, len(cols), figsize=(5.0 * len(cols), 4.2), constrained_layout=True)
     for scheme, g in df.groupby("scheme", sort=False):
         g = g.groupby("min_rate_bps_hz")[cols].mean()
         st = scheme_style(scheme)
@@ -431,16 +478,18 @@ def qos_figure(df):
     axes[1].set(
         xlabel="rate floor per user (bit/s/Hz)", ylabel="mean rate (bit/s/Hz)", title="Weakest user's mean rate"
     )
-    axes[2].set(
-        xlabel="rate floor per user (bit/s/Hz)",
-        ylabel="share of slots",
-        ylim=(-0.03, 1.03),
-        title="Slots in which every user gets the floor",
-    )
+    if not always:
+        axes[2].set(
+            xlabel="rate floor per user (bit/s/Hz)",
+            ylabel="share of slots",
+            ylim=(-0.03, 1.03),
+            title="Slots in which every user gets the floor",
+        )
     for ax in axes:
         ax.xaxis.set_major_locator(plt.MaxNLocator(5))
         ax.grid(alpha=0.3)
-    legend_outside(fig, axes)
+    legend_outside(fig, axes, where="right")
+    notes_below(fig, ["every user gets the floor in every slot of every run (C11 held throughout)"] if always else [])
     return fig
 
 
@@ -453,16 +502,22 @@ def calibration_figure(claims, trap, paper: dict, readings: dict | None = None):
     import matplotlib.pyplot as plt
 
     panels = [
-        ("distance", "distance to the paper (RMS relative error)", None),
-        ("power_gain_pct", "EE gain, first to last p_max (%)", "power_gain_pct"),
-        ("elements_gain_pct", "EE gain, 100² to 250² elements (%)", "elements_gain_pct"),
-        ("settled_slot_ee", "settled slot EE (bit/J/Hz)", "settled_slot_ee"),
-        ("throughput_step_first", "throughput step 50² → 100² (bit/s/Hz)", "throughput_step_first"),
+        ("distance", "distance to the paper (RMS relative error)", None, "(a) distance to the paper's claims"),
+        ("power_gain_pct", "EE gain, first to last p_max (%)", "power_gain_pct", "(b) the power gain"),
+        ("elements_gain_pct", "EE gain, 100² to 250² elements (%)", "elements_gain_pct", "(c) the elements gain"),
+        ("settled_slot_ee", "settled slot EE (bit/J/Hz)", "settled_slot_ee", "(d) the EE of a settled slot"),
+        (
+            "throughput_step_first",
+            "throughput step 50² → 100² (bit/s/Hz)",
+            "throughput_step_first",
+            "(e) the first throughput step",
+        ),
     ]
     fig, axes = plt.subplots(2, 3, figsize=(15, 8.4), constrained_layout=True)
     cells = claims.groupby(["noise_dbm", "z_min_m"], sort=True)
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    for ax, (col, label, ref) in zip(axes.ravel(), panels, strict=False):
+    marks = [(0, (1, 1.5)), (0, (5, 2, 1, 2)), (0, (2, 2)), (0, (6, 2))]  # one line style per reading
+    for ax, (col, label, ref, title) in zip(axes.ravel(), panels, strict=False):
         if col not in claims:
             ax.set_visible(False)
             continue
@@ -470,20 +525,22 @@ def calibration_figure(claims, trap, paper: dict, readings: dict | None = None):
             g = g.sort_values("beta")
             ax.plot(g.beta, g[col], "o-", color=colors[k % len(colors)], label=f"σ² {noise:g} dBm, Z_min {zmin:g} m")
         if ref is not None:
-            ax.axhline(paper[ref], color="k", ls="--", lw=1, label="the paper")
-        ax.set(xscale="log", xlabel="β (path gain at 1 m)", ylabel=label)
+            ax.axhline(paper[ref], color="k", ls="--", lw=1, label="the paper's number (dashed)")
+            title = f"{title} (paper: {paper[ref]:.3g})"
+        for j, (name, beta) in enumerate((readings or {}).items()):  # the readings' β, in the key
+            ax.axvline(
+                beta, color="0.35", lw=1.0, ls=marks[j % len(marks)], label=f"reading {name}: β = {_pow10(beta)}"
+            )
+        ax.set(xscale="log", xlabel="β (path gain at 1 m)", ylabel=label, title=title)
         if col in ("distance", "settled_slot_ee"):
             ax.set_yscale("log")
         ax.grid(alpha=0.3, which="both")
-    for name, beta in (readings or {}).items():
-        axes[0, 0].axvline(beta, color="0.5", lw=0.8, ls=":")
-        axes[0, 0].annotate(name, (beta, 1.0), xycoords=("data", "axes fraction"), rotation=90, va="top", fontsize=7)
-    legend_outside(fig, axes[0, 0])
+    legend_outside(fig, axes, ncol=4)
     ax = axes[1, 2]
     if len(trap):
         pivot = trap.pivot_table(index="elements", columns="beta", values="ratio", aggfunc="mean").sort_index()
         im = ax.imshow(pivot.values, origin="lower", aspect="auto", cmap="viridis")
-        ax.set_xticks(range(len(pivot.columns)), [f"{b:.1e}" for b in pivot.columns], fontsize=7)
+        ax.set_xticks(range(len(pivot.columns)), [_pow10(b) for b in pivot.columns])
         ax.set_yticks(range(len(pivot.index)), [f"{e}²" for e in pivot.index])
         for (i, j), v in np.ndenumerate(pivot.values):
             ax.text(j, i, f"{v:.2f}", ha="center", va="center", color="w", fontsize=8)
@@ -491,34 +548,57 @@ def calibration_figure(claims, trap, paper: dict, readings: dict | None = None):
         ax.set(
             xlabel="β (path gain at 1 m)",
             ylabel="elements (J_b = J_I)",
-            title="the trap: whole-trajectory plan over per-slot greedy",
+            title="(f) the trap: whole-trajectory plan over per-slot greedy",
         )
     else:
         ax.set_visible(False)
     return fig
 
 
-def fading_figure(df, x_label: str = "reflecting elements (J_b = J_I)"):
-    """Each scheme's designed episode under Rician NLoS draws against the sweep value: total EE
-    (the faded mean with its 5-95 % band; the LoS design dotted) and the share of user-slots below
-    R_min (faded, and the design's dotted)."""
-    import matplotlib.pyplot as plt
+def _pow10(value: float) -> str:
+    """``value`` as the log axes write it: 10⁻⁵, or 3.2·10⁻⁴ (mathtext)."""
+    exp = int(np.floor(np.log10(value) + 1e-9))
+    mant = value / 10.0**exp
+    return f"$10^{{{exp}}}$" if abs(mant - 1) < 1e-6 else f"${mant:.2g}\\cdot10^{{{exp}}}$"
 
-    fig, axes = plt.subplots(1, 2, figsize=(11.2, 4.2), constrained_layout=True)
+
+def fading_figure(df, x_label: str = "reflecting elements (J_b = J_I)"):
+    """Each scheme's designed episode under Rician NLoS draws against the sweep value: (a) the
+    faded mean total EE; (b) the same over the LoS design's (1: fading costs nothing), with the
+    5-95 % band of the draws, on an axis where a band of a few per cent is visible; (c) the share
+    of user-slots below R_min, faded (solid) and the design's (dotted). Under the panels, the
+    schemes whose lines agree within 1 % (one hides the other)."""
+    import matplotlib.pyplot as plt
+    import pandas as pd
+
+    fig, axes = plt.subplots(1, 3, figsize=(15.5, 4.4), constrained_layout=True)
+    means = {}
     for scheme, g in df.groupby("scheme", sort=False):
         g = g.groupby("x").mean(numeric_only=True).sort_index()
         st = scheme_style(scheme)
         x = g.index.astype(float)
+        means[scheme] = g.faded_mean_total_ee
         axes[0].plot(x, g.faded_mean_total_ee, **st)
-        axes[0].fill_between(x, g.faded_p05_total_ee, g.faded_p95_total_ee, color=st["color"], alpha=0.15, lw=0)
-        axes[0].plot(x, g.los_total_ee, color=st["color"], ls=":", lw=1.0)
-        axes[1].plot(x, g.faded_outage, **st)
-        axes[1].plot(x, g.los_outage, color=st["color"], ls=":", lw=1.0)
-    axes[0].set(xlabel=x_label, ylabel="total EE (bit/J/Hz)", title="Rician draws: mean, 5-95 % (LoS design dotted)")
-    axes[1].set(xlabel=x_label, ylabel="share of served user-slots below R_min", ylim=(-0.03, 1.03), title="Outage")
+        axes[1].plot(x, g.faded_mean_total_ee / g.los_total_ee, **st)
+        lo, hi = g.faded_p05_total_ee / g.los_total_ee, g.faded_p95_total_ee / g.los_total_ee
+        axes[1].fill_between(x, lo, hi, color=st["color"], alpha=0.15, lw=0)
+        axes[2].plot(x, g.faded_outage, **st)
+        axes[2].plot(x, g.los_outage, color=st["color"], ls=":", lw=1.0)
+    axes[0].set(xlabel=x_label, ylabel="total EE (bit/J/Hz)", title="(a) the mean over the Rician draws")
+    axes[1].axhline(1.0, color="0.4", lw=0.8)
+    axes[1].set(
+        xlabel=x_label, ylabel="faded total EE / the LoS design's", title="(b) what fading costs: mean, 5-95 % of draws"
+    )
+    axes[2].set(
+        xlabel=x_label,
+        ylabel="share of served user-slots below R_min",
+        ylim=(-0.03, 1.03),
+        title="(c) outage: faded (solid), the design's (dotted)",
+    )
     for ax in axes:
         ax.grid(alpha=0.3)
     legend_outside(fig, axes)
+    notes_below(fig, sweep_notes(pd.DataFrame(means), reference="") if means else [])
     return fig
 
 
@@ -551,18 +631,24 @@ def layouts_figure(df, reference: str = "planned"):
 
 
 def settling_figure(curves, points, fixed_episodes: int):
-    """Trained schemes until they settle: (a) each scheme's greedy evaluations during training
-    (markers on a line; the rule judges these) over its training curve (thin, the exploring
-    policy's), under the cap (the fixed count dotted, a large marker where each stopped); (b) the
-    greedy evaluation's total EE after the fixed count and after settling, side by side (hatched:
-    the training had not settled). ``curves`` and ``points`` as
+    """Trained schemes until they settle: one panel per scheme (top row, a shared y-axis), its
+    greedy evaluations during training (markers on a line; the rule judges these) over its
+    training curve (thin, the exploring policy's), under the cap (the fixed count dotted, a large
+    marker where it stopped); below, the greedy evaluation's total EE after the fixed count and
+    after settling, side by side (hatched: the training had not settled), the episodes of each
+    under the pair. ``curves`` and ``points`` as
     :func:`aisle.experiments.figures.settling_data` returns them."""
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(13, 4.6), constrained_layout=True)
-    ax = axes[0]
     schemes = list(dict.fromkeys(points.scheme))
-    for scheme in schemes:
+    letters = [chr(65 + k) for k in range(len(schemes))]
+    fig, panels = plt.subplot_mosaic(
+        [letters, ["bars"] * len(schemes)], figsize=(2.9 * len(schemes) + 2.2, 7.4), constrained_layout=True
+    )
+    for k, scheme in enumerate(schemes):  # (a): one panel a scheme, so that no curve hides another
+        ax = panels[letters[k]]
+        if k:
+            ax.sharey(panels[letters[0]])
         st = scheme_style(scheme, line=False)
         c = curves[(curves.scheme == scheme) & (curves.run == "settled")]
         for _seed, g in c.groupby("seed"):
@@ -570,17 +656,18 @@ def settling_figure(curves, points, fixed_episodes: int):
             e = g[np.isfinite(g.greedy_ee)]
             ax.plot(e.episode, e.greedy_ee, color=st["color"], lw=1.2, marker=st["marker"], ms=3, label=st["label"])
             ax.plot(g.episode.iloc[-1], g.total_ee.iloc[-1], ls="none", marker=st["marker"], color=st["color"], ms=7)
-    ax.axvline(fixed_episodes - 1, color="0.4", ls=":", lw=1.0, label=f"the figures' fixed count ({fixed_episodes})")
-    ax.set(
-        xlabel="training episode",
-        ylabel="total EE (bit/J/Hz)",
-        title="(a) greedy evaluations (markers) over the training curve (thin)",
-    )
-    ax.grid(alpha=0.3)
-    ax = axes[1]
+        fixed = f"the figures' fixed count ({fixed_episodes})" if k == len(schemes) - 1 else "_"  # last in the key
+        ax.axvline(fixed_episodes - 1, color="0.4", ls=":", lw=1.0, label=fixed)
+        ax.set(xlabel="training episode", title=f"({chr(97 + k)}) {short_label(scheme)}")
+        if k == 0:
+            ax.set_ylabel("total EE (bit/J/Hz)")
+        ax.grid(alpha=0.3)
+    ax = panels["bars"]
     width = 0.38
+    ticks = []
     for k, scheme in enumerate(schemes):
         st = scheme_style(scheme, line=False)
+        episodes = []
         for j, run in enumerate(("fixed", "settled")):
             g = points[(points.scheme == scheme) & (points.run == run)]
             if g.empty:
@@ -597,23 +684,22 @@ def settling_figure(curves, points, fixed_episodes: int):
                 hatch=None if ok else "//",
                 lw=1.2,
             )
-            ax.annotate(
-                f"{int(g.training_episodes.max())} ep.",
-                (pos, g.total_ee.mean()),
-                textcoords="offset points",
-                xytext=(0, 3),
-                ha="center",
-                fontsize=7,
-            )
-    ax.set_xticks(range(len(schemes)), [short_label(s) for s in schemes])
+            episodes.append(str(int(g.training_episodes.max())))
+        ticks.append(f"{short_label(scheme)}\n{' | '.join(episodes)} ep.")  # the episodes under the bars
+    ax.set_xticks(range(len(schemes)), ticks)
     ax.set(
-        ylabel="total EE, greedy evaluation (bit/J/Hz)", title="(b) after the fixed count (open) and settled (filled)"
+        ylabel="total EE, greedy evaluation (bit/J/Hz)",
+        title=f"({chr(97 + len(schemes))}) after the fixed count (open) and settled (filled); under each pair: "
+        "the episodes each trained",
     )
     ax.grid(alpha=0.3, axis="y")
     from matplotlib.patches import Patch
 
     key = Patch(facecolor="none", edgecolor="0.3", hatch="//", label="hatched: training not settled at its end")
-    legend_outside(fig, axes, where="right", extra=[key])
+    line = plt.Line2D([], [], color="0.4", lw=0.6, alpha=0.6, label="thin: the training curve (exploring)")
+    dots = plt.Line2D([], [], color="0.2", lw=1.2, marker="o", ms=3, label="markers: greedy evaluations (judged)")
+    stop = plt.Line2D([], [], color="0.2", ls="none", marker="o", ms=7, label="large marker: where training stopped")
+    legend_outside(fig, list(panels.values()), where="right", extra=[line, dots, stop, key])
     return fig
 
 

@@ -48,7 +48,7 @@ SCHEME_STYLE = {
     "fsd": Style("tab:blue", "^", "FSD", "FSD"),
     "tdq": Style("tab:green", "v", "TDQ", "TDQ"),
     "tdq_ddpg": Style("tab:pink", "<", "TDQ (DDPG)", "TDQ-DDPG"),
-    "tps": Style("tab:purple", "D", "TPS", "TPS"),
+    "tps": Style("tab:cyan", "D", "TPS", "TPS"),
     "random": Style("tab:gray", "x", "random association", "random"),
     "hover": Style("tab:brown", "+", "hover", "hover", hollow=True),
     "circle": Style("tab:olive", "P", "circle (fixed plan in the move set)", "circle", hollow=True),
@@ -66,7 +66,7 @@ def short_label(scheme: str) -> str:
 def scheme_style(scheme: str, line: bool = True) -> dict:
     """Matplotlib keywords for ``scheme`` (an unknown name gets a neutral style and itself as its
     label): colour, marker and label, and for a line, its style, width, marker size and order."""
-    st = SCHEME_STYLE.get(scheme, Style("tab:cyan", ".", scheme, scheme))
+    st = SCHEME_STYLE.get(scheme, Style("0.5", ".", scheme, scheme))
     kw = dict(color=st.color, marker=st.marker, label=st.label)
     if line:
         kw.update(ls="--" if st.hollow else "-", lw=1.2, ms=8 if st.hollow else 5, zorder=2 if st.hollow else 3)
@@ -93,11 +93,14 @@ def legend_outside(fig, axes, ncol: int | None = None, where: str = "lower cente
     fig.legend(list(seen.values()), list(seen), loc=f"outside {where}", ncol=ncol, fontsize=8, frameon=False)
 
 
-def sweep_notes(means, rtol: float = 0.01, reference: str = "upper_bound") -> list[str]:
+def sweep_notes(
+    means, rtol: float = 0.01, reference: str = "upper_bound", hidden: str = "one line hides the other"
+) -> list[str]:
     """What a reader of a sweep figure cannot see in it: the pairs of schemes whose lines agree
     within ``rtol`` at every x (one hides the other; both drawn at the same x, at least two of
-    them), and the schemes above ``reference`` (the paper's "upper bound" is the per-slot greedy
-    optimum, not a bound on a trajectory).
+    them; ``hidden`` says what the reader sees of it: a bar chart hides nothing, its bars are of
+    one height), and the schemes above ``reference`` (the paper's "upper bound" is the per-slot
+    greedy optimum, not a bound on a trajectory).
 
     Parameters
     ----------
@@ -112,7 +115,7 @@ def sweep_notes(means, rtol: float = 0.01, reference: str = "upper_bound") -> li
             same_x = len(both) == means[a].notna().sum() == means[b].notna().sum()
             if same_x and len(both) >= 2 and np.allclose(both[a], both[b], rtol=rtol, atol=0.0):
                 la, lb = short_label(a), short_label(b)
-                notes.append(f"{la} and {lb} agree within {rtol:.0%} at every point (one line hides the other)")
+                notes.append(f"{la} and {lb} agree within {rtol:.0%} at every point ({hidden})")
     if reference in cols:
         above = [short_label(c) for c in cols if c != reference and (means[c] > means[reference] * (1 + 1e-3)).any()]
         if above:

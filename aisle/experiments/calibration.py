@@ -40,7 +40,16 @@ import pandas as pd
 from ..files import read_record
 from ..results import read_slots_csv
 
-__all__ = ["PAPER", "CELL", "calibration_data", "cell_claims", "distance", "trap_table", "best_reading"]
+__all__ = [
+    "PAPER",
+    "CELL",
+    "calibration_data",
+    "calibration_tables",
+    "cell_claims",
+    "distance",
+    "trap_table",
+    "best_reading",
+]
 
 #: The paper's numbers the upper bound is held to (see the module docstring).
 PAPER = {
@@ -111,6 +120,18 @@ def cell_claims(df: pd.DataFrame, scheme: str = "upper_bound", default_elements:
         c["distance"] = distance(c)
         rows.append(c)
     return pd.DataFrame(rows)
+
+
+def calibration_tables(store, default_elements: int, trap: str = "planned") -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The calibration figure's two tables: :func:`cell_claims` and :func:`trap_table` of the
+    store's points, or, given a :class:`aisle.experiments.figures.Committed`, the committed
+    ``calibration.csv`` and ``calibration_trap.csv``."""
+    from .figures import Committed
+
+    if isinstance(store, Committed):
+        return store.table("calibration"), store.table("calibration", key="trap")
+    df = calibration_data(store)
+    return cell_claims(df, default_elements=default_elements), trap_table(df, trap)
 
 
 def trap_table(df: pd.DataFrame, trap: str = "planned", scheme: str = "upper_bound") -> pd.DataFrame:

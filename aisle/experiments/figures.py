@@ -8,6 +8,7 @@ no model code.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 import zlib
 from pathlib import Path
@@ -26,13 +27,18 @@ from ..numeric import require
 from ..results import read_slots_csv
 
 __all__ = [
+    "Committed",
     "runs_path",
+    "store_profile",
+    "describe",
     "store_readings",
     "load_index",
     "fig4_data",
     "sweep_data",
     "sweep_outputs",
+    "sweep_table",
     "trajectories_data",
+    "trajectories_view",
     "episode_table",
     "settling_data",
     "qos_data",
@@ -55,31 +61,85 @@ X_LABEL = {
 
 #: What makes each profile's run store (the command a notebook names when it finds none).
 MAKE_STORE = {"quick": "make quick", "paper": "make repro"}
+#: Where each profile's figures are committed, beside the params file.
+FIGURES_DIR = {"paper": "figures", "quick": "figures/quick"}
 
 
-def runs_path(params_path: str | Path, profile: str, runs_dir: str | Path | None = None, store: str = "runs") -> Path:
-    """The run store a notebook reads: ``runs_dir`` if given (the pipeline gives it), else
-    ``results/<profile>/<store>`` beside the params file (``runs``, or ``calibration``). Run by
-    hand on a clone that lacks that store, a notebook reads the other profile's if it exists,
-    saying so in its output; with neither, FileNotFoundError names the command that makes one."""
+@dataclasses.dataclass(frozen=True)
+class Committed:
+    """A profile's committed figure outputs (``figures/`` or ``figures/quick/``): what a figure
+    notebook draws from where that profile's run store is absent (a clone, a new machine). Every
+    number a figure plots is in the CSV beside it (:func:`write_outputs`), so each data function of
+    this module given a ``Committed`` reads that table instead of the store; nothing is
+    recomputed, and a style change needs no runs."""
+
+    profile: str
+    folder: Path
+
+    def path(self, name: str, reading: str | None = None, key: str | None = None, ext: str = "csv") -> Path:
+        """``<folder>[/<reading>]/<name>[_<key>].<ext>``; FileNotFoundError names the file."""
+        stem = f"{name}_{key}" if key else name
+        path = (self.folder / reading if reading else self.folder) / f"{stem}.{ext}"
+        if not path.is_file():
+            raise FileNotFoundError(
+                f"no committed table {path}: run `{MAKE_STORE[self.profile]}` to make its run store"
+            )
+        return path
+
+    def table(self, name: str, reading: str | None = None, key: str | None = None) -> pd.DataFrame:
+        """A committed CSV as its figure wrote it: labels as text, a list-valued x (a start) as a list."""
+        df = pd.read_csv(self.path(name, reading, key), dtype={"x_label": str})
+        if "x" in df and not pd.api.types.is_numeric_dtype(df.x):
+            parse = [json.loads(v) if isinstance(v, str) and v.startswith("[") else v for v in df.x]
+            df["x"] = pd.Series(parse, index=df.index, dtype=object)
+        return df
+
+    def metrics(self, name: str, reading: str | None = None) -> dict:
+        """A committed figure's headline numbers (its JSON)."""
+        return json.loads(self.path(name, reading, ext="json").read_text())
+
+
+def runs_path(
+    params_path: str | Path, profile: str, runs_dir: str | Path | None = None, store: str = "runs"
+) -> Path | Committed:
+    """What a notebook reads: ``runs_dir`` if given (the pipeline gives it), else the run store
+    ``results/<profile>/<store>`` beside the params file (``runs``, ``calibration`` or ``tuning``).
+    Run by hand on a clone that lacks that store, a notebook draws the profile's committed figure
+    tables (:class:`Committed`), saying so in its output; with neither, FileNotFoundError names
+    the command that makes the store."""
     if runs_dir:
         return Path(runs_dir)
-    results = Path(params_path).parent / "results"
-    want = results / profile / store
+    root = Path(params_path).parent
+    want = root / "results" / profile / store
     if (want / "index.json").is_file():
         return want
-    for other in MAKE_STORE:
-        alt = results / other / store
-        if other != profile and (alt / "index.json").is_file():
-            print(
-                f"NOTE: no {profile} results here ({want}); showing the {other} profile's instead "
-                f"(`{MAKE_STORE.get(profile, 'dvc repro')}` makes the {profile} ones)"
-            )
-            return alt
+    folder = root / FIGURES_DIR.get(profile, f"figures/{profile}")
+    if folder.is_dir() and any(folder.rglob("*.csv")):
+        print(
+            f"NOTE: no {profile} run store here ({want}); drawing the committed tables in {folder} "
+            f"(`{MAKE_STORE.get(profile, 'dvc repro')}` makes the store, `make pull` fetches it)"
+        )
+        return Committed(profile, folder)
     raise FileNotFoundError(
         f"no run store at {want}: run `{MAKE_STORE.get(profile, 'dvc repro')}` first "
         f"(or `make quick`, minutes, and set profile = 'quick')"
     )
+
+
+def store_profile(runs_dir: str | Path | Committed) -> str:
+    """The profile whose runs a store holds (``paper`` or ``quick``), as its index records it."""
+    if isinstance(runs_dir, Committed):
+        return runs_dir.profile
+    return json.loads((Path(runs_dir) / "index.json").read_text())["profile"]
+
+
+def describe(runs_dir: str | Path | Committed, reading: str | None = None) -> str:
+    """A notebook's first line: the profile shown, the reading and where the numbers come from
+    (a run store, or the committed tables when there is none)."""
+    shown = f"profile {store_profile(runs_dir)}" + (f", reading {reading}" if reading else "")
+    if isinstance(runs_dir, Committed):
+        return f"{shown}; drawn from the committed tables in {runs_dir.folder} (no run store here)"
+    return f"{shown}; runs from {runs_dir}"
 
 
 def store_readings(runs_dir: str | Path) -> list[str]:
@@ -132,10 +192,17 @@ def _x_text(x) -> str:
 
 
 def sweep_data(runs_dir: str | Path, figure: str, reading: str | None = None) -> pd.DataFrame:
-    """Total EE and average effective throughput of every scheme at every sweep value (and seed)."""
-    df = load_index(runs_dir, reading)
-    df = df[df.figure == figure].copy()
-    df["x_label"] = df.x.map(_x_text)
+    """Total EE and average effective throughput of every scheme at every sweep value (and seed),
+    and the total EE over the upper bound's at that value (``vs_upper_bound``: its mean over the
+    upper bound's seeds; NaN in a sweep without it)."""
+    if isinstance(runs_dir, Committed):
+        df = runs_dir.table(figure, reading)
+    else:
+        df = load_index(runs_dir, reading)
+        df = df[df.figure == figure].copy()
+        df["x_label"] = df.x.map(_x_text)
+    bound = df[df.scheme == "upper_bound"].groupby("x_label").total_ee.mean()
+    df["vs_upper_bound"] = df.total_ee / df.x_label.map(bound)  # NaN where no upper bound ran
     cols = [
         "reading",
         "figure",
@@ -145,6 +212,7 @@ def sweep_data(runs_dir: str | Path, figure: str, reading: str | None = None) ->
         "seed",
         "total_ee",
         "avg_effective_throughput",
+        "vs_upper_bound",
         "slots",
         "converge_episode",
         "solver_failures",
@@ -180,6 +248,13 @@ def fig4_data(runs_dir: str | Path, reading: str | None = None) -> tuple[pd.Data
         One row per point: scheme, expert_pairs (None for the line), seed, total_ee (greedy
         evaluation), converge_episode (None: never settled), training_episodes.
     """
+    if isinstance(runs_dir, Committed):  # the figure's CSV: its curves and points, one below the other
+        table = runs_dir.table("fig4_dataset_size", reading)
+        curves = table[table.kind == "curve"][["scheme", "expert_pairs", "seed", "episode", "total_ee"]]
+        points = table[table.kind == "point"][
+            ["scheme", "expert_pairs", "seed", "total_ee", "converge_episode", "training_episodes"]
+        ]
+        return curves.reset_index(drop=True), points.reset_index(drop=True)
     runs_dir = Path(runs_dir)
     df = load_index(runs_dir, reading)
     df = df[df.figure == "fig4_dataset_size"]
@@ -220,6 +295,10 @@ def settling_data(runs_dir: str | Path, window: int, tol: float, reading: str | 
     """
     from ..learning.log import settled
 
+    if isinstance(runs_dir, Committed):  # the figure's points, and its curves beside them
+        points = runs_dir.table("settling", reading)
+        points["cap"] = points["cap"].astype("Int64")
+        return runs_dir.table("settling", reading, "curves"), points
     runs_dir = Path(runs_dir)
     df = load_index(runs_dir, reading)
     df = df[(df.figure == "settling") & df.train_key.notna()]
@@ -298,6 +377,29 @@ def planning_starts(runs_dir: str | Path, reading: str | None = None) -> dict:
     }
 
 
+def trajectories_view(runs_dir: str | Path | Committed, scenario, reading: str | None = None):
+    """The trajectories figure's numbers: every scheme's episode at the default point as
+    :func:`episode_table` (what the figure draws), and per scheme its total EE, last position and
+    horizontal distance from there to the nearest user or IRS (and the planner's starts:
+    :func:`planning_starts`). From a :class:`Committed`, its CSV and JSON."""
+    if isinstance(runs_dir, Committed):
+        return runs_dir.table("trajectories", reading), runs_dir.metrics("trajectories", reading)
+    episodes = trajectories_data(runs_dir, scenario.start_xyz, reading)
+    metrics = {
+        name: {
+            "total_ee": ep.total_ee,
+            "last_position_m": ep.positions[-1].tolist(),
+            "end_to_nearest_site_m": nearest_site_m(scenario, ep.positions[-1]),
+        }
+        for name, ep in episodes.items()
+    }
+    if (
+        "planned" in metrics
+    ):  # the planner's starts (its continuous circle starts among them), as made and after a round
+        metrics["planned"]["starts"] = planning_starts(runs_dir, reading)
+    return episode_table(episodes), metrics
+
+
 def episode_table(episodes: dict[str, Episode]) -> pd.DataFrame:
     """One row per scheme and slot: position after the slot (m), the served user (highest rate) and
     the slot EE, as the trajectory views plot them."""
@@ -313,6 +415,8 @@ def episode_table(episodes: dict[str, Episode]) -> pd.DataFrame:
 def qos_data(runs_dir: str | Path, reading: str | None = None) -> pd.DataFrame:
     """Per rate floor: total EE, the weakest user's mean rate and the share of slots in which every
     user gets the floor (to 1e-7 bit/s/Hz, P3's own tolerance), for each scheme (and seed)."""
+    if isinstance(runs_dir, Committed):
+        return runs_dir.table("qos", reading)
     runs_dir = Path(runs_dir)
     df = load_index(runs_dir, reading)
     df = df[df.figure == "qos"]
@@ -342,7 +446,10 @@ def fading_data(
     EE and share of served user-slots below R_min (the design), the faded mean, 5 % and 95 % total EE, and
     the faded mean outage. A point's draws come from ``SeedSequence([seed, crc32 of (reading,
     scheme, x, its seed)])``, so they depend neither on which other points are drawn nor on the
-    code version (its evaluation key would change with any edit of the solvers)."""
+    code version (its evaluation key would change with any edit of the solvers). From a
+    :class:`Committed`, the committed draws (``draws`` and ``seed`` as they were made)."""
+    if isinstance(runs_dir, Committed):
+        return runs_dir.table("fading", reading)
     runs_dir = Path(runs_dir)
     df = load_index(runs_dir, reading)
     rows = []
@@ -380,7 +487,10 @@ def fading_data(
 SWEEP_PANELS = {
     "total_ee": "total EE (bit/J/Hz)",
     "avg_effective_throughput": "average effective throughput (bit/s/Hz)",
+    "vs_upper_bound": "total EE / the upper bound's",
 }
+#: the columns of every sweep's metrics JSON
+SWEEP_METRICS = ("total_ee", "avg_effective_throughput")
 
 
 def sweep_outputs(
@@ -395,9 +505,28 @@ def sweep_outputs(
     :func:`write_outputs`. Returns the tidy table."""
     df = sweep_data(runs_dir, figure, reading)
     fig = plots.sweep_figure(df, X_LABEL[figure], tuple((c, SWEEP_PANELS[c]) for c in panels))
-    metrics = {c: figure_metrics(df, c) for c in SWEEP_PANELS}
-    write_outputs(out_dir, figure, fig, df, metrics, reading=df.reading.iloc[0] if len(df) else reading)
+    metrics = {c: figure_metrics(df, c) for c in SWEEP_METRICS}
+    reading = df.reading.iloc[0] if len(df) else reading
+    write_outputs(out_dir, figure, fig, df, metrics, reading=reading, profile=store_profile(runs_dir))
     return df
+
+
+def sweep_table(df: pd.DataFrame, value: str = "total_ee") -> pd.DataFrame:
+    """A sweep's table as its plot draws it: each scheme's mean ``value`` at each x over the seeds
+    every x has (:func:`aisle.analysis.plots.common_seeds`: the line), then the point with the most
+    training seeds (the default point) as its own columns: its x, mean, min and max over those
+    seeds and their count (the error bar)."""
+    line = plots.common_seeds(df).pivot_table(index="scheme", columns="x_label", values=value, sort=False)
+    rows = {}
+    for scheme, g in df.groupby("scheme", sort=False):
+        per_x = g.groupby("x_label", sort=False)[value]
+        x = per_x.count().idxmax()
+        v = per_x.get_group(x)
+        rows[scheme] = {"spread at": x, "mean": v.mean(), "min": v.min(), "max": v.max(), "seeds": len(v)}
+    spread = pd.DataFrame.from_dict(rows, orient="index")
+    spread.columns = pd.MultiIndex.from_product([["default point"], spread.columns])
+    line.columns = pd.MultiIndex.from_product([["seeds every point has"], line.columns])
+    return line.join(spread)
 
 
 def figure_metrics(df: pd.DataFrame, value: str = "total_ee") -> dict:
@@ -417,21 +546,25 @@ def write_outputs(
     metrics: dict,
     tables: dict | None = None,
     reading: str | None = None,
+    profile: str | None = None,
 ) -> list[Path]:
     """``<out_dir>/<name>.png``, ``.pdf``, ``.csv`` (every number plotted, tidy) and ``.json``
     (the headline numbers: DVC metrics), and ``<name>_<key>.csv`` for each of ``tables`` (a
     figure's second table). Nothing when ``out_dir`` is None (an interactive run: the notebook
-    only shows its figure). A ``reading`` is written in the figure's corner and in the PNG's and
-    PDF's metadata."""
-    if reading is not None:
-        fig.text(0.998, 0.002, f"reading: {reading}", ha="right", va="bottom", fontsize=7, color="0.35")
+    only shows its figure). The ``profile`` (whose runs: :func:`store_profile`) and the
+    ``reading`` are written in the figure's corner and in the PNG's and PDF's Title, e.g.
+    ``fig7_power, quick profile, reading free-space``."""
+    stamp = [f"{profile} profile"] if profile else []
+    stamp += [f"reading {reading}"] if reading else []
+    if stamp:
+        fig.text(0.998, 0.002, ", ".join(stamp), ha="right", va="bottom", fontsize=7, color="0.35")
     if out_dir is None:
         return []
     require(f"the figure {name}")
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = [out_dir / f"{name}.{ext}" for ext in ("png", "pdf", "csv", "json")]
-    save_figure(fig, paths[0], f"{name}, reading {reading}" if reading else name, table, paths[2])
+    save_figure(fig, paths[0], ", ".join([name, *stamp]), table, paths[2])
     paths[3].write_text(json.dumps(metrics, indent=2, sort_keys=True, default=float) + "\n")
     for key, t in (tables or {}).items():
         paths.append(out_dir / f"{name}_{key}.csv")

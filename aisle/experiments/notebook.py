@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import tempfile
 from pathlib import Path
 
 from ..sources import ROOT
@@ -54,14 +55,33 @@ def execute(name: str, log: str | Path, parameters: dict[str, object]) -> None:
     import papermill
 
     Path(log).parent.mkdir(parents=True, exist_ok=True)
-    papermill.execute_notebook(
-        jupytext.read(source),
-        str(log),
-        parameters=parameters,
-        kernel_name="python3",
-        cwd=str(ROOT / "notebooks"),
-        progress_bar=False,
-    )
+    with tempfile.TemporaryDirectory(prefix="aisle-kernel-") as sockets:
+        papermill.execute_notebook(
+            jupytext.read(source),
+            str(log),
+            parameters=parameters,
+            kernel_name="python3",
+            cwd=str(ROOT / "notebooks"),
+            progress_bar=False,
+            kernel_manager_class=_ipc_kernel_manager(Path(sockets) / "kernel"),
+        )
+
+
+def _ipc_kernel_manager(prefix: Path) -> type:
+    """A kernel manager that talks to its kernel over Unix sockets named ``<prefix>-<port>``.
+
+    The kernel runs on this machine for this one process, so nothing needs TCP; over TCP without
+    CurveZMQ keys ipykernel warns, once per notebook, that its traffic is unencrypted.
+    ``prefix`` is absolute: the kernel runs in ``notebooks/`` and the client elsewhere.
+    """
+    from jupyter_client.manager import AsyncKernelManager
+    from traitlets import CaselessStrEnum, Unicode
+
+    class IpcKernelManager(AsyncKernelManager):
+        transport = CaselessStrEnum(["tcp", "ipc"], default_value="ipc")
+        ip = Unicode(str(prefix))
+
+    return IpcKernelManager
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -57,7 +57,7 @@ FIGURE_NOTEBOOKS = (
     "settling",
 )
 #: tables a figure notebook writes beside its own CSV
-_TABLES = {"layouts": ("layouts_claims.csv",)}
+_TABLES = {"layouts": ("layouts_claims.csv",), "settling": ("settling_curves.csv",)}
 #: the params section a figure stage depends on, where it is not ``figures.<name>``
 _FIGURE_PARAMS = {"fading": "notebooks.fading"}
 _MODEL_SECTIONS = ["scenario", "channel", "energy", "noma", "metrics", "learning", "planning"]
@@ -299,7 +299,7 @@ def tuning_pipeline() -> dict:
             ),
             "deps": _notebook_deps("tuning") + [f"{res}/tuning"],
             "params": ["figures.tuning"],
-            "outs": [{f"figures/tuning.{ext}": {"cache": False}} for ext in ("png", "pdf", "csv")],
+            "outs": [{f"figures/tuning{end}": {"cache": False}} for end in (".png", ".pdf", ".csv", "_runs.csv")],
             "metrics": [{"figures/tuning.json": {"cache": False}}],
         },
     }
@@ -335,11 +335,14 @@ CAPTIONS = {
     "fig5_6_elements": "Figs. 5 and 6: total EE and effective throughput against the elements per IRS. Schemes above "
     "the upper bound: it optimises each slot alone, not the trajectory.",
     "fig7_power": "Fig. 7: total EE against the UAV's transmit power (error bars: training seeds at the default).",
-    "fig8_slots": "Fig. 8: total EE against the number of slots T (agents trained at T = 200).",
+    "fig8_slots": "Fig. 8: total EE against the number of slots T (agents trained at T = 200), and each over the "
+    "upper bound's at that T (where the schemes near it come apart).",
     "fig9_start": "Fig. 9: total EE from each UAV start (agents trained from the default start).",
     "trajectories": "Every scheme's path, altitude, served user and slot EE at the default point.",
-    "qos": "What a per-user rate floor costs AISLE and the upper bound (total EE, the weakest user, slots served).",
-    "fading": "Fig. 5's designs under Rician NLoS draws (gamma = 10 dB): mean total EE, 5-95 % band, outage.",
+    "qos": "What a per-user rate floor costs AISLE and the upper bound (total EE, the weakest user, and the slots "
+    "that meet the floor where any does not).",
+    "fading": "Fig. 5's designs under Rician NLoS draws (gamma = 10 dB): the faded mean total EE, its ratio to the "
+    "LoS design with the 5-95 % band of the draws, and outage.",
     "layouts": "The default point over user layouts: each scheme's total EE and its ratio to `planned`; every "
     "ordering claim in claims.md is counted over these layouts.",
     "settling": "The trained schemes at the default point trained on until they settle (or the cap), beside the "

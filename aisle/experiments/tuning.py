@@ -30,8 +30,10 @@ TIE_RTOL = 0.01
 def tuning_data(runs_dir, reading: str) -> pd.DataFrame:
     """The tuning store's runs: scheme, config, order, users_seed, seed, total_ee, training
     episodes, rejected solver steps and C1-C11 violations of each greedy evaluation."""
-    from .figures import load_index
+    from .figures import Committed, load_index
 
+    if isinstance(runs_dir, Committed):  # the committed figures/tuning_runs.csv
+        return runs_dir.table("tuning", key="runs")
     df = load_index(runs_dir, reading)
     df = df[df.figure == "tuning"]
     if df.empty:
