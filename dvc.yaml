@@ -384,6 +384,37 @@ stages:
     metrics:
     - figures/as-printed/fading.json:
         cache: false
+  near_field.as-printed:
+    cmd: python -m aisle.experiments.notebook near_field results/paper/notebooks/near_field.as-printed.ipynb -p params_path
+      ../params.yaml -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
+    deps:
+    - notebooks/near_field.py
+    - aisle/__init__.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
+    - aisle/files.py
+    - aisle/learning
+    - aisle/model
+    - aisle/numeric.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/paper/runs
+    params:
+    - figures.trajectories
+    - experiments.readings.as-printed
+    outs:
+    - figures/as-printed/near_field.png:
+        cache: false
+    - figures/as-printed/near_field.pdf:
+        cache: false
+    - figures/as-printed/near_field.csv:
+        cache: false
+    - figures/as-printed/near_field_slots.csv:
+        cache: false
+    metrics:
+    - figures/as-printed/near_field.json:
+        cache: false
   layouts.as-printed:
     cmd: python -m aisle.experiments.notebook layouts results/paper/notebooks/layouts.as-printed.ipynb -p params_path ../params.yaml
       -p profile paper -p reading as-printed -p runs_dir ../results/paper/runs -p out_dir ../figures/as-printed
@@ -682,6 +713,37 @@ stages:
     metrics:
     - figures/free-space/fading.json:
         cache: false
+  near_field.free-space:
+    cmd: python -m aisle.experiments.notebook near_field results/paper/notebooks/near_field.free-space.ipynb -p params_path
+      ../params.yaml -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
+    deps:
+    - notebooks/near_field.py
+    - aisle/__init__.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
+    - aisle/files.py
+    - aisle/learning
+    - aisle/model
+    - aisle/numeric.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/paper/runs
+    params:
+    - figures.trajectories
+    - experiments.readings.free-space
+    outs:
+    - figures/free-space/near_field.png:
+        cache: false
+    - figures/free-space/near_field.pdf:
+        cache: false
+    - figures/free-space/near_field.csv:
+        cache: false
+    - figures/free-space/near_field_slots.csv:
+        cache: false
+    metrics:
+    - figures/free-space/near_field.json:
+        cache: false
   layouts.free-space:
     cmd: python -m aisle.experiments.notebook layouts results/paper/notebooks/layouts.free-space.ipynb -p params_path ../params.yaml
       -p profile paper -p reading free-space -p runs_dir ../results/paper/runs -p out_dir ../figures/free-space
@@ -823,6 +885,8 @@ stages:
     - figures/as-printed/qos.json
     - figures/as-printed/fading.csv
     - figures/as-printed/fading.json
+    - figures/as-printed/near_field.csv
+    - figures/as-printed/near_field.json
     - figures/as-printed/layouts.csv
     - figures/as-printed/layouts.json
     - figures/as-printed/settling.csv
@@ -843,6 +907,8 @@ stages:
     - figures/free-space/qos.json
     - figures/free-space/fading.csv
     - figures/free-space/fading.json
+    - figures/free-space/near_field.csv
+    - figures/free-space/near_field.json
     - figures/free-space/layouts.csv
     - figures/free-space/layouts.json
     - figures/free-space/settling.csv
@@ -880,6 +946,7 @@ plots:
 - figures/as-printed/trajectories.png
 - figures/as-printed/qos.png
 - figures/as-printed/fading.png
+- figures/as-printed/near_field.png
 - figures/as-printed/layouts.png
 - figures/as-printed/settling.png
 - figures/free-space/fig4_dataset_size.png
@@ -890,6 +957,7 @@ plots:
 - figures/free-space/trajectories.png
 - figures/free-space/qos.png
 - figures/free-space/fading.png
+- figures/free-space/near_field.png
 - figures/free-space/layouts.png
 - figures/free-space/settling.png
 - figures/calibration.png

@@ -20,13 +20,13 @@
 # and the channel is drawn with its Rician NLoS parts (eqs. 1 and 4, at the scenario's K-factors,
 # γ = 10 dB): the mean total EE with its 5-95 % band, and the share of served user-slots (those the design
 # gives power; without a rate floor P3 serves one user a slot) whose rate falls
-# below R_min (the outage), each against the LoS design (dashed). `aisle/model/fading.py` has the
+# below R_min (the outage), each against the LoS design (dotted). `aisle/model/fading.py` has the
 # law of the faded channel.
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
-# shows the results of `profile` and writes nothing. Without that profile's results (a fresh clone
-# has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
+# shows the results of `profile` and writes nothing. Without that profile's run store (a fresh clone
+# has none) it draws the profile's committed tables (its figures' CSVs) and says so.
 params_path = "../params.yaml"
 profile = "paper"            # whose results: "paper" (make repro) or "quick" (make quick)
 reading = "free-space"       # which constants (experiments.readings): "as-printed" or "free-space"

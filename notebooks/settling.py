@@ -29,8 +29,8 @@
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
-# shows the results of `profile` and writes nothing. Without that profile's results (a fresh clone
-# has none) it shows the other profile's and says so; `make quick` makes the quick ones in minutes.
+# shows the results of `profile` and writes nothing. Without that profile's run store (a fresh clone
+# has none) it draws the profile's committed tables (its figures' CSVs) and says so.
 params_path = "../params.yaml"
 profile = "paper"  # whose results: "paper" (make repro) or "quick" (make quick)
 reading = "free-space"  # which constants (experiments.readings): "as-printed" or "free-space"

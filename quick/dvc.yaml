@@ -311,6 +311,38 @@ stages:
     - figures/quick/as-printed/fading.json:
         cache: false
     wdir: ..
+  near_field.as-printed:
+    cmd: python -m aisle.experiments.notebook near_field results/quick/notebooks/near_field.as-printed.ipynb -p params_path
+      ../params.yaml -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
+    deps:
+    - notebooks/near_field.py
+    - aisle/__init__.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
+    - aisle/files.py
+    - aisle/learning
+    - aisle/model
+    - aisle/numeric.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/quick/runs
+    params:
+    - figures.trajectories
+    - experiments.readings.as-printed
+    outs:
+    - figures/quick/as-printed/near_field.png:
+        cache: false
+    - figures/quick/as-printed/near_field.pdf:
+        cache: false
+    - figures/quick/as-printed/near_field.csv:
+        cache: false
+    - figures/quick/as-printed/near_field_slots.csv:
+        cache: false
+    metrics:
+    - figures/quick/as-printed/near_field.json:
+        cache: false
+    wdir: ..
   layouts.as-printed:
     cmd: python -m aisle.experiments.notebook layouts results/quick/notebooks/layouts.as-printed.ipynb -p params_path ../params.yaml
       -p profile quick -p reading as-printed -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/as-printed
@@ -619,6 +651,38 @@ stages:
     - figures/quick/free-space/fading.json:
         cache: false
     wdir: ..
+  near_field.free-space:
+    cmd: python -m aisle.experiments.notebook near_field results/quick/notebooks/near_field.free-space.ipynb -p params_path
+      ../params.yaml -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/near_field.py
+    - aisle/__init__.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
+    - aisle/files.py
+    - aisle/learning
+    - aisle/model
+    - aisle/numeric.py
+    - aisle/results.py
+    - aisle/sources.py
+    - results/quick/runs
+    params:
+    - figures.trajectories
+    - experiments.readings.free-space
+    outs:
+    - figures/quick/free-space/near_field.png:
+        cache: false
+    - figures/quick/free-space/near_field.pdf:
+        cache: false
+    - figures/quick/free-space/near_field.csv:
+        cache: false
+    - figures/quick/free-space/near_field_slots.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/near_field.json:
+        cache: false
+    wdir: ..
   layouts.free-space:
     cmd: python -m aisle.experiments.notebook layouts results/quick/notebooks/layouts.free-space.ipynb -p params_path ../params.yaml
       -p profile quick -p reading free-space -p runs_dir ../results/quick/runs -p out_dir ../figures/quick/free-space
@@ -764,6 +828,8 @@ stages:
     - figures/quick/as-printed/qos.json
     - figures/quick/as-printed/fading.csv
     - figures/quick/as-printed/fading.json
+    - figures/quick/as-printed/near_field.csv
+    - figures/quick/as-printed/near_field.json
     - figures/quick/as-printed/layouts.csv
     - figures/quick/as-printed/layouts.json
     - figures/quick/as-printed/settling.csv
@@ -784,6 +850,8 @@ stages:
     - figures/quick/free-space/qos.json
     - figures/quick/free-space/fading.csv
     - figures/quick/free-space/fading.json
+    - figures/quick/free-space/near_field.csv
+    - figures/quick/free-space/near_field.json
     - figures/quick/free-space/layouts.csv
     - figures/quick/free-space/layouts.json
     - figures/quick/free-space/settling.csv
@@ -819,6 +887,7 @@ plots:
 - ../figures/quick/as-printed/trajectories.png
 - ../figures/quick/as-printed/qos.png
 - ../figures/quick/as-printed/fading.png
+- ../figures/quick/as-printed/near_field.png
 - ../figures/quick/as-printed/layouts.png
 - ../figures/quick/as-printed/settling.png
 - ../figures/quick/free-space/fig4_dataset_size.png
@@ -829,6 +898,7 @@ plots:
 - ../figures/quick/free-space/trajectories.png
 - ../figures/quick/free-space/qos.png
 - ../figures/quick/free-space/fading.png
+- ../figures/quick/free-space/near_field.png
 - ../figures/quick/free-space/layouts.png
 - ../figures/quick/free-space/settling.png
 - ../figures/quick/calibration.png

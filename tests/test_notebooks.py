@@ -172,6 +172,7 @@ FIGURES = {
     "trajectories": (None, EVERY),
     "qos": ("min_rate_bps_hz", {"aisle", "upper_bound"}),
     "fading": ("x", EVERY),
+    "near_field": (None, EVERY),
     "layouts": ("x", EVERY),
     "settling": ("cap", {"aisle", "fsd", "tdq", "tdq_ddpg", "tps"}),
 }
@@ -369,6 +370,8 @@ def test_a_figure_redraws_from_its_committed_tables_what_its_store_gives(reading
     same(F.qos_data(runs, reading), F.qos_data(committed, reading))
     cfg = raw["notebooks"]["fading"]
     same(F.fading_data(runs, reading, cfg["draws"], cfg["seed"]), F.fading_data(committed, reading))
+    for a, b in zip(F.near_field_data(runs, reading), F.near_field_data(committed, reading), strict=True):
+        same(a, b)
     default = resolve(raw, "quick", figure_points(raw, "quick", "trajectories", reading)[0]).scenario
     (table, metrics), (table_c, metrics_c) = (F.trajectories_view(r, default, reading) for r in (runs, committed))
     same(table, table_c)
@@ -451,3 +454,29 @@ def test_the_fading_view_draws_fig5s_designs(reading, quick_outputs):
     assert (fading.faded_p05_total_ee <= fading.faded_mean_total_ee).all()
     assert (fading.faded_mean_total_ee <= fading.faded_p95_total_ee).all()
     assert set(fading.draws) == {yaml.safe_load(params.read_text())["notebooks"]["fading"]["draws"]}
+
+
+@on_quick_outputs
+@pytest.mark.parametrize("reading", READINGS)
+def test_the_near_field_view_re_evaluates_the_trajectories_episodes(reading, quick_outputs):
+    """Oracle: the trajectories figure. The near-field table's designed column is each scheme's
+    total EE there (the same episodes), its slot table sums to its totals, eq. (10)'s phases never
+    beat focusing, and the claims row quotes the range of the view's own shares."""
+    _, out, _ = quick_outputs
+    totals = pd.read_csv(out / reading / "near_field.csv").set_index("scheme")
+    slots = pd.read_csv(out / reading / "near_field_slots.csv")
+    trajectories = json.loads((out / reading / "trajectories.json").read_text())
+    assert set(totals.index) == set(trajectories)
+    for scheme, m in trajectories.items():
+        assert totals.loc[scheme, "model_total_ee"] == pytest.approx(m["total_ee"], rel=1e-12)
+    sums = slots.groupby("scheme")[["ee_model", "ee_focus", "ee_plane"]].sum()
+    np.testing.assert_allclose(
+        sums.loc[totals.index].to_numpy(),
+        totals[["model_total_ee", "focus_total_ee", "plane_total_ee"]].to_numpy(),
+        rtol=1e-12,
+    )
+    assert (slots.ee_plane <= slots.ee_focus * (1 + 1e-12)).all()
+    claims = pd.read_csv(out / reading / "claims.csv")
+    row = claims[claims.figure == "near_field"].iloc[0]
+    share = totals.plane_total_ee / totals.model_total_ee
+    assert row.ours.startswith(f"eq. (10)'s phases keep {share.min():.2f}-{share.max():.2f}")

@@ -18,6 +18,7 @@ __all__ = [
     "qos_figure",
     "calibration_figure",
     "fading_figure",
+    "near_field_figure",
     "layouts_figure",
     "settling_figure",
 ]
@@ -599,6 +600,56 @@ def fading_figure(df, x_label: str = "reflecting elements (J_b = J_I)"):
         ax.grid(alpha=0.3)
     legend_outside(fig, axes)
     notes_below(fig, sweep_notes(pd.DataFrame(means), reference="") if means else [])
+    return fig
+
+
+def near_field_figure(totals, slots):
+    """The default point's episodes under the spherical-wave element model
+    (:func:`aisle.experiments.figures.near_field_data`): (a) each scheme's total EE as designed
+    (the plane-wave model, eq. 12), with per-element focusing phases and with eq. (10)'s phases;
+    (b) and (c) each slot's EE under eq. (10)'s phases and under focusing over the design's."""
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch
+
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.6), constrained_layout=True)
+    schemes = list(dict.fromkeys(totals.scheme))
+    rules = [
+        ("model_total_ee", "as designed (plane-wave model, eq. 12)", dict(fill=False)),
+        ("focus_total_ee", "spherical waves, focusing phases", dict(alpha=0.55)),
+        ("plane_total_ee", "spherical waves, eq. (10)'s phases", dict(alpha=1.0)),
+    ]
+    width = 0.8 / len(rules)
+    ax = axes[0]
+    for k, scheme in enumerate(schemes):
+        st = scheme_style(scheme, line=False)
+        row = totals[totals.scheme == scheme].iloc[0]
+        for j, (col, _, kw) in enumerate(rules):
+            ax.bar(k + (j - 1) * width, row[col], width, color=st["color"], edgecolor=st["color"], lw=1.2, **kw)
+    ax.set_xticks(range(len(schemes)), [short_label(s) for s in schemes], rotation=30, ha="right")
+    ax.set(ylabel="total EE (bit/J/Hz)", title="(a) each scheme's episode, three channels")
+    ax.grid(alpha=0.3, axis="y")
+    for ax, col, title in (
+        (axes[1], "ee_plane", "(b) eq. (10)'s phases: slot EE over the design's"),
+        (axes[2], "ee_focus", "(c) focusing phases: slot EE over the design's"),
+    ):
+        for scheme in schemes:
+            g = slots[slots.scheme == scheme].sort_values("t")
+            ax.plot(g.t + 1, g[col] / g.ee_model, **{**scheme_style(scheme), "marker": None})
+        ax.axhline(1.0, color="0.4", lw=0.8)
+        ax.set(xlabel="slot", ylabel="ratio", title=title)
+        ax.grid(alpha=0.3)
+    keys = [
+        Patch(facecolor="0.4" if "fill" not in kw else "none", edgecolor="0.3", alpha=kw.get("alpha", 1.0), label=lab)
+        for _, lab, kw in rules
+    ]
+    legend_outside(fig, axes, where="right", extra=keys)
+    notes_below(
+        fig,
+        [
+            "each IRS a facade array (normal towards the users' centroid), every element its own path; "
+            "positions, associations, orders and powers as designed (docs/model.md, near field)"
+        ],
+    )
     return fig
 
 

@@ -432,6 +432,30 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
                 "learning.settle_window, 1 %), not on the exploring training curve; one training seed, one "
                 "layout (figures.settling, docs/model.md).",
             )
+    # the near field: the default point's episodes with every element's own path (the near_field view)
+    if (d / "near_field.json").is_file():
+        nf = json.loads((d / "near_field.json").read_text())
+        plane = {s: m["plane_total_ee"] for s, m in nf.items()}
+        designed = sorted(nf, key=lambda s: -nf[s]["model_total_ee"])
+        under = sorted(nf, key=lambda s: -plane[s])
+        share = ", ".join(f"{_NAMES.get(s, s)} {nf[s]['plane_over_model']:.2f}" for s in designed)
+        focus = [abs(m["focus_over_model"] - 1.0) for m in nf.values()]
+        add(
+            "the figures survive the IRSs' near field (beyond the paper; default point)",
+            "near_field",
+            "-",
+            f"eq. (10)'s phases keep {min(m['plane_over_model'] for m in nf.values()):.2f}-"
+            f"{max(m['plane_over_model'] for m in nf.values()):.2f} of the designed total EE; focusing within "
+            f"{100 * max(focus):.1f} %",
+            "Each scheme's episode of the trajectories figure with every IRS element's own spherical-wave path "
+            "(a facade array facing the users' centroid; aisle/model/near_field.py): the share of its designed "
+            f"total EE that eq. (10)'s plane-wave phases keep: {share}. Ordered as designed: "
+            + " > ".join(_NAMES.get(s, s) for s in designed)
+            + "; under eq. (10)'s phases: "
+            + " > ".join(_NAMES.get(s, s) for s in under)
+            + ". With per-element focusing the designed numbers hold, so the figures are those of an IRS that "
+            "focuses each element (docs/model.md, near field).",
+        )
     # the orderings across user layouts (the layouts figure), k of K with a 95 % interval
     if (d / "layouts_claims.csv").is_file():
         lay = pd.read_csv(d / "layouts_claims.csv")

@@ -43,6 +43,7 @@ __all__ = [
     "settling_data",
     "qos_data",
     "fading_data",
+    "near_field_data",
     "figure_metrics",
     "write_outputs",
     "X_LABEL",
@@ -481,6 +482,42 @@ def fading_data(
             }
         )
     return pd.DataFrame(rows)
+
+
+def near_field_data(runs_dir: str | Path | Committed, reading: str | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The trajectories figure's episodes (every scheme at the default point, seed 0 or the first)
+    re-evaluated by the spherical-wave element model (:mod:`aisle.model.near_field`): the same
+    positions, associations, orders and powers, under the model's plane-wave gain (the design's
+    own numbers), per-element focusing phases and eq. (10)'s plane-wave phases.
+
+    Returns
+    -------
+    totals : DataFrame
+        scheme, and the total EE of each: model_total_ee (the committed one), focus_total_ee,
+        plane_total_ee.
+    slots : DataFrame
+        scheme, t, and each slot's EE under the three: ee_model, ee_focus, ee_plane.
+    """
+    from ..model.near_field import near_field_episode
+
+    if isinstance(runs_dir, Committed):
+        return runs_dir.table("near_field", reading), runs_dir.table("near_field", reading, "slots")
+    runs_dir = Path(runs_dir)
+    df = load_index(runs_dir, reading)
+    df = df[df.figure == "trajectories"].sort_values("seed").drop_duplicates("scheme")
+    totals, slots = [], []
+    for r in df.itertuples():
+        d = runs_dir / "eval" / r.eval_key
+        scenario = Scenario.from_dict(read_record(d / "summary.json")["params"])
+        t = read_slots_csv(d / "slots.csv")
+        ee = near_field_episode(
+            scenario, t["position"], t["assoc"], t["order"], t["powers_w"], t["p_flight_w"] + t["p_comm_w"]
+        )
+        totals.append({"scheme": r.scheme, **{f"{k}_total_ee": float(v.sum()) for k, v in ee.items()}})
+        slots += [
+            {"scheme": r.scheme, "t": k, **{f"ee_{n}": float(v[k]) for n, v in ee.items()}} for k in range(len(t["ee"]))
+        ]
+    return pd.DataFrame(totals), pd.DataFrame(slots)
 
 
 #: Panels of a sweep figure: column and axis label.

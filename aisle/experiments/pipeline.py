@@ -53,13 +53,18 @@ FIGURE_NOTEBOOKS = (
     "trajectories",
     "qos",
     "fading",
+    "near_field",
     "layouts",
     "settling",
 )
 #: tables a figure notebook writes beside its own CSV
-_TABLES = {"layouts": ("layouts_claims.csv",), "settling": ("settling_curves.csv",)}
+_TABLES = {
+    "layouts": ("layouts_claims.csv",),
+    "settling": ("settling_curves.csv",),
+    "near_field": ("near_field_slots.csv",),
+}
 #: the params section a figure stage depends on, where it is not ``figures.<name>``
-_FIGURE_PARAMS = {"fading": "notebooks.fading"}
+_FIGURE_PARAMS = {"fading": "notebooks.fading", "near_field": "figures.trajectories"}
 _MODEL_SECTIONS = ["scenario", "channel", "energy", "noma", "metrics", "learning", "planning"]
 
 
@@ -343,6 +348,8 @@ CAPTIONS = {
     "that meet the floor where any does not).",
     "fading": "Fig. 5's designs under Rician NLoS draws (gamma = 10 dB): the faded mean total EE, its ratio to the "
     "LoS design with the 5-95 % band of the draws, and outage.",
+    "near_field": "The trajectories' episodes with every IRS element's own spherical-wave path: total EE as "
+    "designed, with per-element focusing and with eq. (10)'s plane-wave phases, and each slot's ratio.",
     "layouts": "The default point over user layouts: each scheme's total EE and its ratio to `planned`; every "
     "ordering claim in claims.md is counted over these layouts.",
     "settling": "The trained schemes at the default point trained on until they settle (or the cap), beside the "
