@@ -40,10 +40,11 @@ from aisle.experiments.points import load
 
 runs = F.runs_path(params_path, profile, runs_dir)
 cfg = load(params_path)["notebooks"]["fading"]
-print(f"{F.describe(runs, reading)}; {cfg['draws']} draws, seed {cfg['seed']}")
+print(F.describe(runs, reading))
 
 # %%
 df = F.fading_data(runs, reading, draws=cfg["draws"], seed=cfg["seed"])
+print(f"{sorted(set(df.draws))} draws per design")  # the committed tables' own, when drawn from them
 fig = plots.fading_figure(df)
 metrics = {
     s: {str(r.x): {"los_total_ee": r.los_total_ee, "faded_mean_total_ee": r.faded_mean_total_ee,

@@ -22,7 +22,9 @@
 # channel is taken element by element with spherical waves (`aisle/model/near_field.py`): with
 # per-element focusing phases (the best any phases do) and with eq. (10)'s phases (linear in the
 # element index, as the plane-wave design sets them). The IRS geometry is ours (the paper gives
-# none): a facade array facing the users' centroid (docs/model.md, near field).
+# none): a facade array facing the users' centroid, its elements isotropic and two-sided as eq. (12)
+# assumes; the table counts the served user-slots with the UAV or the user behind the facade, which a
+# real wall would shadow (docs/model.md, near field).
 
 # %% tags=["parameters"]
 # Parameters. The pipeline (dvc.yaml) passes every one; run by hand, the notebook reads params.yaml,
@@ -51,6 +53,7 @@ metrics = {
         "plane_total_ee": r.plane_total_ee,
         "plane_over_model": r.plane_total_ee / r.model_total_ee,
         "focus_over_model": r.focus_total_ee / r.model_total_ee,
+        "behind_facade_share": r.behind_facade_share,
     }
     for r in totals.itertuples()
 }

@@ -101,7 +101,10 @@ def test_a_sweep_table_shows_the_line_and_the_default_points_spread_apart():
     from aisle.experiments.figures import sweep_table
 
     rows = [("aisle", x, s, 1.0 + s + (x == "30")) for x in ("20", "30") for s in ((0, 1, 2) if x == "20" else (0,))]
+    rows += [("upper_bound", x, 0, 5.0 if x == "20" else 6.0) for x in ("20", "30")]  # one seed everywhere
     table = sweep_table(pd.DataFrame(rows, columns=["scheme", "x_label", "seed", "total_ee"]))
     line, spread = table["seeds every point has"], table["default point"]
     assert line.loc["aisle", "20"] == 1.0 and line.loc["aisle", "30"] == 2.0
     assert spread.loc["aisle"].to_dict() == {"spread at": "20", "mean": 2.0, "min": 1.0, "max": 3.0, "seeds": 3}
+    # the default point is one x for all: a single-seed scheme's there too, not its first x by chance
+    assert spread.loc["upper_bound"].to_dict() == {"spread at": "20", "mean": 5.0, "min": 5.0, "max": 5.0, "seeds": 1}

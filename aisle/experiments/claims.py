@@ -435,26 +435,41 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
     # the near field: the default point's episodes with every element's own path (the near_field view)
     if (d / "near_field.json").is_file():
         nf = json.loads((d / "near_field.json").read_text())
-        plane = {s: m["plane_total_ee"] for s, m in nf.items()}
+        kept = {s: m["plane_over_model"] for s, m in nf.items()}
+        focus = max(abs(m["focus_over_model"] - 1.0) for m in nf.values())
         designed = sorted(nf, key=lambda s: -nf[s]["model_total_ee"])
-        under = sorted(nf, key=lambda s: -plane[s])
-        share = ", ".join(f"{_NAMES.get(s, s)} {nf[s]['plane_over_model']:.2f}" for s in designed)
-        focus = [abs(m["focus_over_model"] - 1.0) for m in nf.values()]
-        add(
-            "the figures survive the IRSs' near field (beyond the paper; default point)",
-            "near_field",
-            "-",
-            f"eq. (10)'s phases keep {min(m['plane_over_model'] for m in nf.values()):.2f}-"
-            f"{max(m['plane_over_model'] for m in nf.values()):.2f} of the designed total EE; focusing within "
-            f"{100 * max(focus):.1f} %",
+        under = sorted(nf, key=lambda s: -nf[s]["plane_total_ee"])
+        behind = {s: m["behind_facade_share"] for s, m in nf.items() if m["behind_facade_share"] > 0}
+        note = (
             "Each scheme's episode of the trajectories figure with every IRS element's own spherical-wave path "
-            "(a facade array facing the users' centroid; aisle/model/near_field.py): the share of its designed "
-            f"total EE that eq. (10)'s plane-wave phases keep: {share}. Ordered as designed: "
+            "(a facade array facing the users' centroid, isotropic two-sided elements, nothing blocked; "
+            "aisle/model/near_field.py). Share of its designed total EE that eq. (10)'s plane-wave phases keep: "
+            + ", ".join(f"{_NAMES.get(s, s)} {kept[s]:.2f}" for s in designed)
+            + ". Ordered as designed: "
             + " > ".join(_NAMES.get(s, s) for s in designed)
             + "; under eq. (10)'s phases: "
             + " > ".join(_NAMES.get(s, s) for s in under)
-            + ". With per-element focusing the designed numbers hold, so the figures are those of an IRS that "
-            "focuses each element (docs/model.md, near field).",
+            + ("" if designed == under else " (the ordering changes)")
+            + ". "
+        )
+        note += (
+            f"With per-element focusing every scheme's total EE stays within {100 * focus:.1f} % of its design: "
+            "the figures hold for an IRS that focuses each element, not for eq. (10)'s phases."
+            if focus < 0.02
+            else f"Even per-element focusing moves a total EE by up to {100 * focus:.1f} %."
+        )
+        if behind:
+            note += (
+                " Served user-slots with the UAV or the user behind the serving facade (which a real wall would "
+                "shadow): " + ", ".join(f"{_NAMES.get(s, s)} {100 * v:.0f} %" for s, v in behind.items()) + "."
+            )
+        add(
+            "the share of each designed total EE the IRSs' near field leaves (beyond the paper; default point)",
+            "near_field",
+            "-",
+            f"eq. (10)'s phases keep {min(kept.values()):.2f}-{max(kept.values()):.2f}; focusing within "
+            f"{100 * focus:.1f} %",
+            note,
         )
     # the orderings across user layouts (the layouts figure), k of K with a 95 % interval
     if (d / "layouts_claims.csv").is_file():

@@ -77,13 +77,16 @@ class Committed:
     profile: str
     folder: Path
 
+    def __post_init__(self):
+        object.__setattr__(self, "folder", Path(self.folder))
+
     def path(self, name: str, reading: str | None = None, key: str | None = None, ext: str = "csv") -> Path:
         """``<folder>[/<reading>]/<name>[_<key>].<ext>``; FileNotFoundError names the file."""
         stem = f"{name}_{key}" if key else name
         path = (self.folder / reading if reading else self.folder) / f"{stem}.{ext}"
         if not path.is_file():
             raise FileNotFoundError(
-                f"no committed table {path}: run `{MAKE_STORE[self.profile]}` to make its run store"
+                f"no committed table {path}: run `{MAKE_STORE.get(self.profile, 'dvc repro')}` to make its run store"
             )
         return path
 
@@ -115,15 +118,16 @@ def runs_path(
     if (want / "index.json").is_file():
         return want
     folder = root / FIGURES_DIR.get(profile, f"figures/{profile}")
-    if folder.is_dir() and any(folder.rglob("*.csv")):
+    others = {root / d for p, d in FIGURES_DIR.items() if p != profile}  # figures/quick/ is not the paper's
+    if folder.is_dir() and any(not set(f.parents) & others for f in folder.rglob("*.csv")):
         print(
             f"NOTE: no {profile} run store here ({want}); drawing the committed tables in {folder} "
             f"(`{MAKE_STORE.get(profile, 'dvc repro')}` makes the store, `make pull` fetches it)"
         )
         return Committed(profile, folder)
+    make = "make tune" if store == "tuning" else MAKE_STORE.get(profile, "dvc repro")
     raise FileNotFoundError(
-        f"no run store at {want}: run `{MAKE_STORE.get(profile, 'dvc repro')}` first "
-        f"(or `make quick`, minutes, and set profile = 'quick')"
+        f"no run store at {want}: run `{make}` first (or `make quick`, minutes, and set profile = 'quick')"
     )
 
 
@@ -250,7 +254,9 @@ def fig4_data(runs_dir: str | Path, reading: str | None = None) -> tuple[pd.Data
         evaluation), converge_episode (None: never settled), training_episodes.
     """
     if isinstance(runs_dir, Committed):  # the figure's CSV: its curves and points, one below the other
-        table = runs_dir.table("fig4_dataset_size", reading)
+        table = runs_dir.table("fig4_dataset_size", reading)  # one CSV for both: counts read back as floats
+        whole = {"expert_pairs": "Int64", "seed": "Int64", "episode": "Int64", "training_episodes": "Int64"}
+        table = table.astype({k: v for k, v in whole.items() if k in table})
         curves = table[table.kind == "curve"][["scheme", "expert_pairs", "seed", "episode", "total_ee"]]
         points = table[table.kind == "point"][
             ["scheme", "expert_pairs", "seed", "total_ee", "converge_episode", "training_episodes"]
@@ -494,11 +500,12 @@ def near_field_data(runs_dir: str | Path | Committed, reading: str | None = None
     -------
     totals : DataFrame
         scheme, and the total EE of each: model_total_ee (the committed one), focus_total_ee,
-        plane_total_ee.
+        plane_total_ee; behind_facade_share, the share of served user-slots with the UAV or the
+        user behind the serving IRS's facade (isotropic two-sided elements count them in full).
     slots : DataFrame
         scheme, t, and each slot's EE under the three: ee_model, ee_focus, ee_plane.
     """
-    from ..model.near_field import near_field_episode
+    from ..model.near_field import behind_facade, near_field_episode
 
     if isinstance(runs_dir, Committed):
         return runs_dir.table("near_field", reading), runs_dir.table("near_field", reading, "slots")
@@ -513,7 +520,15 @@ def near_field_data(runs_dir: str | Path | Committed, reading: str | None = None
         ee = near_field_episode(
             scenario, t["position"], t["assoc"], t["order"], t["powers_w"], t["p_flight_w"] + t["p_comm_w"]
         )
-        totals.append({"scheme": r.scheme, **{f"{k}_total_ee": float(v.sum()) for k, v in ee.items()}})
+        mask = served(t["powers_w"])  # the user-slots the design serves
+        behind = behind_facade(scenario, t["position"], t["assoc"])[mask].mean() if mask.any() else 0.0
+        totals.append(
+            {
+                "scheme": r.scheme,
+                **{f"{k}_total_ee": float(v.sum()) for k, v in ee.items()},
+                "behind_facade_share": float(behind),
+            }
+        )
         slots += [
             {"scheme": r.scheme, "t": k, **{f"ee_{n}": float(v[k]) for n, v in ee.items()}} for k in range(len(t["ee"]))
         ]
@@ -551,14 +566,13 @@ def sweep_outputs(
 def sweep_table(df: pd.DataFrame, value: str = "total_ee") -> pd.DataFrame:
     """A sweep's table as its plot draws it: each scheme's mean ``value`` at each x over the seeds
     every x has (:func:`aisle.analysis.plots.common_seeds`: the line), then the point with the most
-    training seeds (the default point) as its own columns: its x, mean, min and max over those
-    seeds and their count (the error bar)."""
+    training seeds (the default point, the same x for every scheme) as its own columns: its x,
+    each scheme's mean, min and max over its seeds there and their count (the error bar)."""
     line = plots.common_seeds(df).pivot_table(index="scheme", columns="x_label", values=value, sort=False)
+    x = df.groupby("x_label", sort=False).seed.nunique().idxmax()  # one point for every scheme
     rows = {}
-    for scheme, g in df.groupby("scheme", sort=False):
-        per_x = g.groupby("x_label", sort=False)[value]
-        x = per_x.count().idxmax()
-        v = per_x.get_group(x)
+    for scheme, g in df[df.x_label == x].groupby("scheme", sort=False):
+        v = g[value]
         rows[scheme] = {"spread at": x, "mean": v.mean(), "min": v.min(), "max": v.max(), "seeds": len(v)}
     spread = pd.DataFrame.from_dict(rows, orient="index")
     spread.columns = pd.MultiIndex.from_product([["default point"], spread.columns])

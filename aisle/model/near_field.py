@@ -17,10 +17,16 @@ Two phase rules, both aligning the cascade with the direct path at the array's c
 
 - ``"focus"``: each element cancels its own path's phase, so every cascaded term adds in phase:
   the best any phases can do, |O|^2 = (|h_d| + sum_e |c_e|)^2.
-- ``"plane"``: eq. (10)'s rule as the plane-wave model designs it, the phase of each path taken to
-  first order in the element's offset delta from the centre, d_e ~ d_c - u . delta (u the unit
-  vector from the centre to the UAV or to the user), so linear in the element index; the
+- ``"plane"``: eq. (10)'s rule as the plane-wave model designs it, for each user's own block of
+  rows (its steering vectors of eqs. 3 and 5 span that block): the phase of each path taken to
+  first order in the element's offset delta from the block's centre, d_e ~ d_c - u . delta (u the
+  unit vector from that centre to the UAV or to the user), so linear in the element index; the
   second-order rest of each path length is left as a phase error.
+
+The elements are isotropic and two-sided and nothing blocks a path, as eq. (12) assumes: a real
+facade would shadow the half-space behind it and its elements radiate less off broadside, so the
+view counts the slots in which the UAV or the served user is behind the facade
+(:func:`behind_facade`) rather than model a pattern the paper does not have.
 
 Amplitudes: |h_d| = sqrt(beta gamma_UG / ((gamma_UG + 1) d_UG^xi_UG)) as in eq. (1); each cascaded
 term A sqrt(beta / d_UR,e^2) sqrt(beta gamma_RG / ((gamma_RG + 1) d_RG,e^xi_RG)) as in eqs. (2) and
@@ -35,7 +41,7 @@ from ..config import Scenario
 from .channel import composite_gain, rows_per_user
 from .noma import rates
 
-__all__ = ["PHASE_RULES", "facade_axes", "element_offsets", "near_field_gain", "near_field_episode"]
+__all__ = ["PHASE_RULES", "facade_axes", "element_offsets", "behind_facade", "near_field_gain", "near_field_episode"]
 
 #: The phase rules of the module docstring.
 PHASE_RULES = ("focus", "plane")
@@ -67,6 +73,28 @@ def element_offsets(scenario: Scenario, irs: int, first_row: int, n_rows: int) -
     return (cols[:, None, None] * along + rows[None, :, None] * up).reshape(-1, 3)
 
 
+def behind_facade(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray) -> np.ndarray:
+    """Whether the UAV or user i is behind the facade of user i's IRS (on the side its normal
+    points away from), per slot and user.
+
+    Parameters
+    ----------
+    uav_xyz : ndarray, shape (T, 3)
+    assoc : int ndarray, shape (T, N) or (N,)
+
+    Returns
+    -------
+    bool ndarray, shape (T, N)
+    """
+    uav = np.atleast_2d(np.asarray(uav_xyz, dtype=float))
+    assoc = np.broadcast_to(np.asarray(assoc), (len(uav), scenario.n_users))
+    normals = np.array([facade_axes(scenario, s)[0] for s in range(scenario.n_irs)])  # (S, 3)
+    n, c = normals[assoc], scenario.irs_xyz[assoc]  # (T, N, 3)
+    uav_side = np.einsum("tnk,tnk->tn", uav[:, None, :] - c, n)
+    user_side = np.einsum("tnk,tnk->tn", scenario.users_xyz[None] - c, n)
+    return (uav_side <= 0) | (user_side <= 0)
+
+
 def _first_rows(assoc: np.ndarray, n_rows: np.ndarray) -> np.ndarray:
     """Each user's first row: the users of one IRS take blocks from row 0 in their index order."""
     first = np.zeros(len(assoc), dtype=int)
@@ -95,7 +123,7 @@ def near_field_gain(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray, 
     if rule not in PHASE_RULES:
         raise ValueError(f"rule: must be one of {PHASE_RULES}, got {rule!r}")
     uav = np.atleast_2d(np.asarray(uav_xyz, dtype=float))
-    assoc = np.atleast_2d(np.asarray(assoc))
+    assoc = np.broadcast_to(np.asarray(assoc), (len(uav), scenario.n_users))
     k = 2.0 * np.pi / scenario.wavelength_m
     beta, amp, xi = scenario.beta, scenario.amplitude, scenario.pathloss_exp_rg
     los_ug = scenario.rician_ug / (scenario.rician_ug + 1.0)
@@ -110,9 +138,11 @@ def near_field_gain(scenario: Scenario, uav_xyz: np.ndarray, assoc: np.ndarray, 
             key = (s, int(first[i]), int(n_rows[i]))
             if key not in cache:
                 cache[key] = element_offsets(scenario, s, first[i], n_rows[i])
-            delta = cache[key]
-            centre = scenario.irs_xyz[s]
-            to_uav, to_user = uav[t] - centre, user - centre
+            delta = cache[key]  # offsets from the block's centre, which sits at the IRS's centre plus `lift`
+            lift = delta.mean(axis=0)
+            delta = delta - lift
+            block = scenario.irs_xyz[s] + lift
+            to_uav, to_user = uav[t] - block, user - block
             d_ur_c, d_rg_c = np.linalg.norm(to_uav), np.linalg.norm(to_user)
             d_ur = np.linalg.norm(to_uav - delta, axis=1)  # each element's own path lengths
             d_rg = np.linalg.norm(to_user - delta, axis=1)
