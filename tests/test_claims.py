@@ -105,12 +105,14 @@ def test_the_settled_ordering_is_read_from_the_settling_figure(table):
     """Oracle: settling.csv's settled runs read directly, and the episodes each took."""
     st = pd.read_csv(FIGURES / "settling.csv")
     done = st[st.run == "settled"].set_index("scheme")
-    want = " > ".join(s.upper() for s in done.total_ee.sort_values(ascending=False).index)
+    name = {"tdq_ddpg": "TDQ-DDPG"}  # the claims' short names: the others are the keys in capitals
+    want = " > ".join(name.get(s, s.upper()) for s in done.total_ee.sort_values(ascending=False).index)
     row = table[table.claim.str.contains("trained until it settles", regex=False)]
     assert row.ours.item() == want
     for scheme, r in done.iterrows():
         tag = "" if r.settled else ", not settled"
-        assert f"{scheme.upper()} {r.total_ee:.2f} ({r.training_episodes} episodes{tag})" in row.note.item()
+        label = name.get(scheme, scheme.upper())
+        assert f"{label} {r.total_ee:.2f} ({r.training_episodes} episodes{tag})" in row.note.item()
 
 
 def _readme_claims_rows():
