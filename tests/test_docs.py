@@ -1,11 +1,16 @@
 """The docs quote what the project's files hold: the package versions of docs/benchmarks.md are
-requirements.lock's, and the environment the tests run in was installed from that lock."""
+requirements.lock's, the environment the tests run in was installed from that lock, and the
+pipelines' minutes in the README and docs/pipeline.md are those of benchmarks/pipeline_*.json."""
 
 from __future__ import annotations
 
+import json
 import re
 from importlib.metadata import version
 from pathlib import Path
+
+import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 #: The packages whose versions docs/benchmarks.md names (its "Package versions" line).
@@ -41,3 +46,33 @@ def test_this_environment_holds_the_locked_versions():
     lock = _lock()
     for name in NAMED + ("dvc", "papermill", "jupyterlab", "pandas", "matplotlib"):
         assert version(name) == lock[name], f"{name} {version(name)} installed, {lock[name]} locked (make install)"
+
+
+def _pipeline(profile: str) -> tuple[dict, dict]:
+    """A profile's benchmark (benchmarks/pipeline_<profile>.json) and its pipeline's stages."""
+    bench = json.loads((ROOT / "benchmarks" / f"pipeline_{profile}.json").read_text())
+    dvcfile = ROOT / ("dvc.yaml" if profile == "paper" else f"{profile}/dvc.yaml")
+    return bench, yaml.safe_load(dvcfile.read_text())["stages"]
+
+
+@pytest.mark.parametrize("profile", ["paper", "quick"])
+def test_the_pipeline_benchmark_times_the_pipeline_there_is(profile):
+    """benchmarks/pipeline_<profile>.json times every stage of the profile's pipeline as it is now
+    (a stage added since, or one gone, makes it stale), and its total is the sum of its stages."""
+    bench, stages = _pipeline(profile)
+    assert sorted(s["stage"] for s in bench["stages"]) == sorted(stages)
+    assert bench["total_wall_s"] == pytest.approx(sum(s["wall_s"] for s in bench["stages"]), abs=1.0)
+
+
+def test_the_docs_quote_the_pipeline_benchmarks():
+    """The README's and docs/pipeline.md's minutes for `make repro` and `make quick` are those of
+    the benchmark files they name (rounded to the minute)."""
+    minutes = {p: round(_pipeline(p)[0]["total_wall_s"] / 60) for p in ("paper", "quick")}
+    readme = (ROOT / "README.md").read_text()
+    for target, profile in (("repro", "paper"), ("quick", "quick")):
+        m = re.search(rf"^make {target} .*\((\d+) min here, benchmarks/pipeline_{profile}\.json\)", readme, re.M)
+        assert m, f"README: the `make {target}` line quotes no benchmarks/pipeline_{profile}.json"
+        assert int(m.group(1)) == minutes[profile]
+    doc = (ROOT / "docs" / "pipeline.md").read_text()
+    m = re.search(r"in (\d+) min \(benchmarks/pipeline_quick\.json\)", doc)
+    assert m and int(m.group(1)) == minutes["quick"]
