@@ -119,3 +119,27 @@ def test_a_bar_chart_says_its_bars_agree_not_that_a_line_hides_another():
         "AISLE and FSD agree within 1% at every point (their bars are of one height)"
     ]
     assert notes([10, 20]) == ["AISLE and FSD agree within 1% at every point (one line hides the other)"]
+
+
+def test_the_settling_figures_large_marker_is_the_value_of_its_settled_bar():
+    """Oracle: the committed free-space settling.csv (each settled run's final greedy evaluation,
+    the bar of panel (f)): each scheme panel's large marker, 'where training stopped', sits at that
+    run's last episode and that total EE, not on the exploring training curve's last episode."""
+    from pathlib import Path
+
+    import matplotlib.pyplot as plt
+    import pandas as pd
+
+    from aisle.analysis.plots import settling_figure
+
+    root = Path(__file__).resolve().parents[1] / "figures" / "free-space"
+    curves, points = pd.read_csv(root / "settling_curves.csv"), pd.read_csv(root / "settling.csv")
+    fig = settling_figure(curves, points, fixed_episodes=100)
+    settled = points[points.run == "settled"].set_index("scheme")
+    panels = {ax.get_title().split(") ", 1)[-1]: ax for ax in fig.axes}  # "(c) TDQ" -> TDQ
+    for scheme, row in settled.iterrows():
+        ax = panels[{"tdq_ddpg": "TDQ-DDPG"}.get(scheme, scheme.upper())]
+        (marker,) = [ln for ln in ax.get_lines() if ln.get_markersize() == 7 and ln.get_linestyle() == "None"]
+        assert marker.get_xdata()[0] == row.training_episodes - 1, scheme
+        assert marker.get_ydata()[0] == pytest.approx(row.total_ee, rel=1e-12), scheme
+    plt.close(fig)

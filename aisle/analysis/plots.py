@@ -706,7 +706,10 @@ def settling_figure(curves, points, fixed_episodes: int):
             ax.plot(g.episode, g.total_ee, color=st["color"], lw=0.6, alpha=0.35)
             e = g[np.isfinite(g.greedy_ee)]
             ax.plot(e.episode, e.greedy_ee, color=st["color"], lw=1.2, marker=st["marker"], ms=3, label=st["label"])
-            ax.plot(g.episode.iloc[-1], g.total_ee.iloc[-1], ls="none", marker=st["marker"], color=st["color"], ms=7)
+            if len(e):  # where training stopped: its last greedy evaluation, the value the settled bar shows
+                ax.plot(
+                    e.episode.iloc[-1], e.greedy_ee.iloc[-1], ls="none", marker=st["marker"], color=st["color"], ms=7
+                )
         fixed = f"the figures' fixed count ({fixed_episodes})" if k == len(schemes) - 1 else "_"  # last in the key
         ax.axvline(fixed_episodes - 1, color="0.4", ls=":", lw=1.0, label=fixed)
         ax.set(xlabel="training episode", title=f"({chr(97 + k)}) {short_label(scheme)}")
