@@ -1,6 +1,6 @@
 """Golden hashes: small deterministic workloads of every numeric path, hashed to the last bit.
 
-Each workload below runs one piece of the project's numbers (one update of each agent, a
+Each workload below runs one piece of the project's numbers (a few updates of each agent, a
 traversal slot under each reading, an expert episode, a planner position step by each solver
 path, a batch of P3 solves) from fixed seeds and returns its arrays; :func:`digest` hashes their
 bytes. ``tests/golden.json`` holds the hashes the numeric mode (:mod:`aisle.numeric`) gives, with
@@ -112,6 +112,22 @@ def dqn_update() -> dict:
 def ddqn_update() -> dict:
     """Double DQN (TPS's core): three TD updates on a seeded replay."""
     return _dqn(True)
+
+
+def ddpg_update() -> dict:
+    """DDPG (TDQ-DDPG's core, the project's settings): four updates (critic every time, actor every
+    policy_frequency-th) on a seeded replay of continuous actions, then an exploring action."""
+    from aisle.learning.ddpg import DDPG
+
+    lc = _configs().learning
+    rng = np.random.default_rng(4)
+    n, obs_dim, act_dim = 64, 5, 9
+    seed = _transitions(rng, n, obs_dim, 2) | {"action": rng.uniform(-1, 1, (n, act_dim)).astype(np.float32)}
+    agent = DDPG(obs_dim, act_dim, seed, 0.99, 32, lc.ddpg, 200, torch.Generator().manual_seed(4))
+    losses = [agent.update(rng)["loss"] for _ in range(4)]
+    nets = {"actor": agent.actor, "critic": agent.critic, "actor_target": agent.actor_target}
+    out = {f"{name}.{k}": v.detach().numpy() for name, net in nets.items() for k, v in net.state_dict().items()}
+    return out | {"loss": np.array(losses), "act": agent.act(seed["obs"][0], rng)}
 
 
 def lockstep_update() -> dict:
@@ -233,6 +249,7 @@ WORKLOADS = {
         iq_update,
         dqn_update,
         ddqn_update,
+        ddpg_update,
         lockstep_update,
         traversal_slot_as_printed,
         traversal_slot_free_space,

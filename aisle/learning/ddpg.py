@@ -25,6 +25,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from .agents import Adam
 from .networks import Actor, Critic
 from .replay import ReplayBuffer
 
@@ -71,8 +72,10 @@ class DDPG:
         self.actor = Actor(obs_dim, act_dim, cfg.hidden, generator)
         self.critic = Critic(obs_dim, act_dim, cfg.hidden, generator)
         self.actor_target, self.critic_target = copy.deepcopy(self.actor), copy.deepcopy(self.critic)
-        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=cfg.lr_actor)
-        self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=cfg.lr_critic)
+        # the project's Adam (torch.optim.Adam's update, checked against it): torch.optim.Adam's own
+        # step gave other bits on an AVX2 AMD CPU than here (docs/benchmarks.md, cross-CPU), this one the same
+        self.actor_opt = Adam(self.actor.parameters(), lr=cfg.lr_actor)
+        self.critic_opt = Adam(self.critic.parameters(), lr=cfg.lr_critic)
         self.replay = ReplayBuffer(capacity, obs_dim, action_dim=act_dim)
         s = seed_transitions
         self.replay.extend(s["obs"], s["action"], s["reward"], s["next_obs"], s["done"])
