@@ -127,9 +127,6 @@ def test_the_settling_figures_large_marker_is_the_value_of_its_settled_bar():
     run's last episode and that total EE, not on the exploring training curve's last episode."""
     from pathlib import Path
 
-    import matplotlib.pyplot as plt
-    import pandas as pd
-
     from aisle.analysis.plots import settling_figure
 
     root = Path(__file__).resolve().parents[1] / "figures" / "free-space"
