@@ -50,6 +50,10 @@ noma:
 metrics:
   r_min_bps_hz: 1.0             # effective-throughput threshold R_min
 
+traversal:                      # the association search of the expert, the upper bound and `planned`
+  search: auto                  # exhaustive (all S^N) | local (coordinate ascent over users) | auto
+                                #   (exhaustive while S^N <= 64, else local); docs/model.md, the traversal
+
 learning:
   expert_sizes: [2000, 3000, 4000, 5000, 6000]  # Fig. 4 sweep, state-action pairs
   expert_pairs: 2000            # the dataset size a run uses: a prefix of the stored expert set

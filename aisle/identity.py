@@ -77,7 +77,7 @@ _EXPERT_IGNORED = ("r_min_bps_hz",)
 
 
 #: The params sections a run's numbers come from (the others say which runs to make and how to show them).
-RUN_SECTIONS = ("scenario", "channel", "energy", "noma", "metrics", "learning", "planning")
+RUN_SECTIONS = ("scenario", "channel", "energy", "noma", "metrics", "traversal", "learning", "planning")
 #: Learning parameters that say only how a run is computed or filed (a subset of NEUTRAL_LEARNING).
 HOW_LEARNING = ("workers", "expert_dir", "expert_sizes", "checkpoint_every", "tuned")
 

@@ -21,6 +21,7 @@ SECTIONS = (
     "energy",
     "noma",
     "metrics",
+    "traversal",
     "learning",
     "planning",
     "experiments",

@@ -1,5 +1,6 @@
 """The Scenario: every value of the system model in SI units, read from the model sections of
-params.yaml (``scenario``, ``channel``, ``energy``, ``noma``, ``metrics``) and validated.
+params.yaml (``scenario``, ``channel``, ``energy``, ``noma``, ``metrics``, ``traversal``) and
+validated.
 
 The YAML side carries dBm and dB; :class:`Scenario` holds W, m, s and linear ratios. Each Scenario
 field declares the YAML key it comes from and how it is converted (``_si``), so an error found on
@@ -41,8 +42,12 @@ __all__ = [
     "EnergySection",
     "NomaSection",
     "MetricsSection",
+    "TraversalSection",
+    "SEARCHES",
+    "AUTO_EXHAUSTIVE_MAX",
     "ENERGY_MODELS",
     "SPEED_OF_LIGHT_MPS",
+    "IRS_SITES",
     "dbm_to_w",
     "w_to_dbm",
     "db_to_linear",
@@ -51,6 +56,16 @@ __all__ = [
 #: The energy models of :func:`aisle.model.energy.flight_power` (docs/model.md, energy).
 ENERGY_MODELS = ("paper", "exact")
 SPEED_OF_LIGHT_MPS = 299_792_458.0
+
+#: Documented IRS sites (m) for S = 2, 3, 4 beyond the paper (docs/model.md, scenarios beyond the
+#: paper): the paper's two (the area's centre and the middle of its south edge, 30 m up), then the
+#: middle of the west edge, then of the east edge. No building data exist; the sites are placed
+#: where the paper's are, on the area's centre and edges, at the paper's height.
+IRS_SITES = {
+    2: ((250.0, 250.0, 30.0), (250.0, 0.0, 30.0)),
+    3: ((250.0, 250.0, 30.0), (250.0, 0.0, 30.0), (0.0, 250.0, 30.0)),
+    4: ((250.0, 250.0, 30.0), (250.0, 0.0, 30.0), (0.0, 250.0, 30.0), (500.0, 250.0, 30.0)),
+}
 
 
 def dbm_to_w(dbm: float) -> float:
@@ -69,7 +84,7 @@ def db_to_linear(db: float) -> float:
 
 
 # ------------------------------------------------------------------------------------------
-# the YAML side: five sections
+# the YAML side: six sections
 # ------------------------------------------------------------------------------------------
 @dataclasses.dataclass(frozen=True)
 class ScenarioSection(Section):
@@ -138,12 +153,24 @@ class MetricsSection(Section):
     r_min_bps_hz: float = param(NONNEG)
 
 
+#: How the traversal searches the associations (:mod:`aisle.slot.traversal`; docs/model.md, the
+#: traversal): all S^N, a coordinate ascent, or all while S^N <= :data:`AUTO_EXHAUSTIVE_MAX`.
+SEARCHES = ("exhaustive", "local", "auto")
+AUTO_EXHAUSTIVE_MAX = 64
+
+
+@dataclasses.dataclass(frozen=True)
+class TraversalSection(Section):
+    search: str = param(Choice("traversal search", SEARCHES))
+
+
 _SECTIONS = {
     "scenario": ScenarioSection,
     "channel": ChannelSection,
     "energy": EnergySection,
     "noma": NomaSection,
     "metrics": MetricsSection,
+    "traversal": TraversalSection,
 }
 
 
@@ -270,6 +297,9 @@ class Scenario:
         penalty SCA; or the penalty SCA always.
     r_min_bps_hz : float
         Effective-throughput threshold R_min.
+    traversal_search : {"exhaustive", "local", "auto"}
+        How the traversal (expert, upper bound, ``planned``) searches the S^N associations
+        (:func:`aisle.slot.traversal.search_kind`).
     """
 
     area_m: np.ndarray = _si("scenario.area_m", _array(2), np.asarray)
@@ -307,6 +337,7 @@ class Scenario:
     min_rate_bps_hz: float = _si("noma.min_rate_bps_hz", _NONNEG)
     p3_method: str = _si("noma.p3_method", lambda name, v: _choice(name, v, P3_METHODS, "P3 method"), str)
     r_min_bps_hz: float = _si("metrics.r_min_bps_hz", _NONNEG)
+    traversal_search: str = _si("traversal.search", lambda name, v: _choice(name, v, SEARCHES, "traversal search"), str)
 
     # ---------------------------------------------------------------- construction
     def __post_init__(self) -> None:
@@ -386,6 +417,10 @@ class Scenario:
             low = np.flatnonzero(pts[:, 2] < 0)
             if low.size:
                 raise ParamError(name, f"{what} {low[0]} at {pts[low[0]].tolist()} lies below ground (z < 0)")
+        for j in range(1, self.n_irs):
+            same = np.flatnonzero(np.all(self.irs_xyz[:j] == self.irs_xyz[j], axis=1))
+            if same.size:
+                raise ParamError("irs_xyz", f"IRS {j} and IRS {same[0]} share the site {self.irs_xyz[j].tolist()}")
         if self.rows < self.n_users:
             raise ParamError(
                 "rows",

@@ -65,7 +65,7 @@ _TABLES = {
 }
 #: the params section a figure stage depends on, where it is not ``figures.<name>``
 _FIGURE_PARAMS = {"fading": "notebooks.fading", "near_field": "figures.trajectories"}
-_MODEL_SECTIONS = ["scenario", "channel", "energy", "noma", "metrics", "learning", "planning"]
+_MODEL_SECTIONS = ["scenario", "channel", "energy", "noma", "metrics", "traversal", "learning", "planning"]
 
 
 def notebook_modules(name: str) -> list[str]:

@@ -35,13 +35,14 @@ import gymnasium as gym
 import numpy as np
 
 from ..config import Scenario
-from ..model.associations import all_associations, best_index
+from ..model.associations import associations, best_index
 from ..model.channel import composite_gain
 from ..model.decide import argmax_tied
 from ..model.energy import flight_power, min_power_speed
 from ..model.noma import order_by_gain
 from ..slot.pool import SlotJob
 from ..slot.run import SlotRecord
+from ..slot.traversal import coordinate_ascent, search_kind, single_irs_starts
 
 __all__ = ["UavEnv", "normalise_position", "move_set", "move_index", "HEADINGS"]
 
@@ -148,7 +149,8 @@ class UavEnv(gym.Env):
             raise ValueError("moves: must be None with continuous actions")
         self.continuous = continuous
         self.scenario = scenario
-        self.assocs = all_associations(scenario)
+        self.assocs = associations(scenario)
+        self.search = search_kind(scenario)
         self.moves = None if moves is None else np.asarray(moves, dtype=float).reshape(-1, 3)
         self.n_moves = 1 if self.moves is None else len(self.moves)
         self.p3_method = "fixed_order" if fix_order else (scenario.p3_method if p3_method is None else p3_method)
@@ -171,6 +173,7 @@ class UavEnv(gym.Env):
         self._before: dict = {}  # the same, at the last state
         self._last: SlotRecord | None = None
         self.cache_hits = 0
+        self.candidates_evaluated = 0  # associations the traversal evaluated (expert_action), cached or not
         self.uav = np.asarray(scenario.start_xyz, dtype=float).copy()
         self.prev_velocity: np.ndarray | None = None
         self.t = 0
@@ -227,14 +230,31 @@ class UavEnv(gym.Env):
         )
 
     def set_state(
-        self, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None = None, t: int = 0, last: SlotRecord | None = None
+        self,
+        uav_xyz: np.ndarray,
+        prev_velocity: np.ndarray | None = None,
+        t: int = 0,
+        last: SlotRecord | None = None,
+        before: dict | None = None,
     ) -> None:
         """Put the UAV at ``uav_xyz`` at slot ``t`` (to evaluate actions from any state); ``last``
-        is the record of the slot before, whose order and powers warm-start this one."""
+        is the record of the slot before, whose order and powers warm-start this one, and
+        ``before`` the records of the actions evaluated there (action -> record; each warm-starts
+        its own action here)."""
         self.uav = np.asarray(uav_xyz, dtype=float).copy()
         self.prev_velocity = None if prev_velocity is None else np.asarray(prev_velocity, dtype=float).copy()
         self.t = int(t)
-        self._here, self._before, self._last = {}, {}, last
+        self._here, self._before, self._last = {}, dict(before or {}), last
+
+    def state(self) -> dict:
+        """The arguments of :meth:`set_state` that put another env of the same action set here."""
+        return {
+            "uav_xyz": self.uav,
+            "prev_velocity": self.prev_velocity,
+            "t": self.t,
+            "last": self._last,
+            "before": self._before,
+        }
 
     # ------------------------------------------------------------------ the slot
     def observation(self) -> np.ndarray:
@@ -279,12 +299,12 @@ class UavEnv(gym.Env):
         )
 
     def continuous_association(self, action: np.ndarray) -> int:
-        """Index into :attr:`assocs` of the allowed association (C1-C3) whose scores, one per user
-        and IRS (``action[3:]``, user-major), sum highest (ties: the first)."""
+        """Index into :attr:`assocs` of the association whose scores, one per user and IRS
+        (``action[3:]``, user-major), sum highest: each user's highest-scoring IRS (C3 cannot bind;
+        ties: the first IRS, so the first association of highest sum)."""
         s = self.scenario
         scores = np.asarray(action, dtype=float)[3:].reshape(s.n_users, s.n_irs)
-        total = scores[np.arange(s.n_users), self.assocs].sum(axis=1)
-        return argmax_tied(total, 1e-12)
+        return self.assocs.index(np.argmax(scores, axis=1))
 
     def encode_continuous(self, assoc_index: int, displacement: np.ndarray) -> np.ndarray:
         """The continuous action that takes the UAV by ``displacement`` (within C4) with the
@@ -375,32 +395,54 @@ class UavEnv(gym.Env):
         self._here[action] = rec
         return rec
 
-    def all_records(self) -> list[SlotRecord]:
-        """Every action's record from the current state (the traversal), on the pool if there is one."""
-        n = int(self.action_space.n)
+    def records_of(self, actions) -> list[SlotRecord]:
+        """The records of ``actions`` from the current state, on the pool if there is one (memoised)."""
+        actions = [int(a) for a in actions]
         if self.pool is None:
-            return [self.slot_record(a) for a in range(n)]
-        keyed = [self._key_and_job(a) for a in range(n)]
+            return [self.slot_record(a) for a in actions]
+        keyed = [self._key_and_job(a) for a in actions]
         recs = [self._lookup(key) for key, _ in keyed]
-        todo = [a for a in range(n) if recs[a] is None]
-        for a, rec in zip(todo, self.pool.map([keyed[a][1] for a in todo]), strict=False):
-            recs[a] = rec
-            self._remember(keyed[a][0], rec)
-        self._here.update(enumerate(recs))
+        todo = [j for j in range(len(actions)) if recs[j] is None]
+        for j, rec in zip(todo, self.pool.map([keyed[j][1] for j in todo]), strict=True):
+            recs[j] = rec
+            self._remember(keyed[j][0], rec)
+        self._here.update(zip(actions, recs, strict=True))
         return recs
 
+    def all_records(self) -> list[SlotRecord]:
+        """Every action's record from the current state (the exhaustive traversal)."""
+        return self.records_of(range(int(self.action_space.n)))
+
     def expert_action(self, move: int | None = None) -> int:
-        """The traversal's choice: the action of highest slot EE among those meeting the rate floor
-        (:func:`aisle.model.associations.best_index`; ties: the lowest index); with ``move``, among
-        the actions of that move only (every association with it)."""
-        if move is None:
-            recs = self.all_records()
-            return best_index([r.ee for r in recs], [r.min_rate_met for r in recs])
-        if not 0 <= move < self.n_moves:
+        """The traversal's choice (docs/model.md, the traversal): the action of highest slot EE
+        among those meeting the rate floor (:func:`aisle.model.associations.best_index`; ties: the
+        lowest index); with ``move``, among the actions of that move only. :attr:`search` says
+        whether every association is tried or a coordinate ascent from the last slot's association
+        and the single-IRS ones (:func:`aisle.slot.traversal.coordinate_ascent`); the associations
+        tried are counted in :attr:`candidates_evaluated`."""
+        if move is not None and not 0 <= move < self.n_moves:
             raise ValueError(f"move: must be an integer in [0, {self.n_moves}) (got {move!r})")
-        actions = [k * self.n_moves + move for k in range(len(self.assocs))]
-        recs = [self.slot_record(a) for a in actions]
-        return actions[best_index([r.ee for r in recs], [r.min_rate_met for r in recs])]
+        m = 0 if move is None else move
+        if self.search == "exhaustive":
+            if move is None:
+                recs = self.all_records()
+                self.candidates_evaluated += len(recs)
+                return best_index([r.ee for r in recs], [r.min_rate_met for r in recs])
+            actions = [k * self.n_moves + move for k in range(len(self.assocs))]
+            recs = self.records_of(actions)
+            self.candidates_evaluated += len(recs)
+            return actions[best_index([r.ee for r in recs], [r.min_rate_met for r in recs])]
+
+        def evaluate(cands: np.ndarray) -> list[tuple[float, bool]]:
+            recs = self.records_of(self.assocs.index(cands) * self.n_moves + m)
+            return [(r.ee, r.min_rate_met) for r in recs]
+
+        starts = single_irs_starts(self.scenario.n_users, self.scenario.n_irs)
+        if self._last is not None:
+            starts = np.vstack([self._last.assoc[None, :], starts])
+        found = coordinate_ascent(evaluate, self.scenario.n_irs, starts)
+        self.candidates_evaluated += found.evaluated
+        return self.assocs.index(found.assoc) * self.n_moves + m
 
     @property
     def total_ee(self) -> float:

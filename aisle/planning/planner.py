@@ -53,6 +53,7 @@ from ..slot.position import (
     whole_trajectory_problem,
 )
 from ..slot.power import ZETAS, solve_p3
+from ..slot.traversal import coordinate_ascent, search_kind, single_irs_starts
 from ..solvers.chain import Chain
 from ..solvers.compiled import SolveStats, default_mode, solve
 from .kernels import ChainKernel
@@ -183,7 +184,11 @@ def position_step(
 # ------------------------------------------------------------------------------------------
 def association_step(scenario: Scenario, plan: Episode, stats: SolveStats, solver_mode: str | None = None) -> Episode:
     """Each slot's best (association, order, powers) by sum rate at its position (P3 by
-    ``noma.p3_method``); the plan itself if that does not raise the total EE."""
+    ``noma.p3_method``); the plan itself if that does not raise the total EE. The associations
+    of a slot are searched as ``traversal.search`` says (:func:`aisle.slot.traversal.search_kind`):
+    all of them, or a coordinate ascent from the slot's current one and the single-IRS ones."""
+    if search_kind(scenario) == "local":
+        return _local_association_step(scenario, plan, stats, solver_mode)
     assocs = all_associations(scenario)
     pos = plan.positions[1:]
     gains_all = composite_gain(scenario, pos[:, None, :], assocs[None, :, :])  # (T, K, N)
@@ -208,11 +213,58 @@ def association_step(scenario: Scenario, plan: Episode, stats: SolveStats, solve
             if better(p3.sum_rate, best_sr, TIE_RTOL):  # ties: the slot's current association
                 best_sr = p3.sum_rate
                 assoc[t], order[t], powers[t] = assocs[k], p3.order, p3.powers_w
+    return _if_better(scenario, plan, assoc, order, powers)
+
+
+def _if_better(scenario: Scenario, plan: Episode, assoc, order, powers) -> Episode:
     out = Episode.evaluate(scenario, plan.positions, assoc, order, powers)
     if step_outcome(out.total_ee, plan.total_ee, STEP_RTOL) == UP:
         out.history = plan.history + [out.total_ee]
         return out
     return plan
+
+
+def _local_association_step(scenario: Scenario, plan: Episode, stats: SolveStats, solver_mode: str | None) -> Episode:
+    """:func:`association_step` by coordinate ascent (:func:`aisle.slot.traversal.coordinate_ascent`)
+    per slot: the slot's current association first among the starts (it wins ties), every
+    candidate's P3 at the slot's position, by sum rate; a candidate whose capacity bound cannot beat
+    the best found so far gets its bound (which loses) instead of a P3 solve."""
+    pos = plan.positions[1:]
+    cur_rates = rates(composite_gain(scenario, pos, plan.assoc), plan.powers_w, plan.order, scenario.noise_w)
+    assoc, order, powers = plan.assoc.copy(), plan.order.copy(), plan.powers_w.copy()
+    singles = single_irs_starts(scenario.n_users, scenario.n_irs)
+    for t in range(pos.shape[0]):
+        found: dict[bytes, object] = {}
+        best = [float(cur_rates[t].sum())]
+
+        def evaluate(cands, t=t, found=found, best=best):
+            gains = composite_gain(scenario, pos[t], cands)  # (K, N)
+            bound = np.log2(1.0 + gains.max(axis=1) * scenario.p_max_w / scenario.noise_w)
+            out = []
+            for a, g, b in zip(cands, gains, bound, strict=True):
+                if np.array_equal(a, plan.assoc[t]):
+                    out.append((float(cur_rates[t].sum()), True))
+                    continue
+                if not better(b, best[0]):
+                    out.append((float(b), True))  # cannot beat the best found beyond the tie band
+                    continue
+                p3 = solve_p3(scenario, g, None, init=None, zetas=ZETAS, solver_mode=solver_mode)
+                stats.merge(p3.stats)
+                found[a.tobytes()] = p3
+                best[0] = max(best[0], p3.sum_rate)
+                out.append((p3.sum_rate, True))
+            return out
+
+        got = coordinate_ascent(evaluate, scenario.n_irs, np.vstack([plan.assoc[t][None, :], singles]))
+        if not np.array_equal(got.assoc, plan.assoc[t]):
+            p3 = found.get(got.assoc.tobytes())
+            if p3 is None:  # won on its bound within the tie band of the best: solve it now
+                g = composite_gain(scenario, pos[t], got.assoc)
+                p3 = solve_p3(scenario, g, None, init=None, zetas=ZETAS, solver_mode=solver_mode)
+                stats.merge(p3.stats)
+            if better(p3.sum_rate, float(cur_rates[t].sum()), TIE_RTOL):
+                assoc[t], order[t], powers[t] = got.assoc, p3.order, p3.powers_w
+    return _if_better(scenario, plan, assoc, order, powers)
 
 
 def improve(
@@ -286,7 +338,7 @@ def initial_allocation(
     """Associations, orders and powers for given positions: (b) from the first association, the
     ascending-gain order and equal powers."""
     T, n = scenario.slots, scenario.n_users
-    assoc = np.tile(all_associations(scenario)[0], (T, 1))
+    assoc = np.zeros((T, n), dtype=int)  # the first association: every user on IRS 0
     positions = np.asarray(positions, float)
     order = order_by_gain(composite_gain(scenario, positions[1:], assoc))
     plan = Episode.evaluate(scenario, positions, assoc, order, np.full((T, n), scenario.p_max_w / n))

@@ -504,15 +504,87 @@ def broadcast_optimum(gam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.array([k] + rest), q
 
 
-def _floor_start(gam: np.ndarray, r_min: float):
-    """Best (order, q) among the vertices that meet the floor over all orders, or None."""
+#: Up to this many users the rate-floor start tries every order (N! <= 720); beyond, a swap search.
+FLOOR_ORDERS_EXHAUSTIVE_N = 6
+
+
+def _best_vertex(gam: np.ndarray, r_min: float, perm: np.ndarray):
+    """(sum rate in nats, q) of the best vertex of ``perm``'s floor polytope, or None if it is empty
+    (ties: the first vertex)."""
     best = None
-    for perm in itertools.permutations(range(gam.size)):
-        perm = np.array(perm)
-        for v in _ordered_vertices(gam[perm], r_min):
-            q = np.empty_like(v)
-            q[perm] = v
-            val = _sum_rate_nats(gam, q, perm)
-            if best is None or better(val, best[0]):  # ties to the first order and vertex
-                best = (val, perm, q)
+    for v in _ordered_vertices(gam[perm], r_min):
+        q = np.empty_like(v)
+        q[perm] = v
+        val = _sum_rate_nats(gam, q, perm)
+        if best is None or better(val, best[0]):
+            best = (val, q)
+    return best
+
+
+def _floor_start(gam: np.ndarray, r_min: float):
+    """Best (order, q) among the vertices that meet the floor, or None: over every order while
+    N <= :data:`FLOOR_ORDERS_EXHAUSTIVE_N`, else over the orders a swap search visits
+    (:func:`_swap_search`). The start of the penalty SCA, which then moves the order itself."""
+    n = gam.size
+    perms = (np.array(p) for p in itertools.permutations(range(n))) if n <= FLOOR_ORDERS_EXHAUSTIVE_N else None
+    if perms is None:
+        return _swap_search(gam, r_min)
+    best = None
+    for perm in perms:
+        got = _best_vertex(gam, r_min, perm)
+        if got is not None and (best is None or better(got[0], best[0])):  # ties to the first order
+            best = (got[0], perm, got[1])
+    return None if best is None else (best[1], best[2])
+
+
+def _min_power_point(gam: np.ndarray, r_min: float, perm: np.ndarray):
+    """(sum rate in nats, q) of the split that gives every user but the first in ``perm`` exactly
+    the floor and the first the rest, or None if it does not exist. Backwards along the order, user
+    k needs q_k = (2^r - 1)(S_{k+1} + 1/gamma_k) (its interference is the later users' tail sum
+    S_{k+1}); the first user's extra power interferes with no one. A vertex of ``perm``'s floor
+    polytope when it exists (q nonincreasing along the order, sum 1)."""
+    f = 2.0**r_min - 1.0
+    g = gam[perm]
+    q_o = np.zeros(g.size)
+    tail = 0.0
+    for k in range(g.size - 1, 0, -1):
+        q_o[k] = f * (tail + 1.0 / g[k])
+        tail += q_o[k]
+    q_o[0] = 1.0 - tail
+    if q_o[0] < f * (tail + 1.0 / g[0]) or np.any(np.diff(q_o) > 1e-12):
+        return None
+    q = np.empty_like(q_o)
+    q[perm] = q_o
+    return _sum_rate_nats(gam, q, perm), q
+
+
+def _swap_search(gam: np.ndarray, r_min: float):
+    """The floor start past :data:`FLOOR_ORDERS_EXHAUSTIVE_N` users, polynomial in N: from the
+    descending- and the ascending-gain order, move to the best order one adjacent swap away while
+    that beats the incumbent beyond the tie band, each order worth its :func:`_min_power_point`
+    (-inf where there is none); N - 1 orders per move, O(N) each."""
+    seen: dict[bytes, tuple] = {}
+
+    def value(perm):
+        key = perm.tobytes()
+        if key not in seen:
+            got = _min_power_point(gam, r_min, perm)
+            seen[key] = (-math.inf, None) if got is None else got
+        return seen[key]
+
+    asc = order_by_gain(gam)
+    best = None
+    for perm in (asc[::-1].copy(), asc):
+        val, q = value(perm)
+        moved = True
+        while moved:
+            moved = False
+            for k in range(perm.size - 1):
+                nxt = perm.copy()
+                nxt[k], nxt[k + 1] = nxt[k + 1], nxt[k]
+                v2, q2 = value(nxt)
+                if better(v2, val):
+                    perm, val, q, moved = nxt, v2, q2, True
+        if q is not None and (best is None or better(val, best[0])):
+            best = (val, perm, q)
     return None if best is None else (best[1], best[2])
