@@ -37,7 +37,6 @@ import numpy as np
 from ..config import Scenario
 from ..model.associations import associations, best_index
 from ..model.channel import composite_gain
-from ..model.decide import argmax_tied
 from ..model.energy import flight_power, min_power_speed
 from ..model.noma import order_by_gain
 from ..slot.pool import SlotJob
