@@ -197,3 +197,42 @@ def test_the_default_start_is_the_weakest_user_first(scenario):
         sca = solve_p3(s, gains, "penalty_sca")
         assert sca.history[0] == solve_p3(s, gains, "penalty_sca", init=(by_hand, equal)).history[0]
         assert sca.history[0] != solve_p3(s, gains, "penalty_sca", init=(by_hand[::-1], equal)).history[0]
+
+
+@pytest.mark.parametrize("n", [4, 5, 6])
+def test_penalty_sca_with_a_floor_against_exact_up_to_six_users(scenario, n):
+    """Past the paper's 3 users, where the oracle still enumerates every order (N! <= 720): with a
+    floor the penalty SCA is a local method: over these 8 gain vectors per N it met every floor, with
+    median gaps of 0 %, 0.6 % and 1.9 % (N = 4, 5, 6) and at most 4.3 % (docs/model.md, P3)."""
+    rng = np.random.default_rng(40 + n)
+    s = scenario_n(scenario, n, rng)
+    gaps = []
+    for k in range(8):
+        g = random_gains(rng, n, -11, -9.5)
+        r_min = (0.01, 0.05)[k % 2]
+        exact = solve_p3(s, g, "exact", min_rate=r_min)
+        sca = solve_p3(s, g, "penalty_sca", min_rate=r_min)
+        assert exact.min_rate_met and sca.min_rate_met
+        assert sca.sum_rate <= exact.sum_rate * (1 + 1e-7)
+        gaps.append(1 - sca.sum_rate / exact.sum_rate)
+        assert_feasible(s, sca)
+    assert np.median(gaps) < 0.03 and max(gaps) < 0.05
+
+
+@pytest.mark.parametrize("n", [7, 8])
+def test_penalty_sca_past_six_users(scenario, n):
+    """No oracle enumerates 7! or 8! orders here: without a floor the penalty SCA reaches the
+    closed form's log2(1 + gamma_max), the sum capacity; with one, the swap-search start meets the
+    floor and the result is feasible."""
+    rng = np.random.default_rng(30 + n)
+    s = scenario_n(scenario, n, rng)
+    for _ in range(3):
+        g = random_gains(rng, n)
+        sca = solve_p3(s, g, "penalty_sca", min_rate=0.0)
+        assert sca.sum_rate == pytest.approx(math.log2(1 + g.max() * s.p_max_w / s.noise_w), rel=1e-6)
+        assert_feasible(s, sca)
+    g = random_gains(rng, n, -11, -9.5)
+    floored = solve_p3(s, g, "penalty_sca", min_rate=0.05)
+    assert floored.min_rate_met
+    assert floored.rates_bps_hz.min() >= 0.05 - 1e-7
+    assert_feasible(s, floored)
