@@ -77,6 +77,7 @@ stages:
     - energy
     - noma
     - metrics
+    - traversal
     - learning
     - planning
     outs:
@@ -110,6 +111,7 @@ stages:
     - energy
     - noma
     - metrics
+    - traversal
     - learning
     - planning
     - experiments
@@ -142,6 +144,7 @@ stages:
     - energy
     - noma
     - metrics
+    - traversal
     - learning
     - planning
     - experiments
@@ -817,6 +820,7 @@ stages:
     - energy
     - noma
     - metrics
+    - traversal
     - learning
     - planning
     - experiments

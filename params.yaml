@@ -72,6 +72,8 @@ learning:
   gamma: 0.99                   # discount factor
   batch: 32                     # minibatch; IQ-Learn: half expert, half online
   hidden: [64, 64]              # Q-network hidden widths (ELU)
+  heads: auto                   # Q-network outputs: flat (one per joint action) | factored (one head of S per user,
+                                #   and of M per move, summed) | auto (flat while S^N <= 64); docs/model.md
   reward_scale: 2.0             # reward = slot EE (bit/J/Hz) x this; TPS: sum rate x this / P_min
   checkpoint_every: 5           # episodes between checkpoints
   iq:                           # IQ-Learn (AISLE, FSD)

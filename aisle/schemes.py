@@ -44,6 +44,7 @@ from .learning.circle import CirclePlan
 from .learning.ddpg import DDPG, GreedyActor
 from .learning.env import UavEnv, move_set
 from .learning.expert import continuous_transitions, joint_transitions, load_or_generate
+from .learning.heads import Heads
 from .learning.log import settled, time_to_converge
 from .learning.loop import Training, greedy_episode, train, train_group
 from .model.episode import Episode
@@ -104,6 +105,8 @@ class Trained:
         "actor" the DDPG actor's.
     obs_dim, n_actions : int
         With an actor, ``n_actions`` is the action's dimension.
+    heads : tuple of int or None
+        The Q-network's action heads (:class:`aisle.learning.heads.Heads` sizes); None with an actor.
     hidden : tuple of int
     log : list of dict
         One line per training episode.
@@ -120,6 +123,7 @@ class Trained:
     q_state: dict
     obs_dim: int
     n_actions: int
+    heads: tuple | None
     hidden: tuple
     log: list
     train_wall_s: float | None
@@ -131,7 +135,9 @@ class Trained:
         """The greedy policy: argmax of the Q-network, or the DDPG actor's output."""
         if self.policy_kind == "actor":
             return GreedyActor.from_state(self.obs_dim, self.n_actions, self.hidden, self.q_state)
-        return GreedyQ.from_state(self.obs_dim, self.n_actions, self.hidden, self.q_state)
+        return GreedyQ.from_state(
+            self.obs_dim, self.n_actions, self.hidden, self.q_state, None if self.heads is None else Heads(self.heads)
+        )
 
 
 @dataclasses.dataclass
@@ -146,6 +152,7 @@ class _Prepared:
     expert_info: dict
     obs_dim: int
     n_actions: int
+    heads: Heads | None = None
 
 
 def _prepare(name, scenario, lcfg, seed, expert=None, progress=False, cache=None) -> _Prepared:
@@ -190,6 +197,7 @@ def _prepare(name, scenario, lcfg, seed, expert=None, progress=False, cache=None
         )
         return _Prepared(name, seed, train_env, agent, rng, expert_info, obs_dim, n_actions)
     n_actions = int(train_env.action_space.n)
+    heads = train_env.action_heads(lcfg.factored_heads(train_sc))
     if spec.policy == "iq":
         iq = lcfg.iq
         agent = IQLearn(
@@ -204,6 +212,7 @@ def _prepare(name, scenario, lcfg, seed, expert=None, progress=False, cache=None
             learn_start=len(expert) if iq.learn_start is None else iq.learn_start,
             generator=torch_gen,
             initial_obs=train_env.reset()[0],  # the training start: eq. (18)'s initial state
+            heads=heads,
         )
     else:
         agent = DQN(
@@ -218,8 +227,9 @@ def _prepare(name, scenario, lcfg, seed, expert=None, progress=False, cache=None
             double=spec.policy == "double_dqn",
             total_steps=lcfg.episodes * train_sc.slots,
             generator=torch_gen,
+            heads=heads,
         )
-    return _Prepared(name, seed, train_env, agent, rng, expert_info, obs_dim, n_actions)
+    return _Prepared(name, seed, train_env, agent, rng, expert_info, obs_dim, n_actions, heads)
 
 
 def _until(lcfg: LearningConfig):
@@ -244,6 +254,7 @@ def _trained(prep: _Prepared, lcfg: LearningConfig, log: list) -> Trained:
         q_state={k: v.clone() for k, v in net.state_dict().items()},
         obs_dim=prep.obs_dim,
         n_actions=prep.n_actions,
+        heads=None if prep.heads is None else prep.heads.sizes,
         hidden=tuple(lcfg.ddpg.hidden if actor else lcfg.hidden),
         policy_kind="actor" if actor else "q",
         log=log,

@@ -27,6 +27,7 @@ stages:
     - energy
     - noma
     - metrics
+    - traversal
     - learning
     - planning
     - experiments
@@ -60,6 +61,7 @@ stages:
     - energy
     - noma
     - metrics
+    - traversal
     - learning
     - planning
     - experiments
@@ -758,6 +760,7 @@ stages:
     - energy
     - noma
     - metrics
+    - traversal
     - learning
     - planning
     - experiments

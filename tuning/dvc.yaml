@@ -27,6 +27,7 @@ stages:
     - energy
     - noma
     - metrics
+    - traversal
     - learning
     - planning
     - experiments
@@ -61,6 +62,7 @@ stages:
     - energy
     - noma
     - metrics
+    - traversal
     - learning
     - planning
     - experiments

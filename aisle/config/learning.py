@@ -24,9 +24,12 @@ from .fields import (
     Text,
     param,
 )
-from .scenario import Scenario
+from .scenario import AUTO_EXHAUSTIVE_MAX, Scenario
 
-__all__ = ["LearningConfig", "IQConfig", "DQNConfig", "DDPGConfig"]
+__all__ = ["LearningConfig", "IQConfig", "DQNConfig", "DDPGConfig", "HEADS"]
+
+#: The Q-networks' action heads (``learning.heads``).
+HEADS = ("auto", "flat", "factored")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -175,6 +178,10 @@ class LearningConfig(Section):
         Minibatch size (IQ-Learn: half expert, half online).
     hidden : tuple of int
         Hidden layer widths of the Q-network.
+    heads : {"auto", "flat", "factored"}
+        The Q-network's action heads (:mod:`aisle.learning.heads`): one output per joint action
+        (``flat``), or one head of S values per user (and one of M per move) whose sum is the joint
+        Q (``factored``); ``auto``: flat while S^N <= 64 (:meth:`factored_heads`).
     reward_scale : float
         The slot EE (bit/J/Hz) times this is the reward (J Hz/bit); TPS's sum-rate reward is the
         sum rate times ``reward_scale / P_min`` (P_min the least flight power), so both are of the
@@ -214,6 +221,7 @@ class LearningConfig(Section):
     gamma: float = param(PROBABILITY)
     batch: int = param(Integer(1))
     hidden: tuple = param(Integers(1))
+    heads: str = param(Choice("action heads", HEADS))
     reward_scale: float = param(POSITIVE)
     checkpoint_every: int = param(Integer(1))
     iq: IQConfig = param(IQConfig)
@@ -254,6 +262,13 @@ class LearningConfig(Section):
                 "learning.dqn.climb_mps",
                 f"must be < scenario.v_max_mps = {scenario.v_max_mps:g} (got {self.dqn.climb_mps:g})",
             )
+
+    def factored_heads(self, scenario: Scenario) -> bool:
+        """Whether the Q-networks have factored heads: ``heads`` with ``auto`` resolved (factored
+        once S^N exceeds :data:`aisle.config.scenario.AUTO_EXHAUSTIVE_MAX`, as the traversal turns local)."""
+        if self.heads == "auto":
+            return scenario.n_irs**scenario.n_users > AUTO_EXHAUSTIVE_MAX
+        return self.heads == "factored"
 
     def train_scenario(self, scenario: Scenario) -> Scenario:
         """The scenario of training and expert episodes: ``train_slots`` slots from

@@ -33,6 +33,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from .heads import Heads
 from .networks import QNetwork, QStack
 from .replay import ReplayBuffer
 
@@ -246,9 +247,14 @@ def _adam_step(opt: Adam, params: list, grads: list, m: list, v: list, t: int, s
 class _QAgent:
     """What every agent shares: the network, its optimiser, greedy action, state for checkpoints."""
 
-    def __init__(self, obs_dim: int, n_actions: int, hidden, lr: float, generator: torch.Generator):
+    def __init__(
+        self, obs_dim: int, n_actions: int, hidden, lr: float, generator: torch.Generator, heads: Heads | None = None
+    ):
         self.obs_dim, self.n_actions = obs_dim, n_actions
-        self.q = QNetwork(obs_dim, n_actions, hidden, generator)
+        self.heads = Heads.flat(n_actions) if heads is None else heads
+        if self.heads.n_actions != n_actions:
+            raise ValueError(f"heads: {self.heads} give {self.heads.n_actions} actions, not n_actions = {n_actions}")
+        self.q = QNetwork(obs_dim, self.heads.n_outputs, hidden, generator)
         self.target: QNetwork | None = None
         self.opt = Adam(self.q.parameters(), lr=lr)
         self.updates = 0
@@ -256,7 +262,8 @@ class _QAgent:
         self._group: _Group | None = None  # the group of several whose stack holds its tensors
 
     def q_values(self, obs: np.ndarray) -> np.ndarray:
-        """Q(s, .) of one state (obs_dim,) or a batch (B, obs_dim), float64."""
+        """The network's outputs at one state (obs_dim,) or a batch (B, obs_dim), float64: Q(s, .)
+        of the flat network, the heads' Q_h side by side of a factored one (:mod:`.heads`)."""
         x = np.asarray(obs, np.float32)
         with torch.inference_mode():
             q = self.q(torch.from_numpy(x[None] if x.ndim == 1 else x))
@@ -264,7 +271,8 @@ class _QAgent:
         return q[0] if x.ndim == 1 else q
 
     def greedy(self, obs: np.ndarray) -> int:
-        return int(np.argmax(self.q_values(obs)))
+        """The joint argmax (each head's argmax)."""
+        return self.heads.argmax_np(self.q_values(obs))
 
     def _solo_group(self) -> _Group:
         """This agent as a group of one (views of its own tensors, made again after it joins a
@@ -395,6 +403,8 @@ class IQLearn(_QAgent):
     generator : torch.Generator
     initial_obs : ndarray, shape (obs_dim,), optional
         The initial state s0, whose soft value is the value term of ``iq.loss="initial"``.
+    heads : Heads, optional
+        The network's action heads (:mod:`aisle.learning.heads`); default one flat head.
     """
 
     def __init__(
@@ -410,8 +420,9 @@ class IQLearn(_QAgent):
         learn_start: int,
         generator: torch.Generator,
         initial_obs: np.ndarray | None = None,
+        heads: Heads | None = None,
     ):
-        super().__init__(obs_dim, n_actions, hidden, iq.lr, generator)
+        super().__init__(obs_dim, n_actions, hidden, iq.lr, generator, heads)
         self.gamma, self.batch, self.cfg = gamma, batch, iq
         if iq.loss == "initial" and initial_obs is None:
             raise ValueError("IQLearn: learning.iq.loss 'initial' needs the initial state (initial_obs)")
@@ -426,14 +437,8 @@ class IQLearn(_QAgent):
         self.online = ReplayBuffer(online_capacity, obs_dim)
 
     def act(self, obs: np.ndarray, rng: np.random.Generator) -> int:
-        """Sample from the soft policy softmax(Q/alpha)."""
-        logits = self.q_values(obs) / self.alpha
-        p = np.exp(logits - logits.max())
-        # what rng.choice(n, p=p / p.sum()) does, one uniform draw against the cumulative sum,
-        # without its argument checks
-        cdf = np.cumsum(p / p.sum())
-        cdf /= cdf[-1]
-        return int(cdf.searchsorted(rng.random(), side="right"))
+        """Sample from the soft policy softmax(Q/alpha) (factored: each head from its own)."""
+        return self.heads.sample(self.q_values(obs) / self.alpha, rng)
 
     def observe(self, obs, action, reward, next_obs, done) -> None:
         self.online.add(obs, action, reward, next_obs, done)
@@ -450,7 +455,17 @@ class IQLearn(_QAgent):
     def _stack_key(self) -> tuple:
         """What agents updated together must share (config, shape, batch, update count)."""
         shape = tuple(tuple(m.weight.shape) for m in self.q._linear)
-        return (type(self), self.cfg, self.gamma, self.batch, shape, self._sizes(), self.opt.t, self.target is None)
+        return (
+            type(self),
+            self.cfg,
+            self.gamma,
+            self.batch,
+            shape,
+            self.heads,
+            self._sizes(),
+            self.opt.t,
+            self.target is None,
+        )
 
     def update(self, rng: np.random.Generator, offline: bool = False) -> dict:
         """One gradient step on a batch half expert, half online (all expert if ``offline``)."""
@@ -489,23 +504,29 @@ class IQLearn(_QAgent):
         else:
             q_on, inputs = group.q.forward_cached(torch.from_numpy(np.concatenate([obs, *s0], axis=1)))
             q_all = torch.cat([q_on[:, :b], group.target.forward(torch.from_numpy(nxt)), q_on[:, b:]], dim=1)
+        heads = a0.heads
         with torch.no_grad():
-            # V = alpha logsumexp(Q / alpha) and its gradient, the soft policy softmax(Q / alpha)
-            top = q_all.amax(dim=2, keepdim=True)
-            e = (q_all - top) / alpha
-            total = top.new_empty(top.shape)
-            log_total = top.new_empty(top.shape)
-            for i in range(len(agents)):  # each agent's exp, sum and log its own (QStack: bits)
-                torch.exp(e[i], out=e[i])
-                torch.sum(e[i], dim=1, keepdim=True, out=total[i])
-                torch.log(total[i], out=log_total[i])
-            p = e / total
-            v_all = (top + alpha * log_total).squeeze(2)
+            # V = alpha logsumexp(Q / alpha) and its gradient, the soft policy softmax(Q / alpha);
+            # factored: V the sum of the heads' and the policy each head's (.heads)
+            v_all, probs = None, []
+            for o, size in zip(heads.offsets, heads.sizes, strict=True):
+                q_h = q_all[:, :, o : o + size]
+                top = q_h.amax(dim=2, keepdim=True)
+                e = (q_h - top) / alpha
+                total = top.new_empty(top.shape)
+                log_total = top.new_empty(top.shape)
+                for i in range(len(agents)):  # each agent's exp, sum and log its own (QStack: bits)
+                    torch.exp(e[i], out=e[i])
+                    torch.sum(e[i], dim=1, keepdim=True, out=total[i])
+                    torch.log(total[i], out=log_total[i])
+                probs.append(e / total)
+                v_h = (top + alpha * log_total).squeeze(2)
+                v_all = v_h if v_all is None else v_all + v_h
+            p = probs[0] if len(probs) == 1 else torch.cat(probs, dim=2)
             v, v_next = v_all[:, :b], v_all[:, b : 2 * b]
             keep = (1.0 - done) * gamma
             y = keep * v_next
-            a = action[:, :, None]
-            reward = q_all[:, :b].gather(2, a).squeeze(2) - y  # implicit reward r(s, a)
+            reward = heads.joint(q_all[:, :b], action) - y  # implicit reward r(s, a)
             er = reward[:, :ne]
             # each agent's loss from its own rows, as a precaution: no size from 1 to 69 was found
             # where a row's mean in a (K, n) tensor summed in another order than an (n,) tensor's
@@ -519,7 +540,9 @@ class IQLearn(_QAgent):
             d_r = torch.cat([(er / (2.0 * c) - 1.0) / ne, torch.zeros(k, b - ne)], dim=1)  # d loss / d r
             d_v = torch.zeros(k, b)  # d loss / d V(s)
             d_v[:, :value_rows] = 1.0 / max(value_rows, 1)
-            dq_s = (d_v[:, :, None] * p[:, :b]).scatter_add_(2, a, d_r[:, :, None])
+            dq_s = d_v[:, :, None] * p[:, :b]
+            for o, digit in zip(heads.offsets, heads.digits(action), strict=True):
+                dq_s.scatter_add_(2, (digit + o)[:, :, None], d_r[:, :, None])
             dq0 = [(1.0 - gamma) * p[:, 2 * b :]] if initial else []  # d loss / d Q(s0, .)
             if group.target is None:  # through y into V(s')
                 dq = torch.cat([dq_s, (-(d_r + d_v) * keep)[:, :, None] * p[:, b : 2 * b], *dq0], dim=1)
@@ -557,6 +580,8 @@ class DQN(_QAgent):
     total_steps : int
         Training steps, for the epsilon schedule.
     generator : torch.Generator
+    heads : Heads, optional
+        The network's action heads (:mod:`aisle.learning.heads`); default one flat head.
     """
 
     def __init__(
@@ -572,8 +597,9 @@ class DQN(_QAgent):
         double: bool,
         total_steps: int,
         generator: torch.Generator,
+        heads: Heads | None = None,
     ):
-        super().__init__(obs_dim, n_actions, hidden, dqn.lr, generator)
+        super().__init__(obs_dim, n_actions, hidden, dqn.lr, generator, heads)
         self.gamma, self.batch, self.cfg, self.double = gamma, batch, dqn, double
         self.total_steps = total_steps
         self.target = copy.deepcopy(self.q)
@@ -641,7 +667,7 @@ class DQN(_QAgent):
         """What agents updated together must share (config, shape, batch, update count)."""
         n = min(self.batch, len(self.replay))
         shape = tuple(tuple(m.weight.shape) for m in self.q._linear)
-        return (type(self), self.cfg, self.gamma, self.batch, self.double, shape, n, self.opt.t)
+        return (type(self), self.cfg, self.gamma, self.batch, self.double, shape, self.heads, n, self.opt.t)
 
     def update(self, rng: np.random.Generator) -> dict:
         """One TD step (:func:`td_loss`) on a uniform batch of the replay."""
@@ -656,27 +682,27 @@ class DQN(_QAgent):
         batches = [agent.replay.sample(rng, agent.batch) for agent, rng in zip(agents, rngs, strict=True)]
         batch = {f: torch.stack([bt[f] for bt in batches]) for f in a0.replay.fields}  # (K, n, ...)
         n = batch["action"].shape[1]
+        heads = a0.heads  # factored: joint values, maxima and argmaxima are the heads' sums and tuples
         q_next_target = group.target.forward(batch["next_obs"])
         if a0.double:  # the online network picks the action, the target network values it
             q_both, inputs = group.q.forward_cached(torch.cat([batch["obs"], batch["next_obs"]], dim=1))
-            q_sa_all, pick = q_both[:, :n], q_both[:, n:].argmax(dim=2)
-            q_next = q_next_target.gather(2, pick[:, :, None]).squeeze(2)
+            q_sa_all, pick = q_both[:, :n], heads.argmax(q_both[:, n:])
+            q_next = heads.joint(q_next_target, pick)
             inputs = [x[:, :n] for x in inputs]  # the first n rows: each network's slice is contiguous
         else:
             q_sa_all, inputs = group.q.forward_cached(batch["obs"])
-            q_next = q_next_target.max(dim=2).values
+            q_next = heads.max(q_next_target)
         with torch.no_grad():
             discount = batch["discount"] if a0.n_step > 1 else a0.gamma  # gamma^k of an n-step row
             target = batch["reward"] + discount * (1.0 - batch["done"]) * q_next
-            a = batch["action"][:, :, None]
-            delta = q_sa_all.gather(2, a).squeeze(2) - target
+            delta = heads.joint(q_sa_all, batch["action"]) - target
             if a0.cfg.loss == "mse":  # as F.mse_loss: mean delta^2, gradient 2 delta / n
                 per_row, d_delta = delta * delta, 2.0 * delta
             else:  # as F.smooth_l1_loss: the gradient clipped to [-1, 1] / n
                 per_row = torch.where(delta.abs() < 1.0, 0.5 * delta * delta, delta.abs() - 0.5)
                 d_delta = delta.clamp(-1.0, 1.0)
             loss = [row.mean() for row in per_row]  # each agent's own (see IQLearn._update_group)
-            dq = torch.zeros(q_sa_all.shape).scatter_(2, a, (d_delta / n)[:, :, None])
+            dq = heads.scatter(d_delta / n, batch["action"])
         group.apply(group.q.backward(inputs, dq), a0.cfg.grad_clip)
         for agent in agents:
             agent._sync_target(agent.cfg.target_update)
@@ -696,12 +722,12 @@ class DQN(_QAgent):
 class GreedyQ(_QAgent):
     """A trained Q-network alone, acting greedily (what evaluation needs of any agent)."""
 
-    def __init__(self, obs_dim: int, n_actions: int, hidden):
-        super().__init__(obs_dim, n_actions, hidden, 1e-3, torch.Generator().manual_seed(0))
+    def __init__(self, obs_dim: int, n_actions: int, hidden, heads: Heads | None = None):
+        super().__init__(obs_dim, n_actions, hidden, 1e-3, torch.Generator().manual_seed(0), heads)
 
     @classmethod
-    def from_state(cls, obs_dim: int, n_actions: int, hidden, q_state: dict) -> GreedyQ:
-        agent = cls(obs_dim, n_actions, hidden)
+    def from_state(cls, obs_dim: int, n_actions: int, hidden, q_state: dict, heads: Heads | None = None) -> GreedyQ:
+        agent = cls(obs_dim, n_actions, hidden, heads)
         agent.q.load_state_dict(q_state)
         return agent
 

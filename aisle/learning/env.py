@@ -42,6 +42,7 @@ from ..model.noma import order_by_gain
 from ..slot.pool import SlotJob
 from ..slot.run import SlotRecord
 from ..slot.traversal import coordinate_ascent, search_kind, single_irs_starts
+from .heads import Heads
 
 __all__ = ["UavEnv", "normalise_position", "move_set", "move_index", "HEADINGS"]
 
@@ -264,6 +265,17 @@ class UavEnv(gym.Env):
 
     def reward_of(self, rec: SlotRecord) -> float:
         return float((rec.ee if self.reward_kind == "ee" else rec.sum_rate) * self.reward_factor)
+
+    def action_heads(self, factored: bool) -> Heads:
+        """The heads of a Q-network over this env's actions (:mod:`aisle.learning.heads`): one flat
+        head, or one of S values per user and, with more than one move, one of M for the move (the
+        action index is their mixed-radix number, as :meth:`decode` reads it)."""
+        if self.continuous:
+            raise ValueError("action_heads: a continuous-action env has no discrete heads")
+        if not factored:
+            return Heads.flat(int(self.action_space.n))
+        s = self.scenario
+        return Heads((s.n_irs,) * s.n_users + ((self.n_moves,) if self.n_moves > 1 else ()))
 
     def decode(self, action: int) -> tuple[np.ndarray, int]:
         """(association, move index) of an action."""
