@@ -71,7 +71,8 @@ EXPERT_FORMAT = 1
 #: Modules whose code decides a run's numbers (with every module they import).
 RUN_MODULES = ("aisle.schemes",)
 #: The run store's layout; bump it when what is stored for a run changes.
-STORE_FORMAT = 2  # 2: summary.json records only the sections a run depends on (identity.recorded_params)
+STORE_FORMAT = 3  # 2: summary.json records only the sections a run depends on (identity.recorded_params);
+#                  3: trained.json records the Q-network's action heads
 #: Scenario fields an expert file does not depend on (a metrics threshold).
 _EXPERT_IGNORED = ("r_min_bps_hz",)
 

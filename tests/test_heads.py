@@ -62,20 +62,6 @@ def test_joint_values_max_and_argmax_are_the_tables():
     assert heads.argmax_np(q[2].numpy().astype(np.float64)) == int(table[2].argmax())
 
 
-@pytest.mark.parametrize("alpha", [0.01, 0.5])
-def test_soft_value_is_the_logsumexp_over_the_product_set(alpha):
-    heads = Heads(SIZES)
-    q = torch.randn(4, heads.n_outputs, dtype=torch.float64, generator=torch.Generator().manual_seed(1))
-    v, p = heads.soft_value(q, alpha)
-    table = joint_table(q, SIZES)
-    np.testing.assert_allclose(v, alpha * torch.logsumexp(table / alpha, dim=1), rtol=1e-12)
-    # the policy: each head's marginal of softmax over the joint table
-    joint_p = torch.softmax(table / alpha, dim=1).reshape(4, *SIZES)
-    for h, (o, s) in enumerate(zip(heads.offsets, SIZES, strict=True)):
-        other = tuple(k + 1 for k in range(len(SIZES)) if k != h)
-        np.testing.assert_allclose(p[:, o : o + s], joint_p.sum(dim=other), rtol=1e-10, atol=1e-15)
-
-
 def test_scatter_is_the_gradient_of_the_joint_value():
     heads = Heads(SIZES)
     q = torch.randn(6, heads.n_outputs, requires_grad=True, generator=torch.Generator().manual_seed(2))
@@ -105,9 +91,16 @@ def test_one_head_is_the_flat_networks_ops_to_the_bit():
     assert torch.equal(heads.argmax(q), q.argmax(dim=2))
 
 
-def _factored_iq(loss):
+def _factored_iq(loss, target=False):
     iq = IQConfig(
-        loss=loss, temperature=0.1, chi_c=0.5, lr=1e-2, target=False, target_update=4, learn_start=1, online_capacity=50
+        loss=loss,
+        temperature=0.1,
+        chi_c=0.5,
+        lr=1e-2,
+        target=target,
+        target_update=4,
+        learn_start=1,
+        online_capacity=50,
     )
     heads = Heads((2, 3))
     expert = {
@@ -136,19 +129,37 @@ def _factored_iq(loss):
     return agent
 
 
-@pytest.mark.parametrize("loss", ["value", "value_expert", "initial"])
-def test_factored_iq_learn_gradients_are_autograds_of_the_joint_iq_loss(loss):
-    """Oracle: autograd through the flat :func:`iq_loss` on the joint table of the same weights."""
-    agent = _factored_iq(loss)
+@pytest.mark.parametrize(
+    ("loss", "target"), [("value", False), ("value_expert", False), ("initial", False), ("value", True)]
+)
+def test_factored_iq_learn_is_the_joint_iq_loss(loss, target):
+    """Oracle: the flat :func:`iq_loss` on the joint table of the same weights (its soft value the
+    logsumexp over all S^N joint actions): the loss the update reports, and autograd's gradients."""
+    agent = _factored_iq(loss, target)
+    if target:  # a target network unlike the online one, so that V(s') from the wrong one shows
+        with torch.no_grad():
+            for p in agent.target.parameters():
+                p.add_(0.3 * torch.randn(p.shape, generator=torch.Generator().manual_seed(7)))
     net = copy.deepcopy(agent.q)
+    tgt = JointNet(copy.deepcopy(agent.target), (2, 3)) if target else None
     rng = np.random.default_rng(3)
     parts = [agent.expert.sample(rng, 4), agent.online.sample(rng, 4)]
     batch = {k: torch.cat([p[k] for p in parts]) for k in parts[0]}
     is_expert = torch.tensor([True] * 4 + [False] * 4)
-    want, _ = iq_loss(JointNet(net, (2, 3)), None, batch, is_expert, 0.9, 0.1, 0.5, loss, torch.tensor([[0.37]]))
+    want, _ = iq_loss(JointNet(net, (2, 3)), tgt, batch, is_expert, 0.9, 0.1, 0.5, loss, torch.tensor([[0.37]]))
     want.backward()
-    got = _captured_gradients(agent, np.random.default_rng(3))
-    for g, p in zip(got, net.parameters(), strict=True):
+    seen = {}
+    group = agent._solo_group()
+    real = group.apply
+
+    def capture(grads, grad_clip=None):
+        seen["grads"] = [g[0].clone() for g in grads]
+        real(grads, grad_clip)
+
+    group.apply = capture
+    info = agent.update(np.random.default_rng(3))
+    assert info["loss"] == pytest.approx(float(want.detach()), rel=1e-5)
+    for g, p in zip(seen["grads"], net.parameters(), strict=True):
         np.testing.assert_allclose(g.numpy(), p.grad.numpy(), rtol=1e-4, atol=1e-6)
 
 

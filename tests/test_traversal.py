@@ -11,7 +11,6 @@ from aisle.config import Scenario
 from aisle.config.fields import ParamError
 from aisle.learning.env import UavEnv
 from aisle.model.associations import Associations, all_associations
-from aisle.model.decide import argmax_tied
 from aisle.slot.run import run_slot
 from aisle.slot.traversal import coordinate_ascent, search_kind, single_irs_starts
 
@@ -133,19 +132,21 @@ def test_env_local_expert_action_is_a_local_optimum_of_the_slot(scenario):
         env.step(a)
 
 
-def test_continuous_association_is_the_argmax_of_the_summed_scores(scenario):
-    """Each user's best-scoring IRS is the association of highest total score, ties to the first
-    (the oracle: the total over every association, lexicographic)."""
-    sc = scenario.replace(irs_xyz=np.array(FOUR_SITES[:3]))
+@pytest.mark.parametrize("n_irs", [3, 5])
+def test_continuous_association_is_the_argmax_of_the_summed_scores(scenario, n_irs):
+    """The association of highest total score, ties to the first (the oracle: the total over every
+    association, lexicographic, from itertools): at 3^3 = 27 by the sums themselves, at 5^3 = 125 by
+    each user's best IRS, on scores drawn from a grid (exact ties) and uniform ones."""
+    sites = np.array([[50.0 + 100.0 * k, 250.0, 30.0] for k in range(n_irs)])
+    sc = scenario.replace(irs_xyz=sites)
     env = UavEnv(sc, continuous=True)
-    assocs = all_associations(sc)
+    assocs = np.array(list(itertools.product(range(n_irs), repeat=sc.n_users)))
     rng = np.random.default_rng(5)
-    for trial in range(50):
-        scores = (
-            rng.choice([-1.0, -0.5, 0.0, 0.5, 1.0], size=(sc.n_users, sc.n_irs))
-            if trial % 2
-            else rng.uniform(-1, 1, size=(sc.n_users, sc.n_irs))
-        )
+    for trial in range(60):
+        shape = (sc.n_users, n_irs)
+        grid = rng.choice([-1.0, -0.5, 0.0, 0.5, 1.0], size=shape)
+        scores = grid if trial % 2 else rng.uniform(-1, 1, size=shape)
         action = np.concatenate([np.zeros(3), scores.ravel()])
         total = scores[np.arange(sc.n_users), assocs].sum(axis=1)
-        assert env.continuous_association(action) == argmax_tied(total, 1e-12)
+        want = int(np.flatnonzero(total == total.max())[0])
+        assert env.continuous_association(action) == want

@@ -35,8 +35,10 @@ import gymnasium as gym
 import numpy as np
 
 from ..config import Scenario
+from ..config.scenario import AUTO_EXHAUSTIVE_MAX
 from ..model.associations import associations, best_index
 from ..model.channel import composite_gain
+from ..model.decide import argmax_tied
 from ..model.energy import flight_power, min_power_speed
 from ..model.noma import order_by_gain
 from ..slot.pool import SlotJob
@@ -311,10 +313,17 @@ class UavEnv(gym.Env):
 
     def continuous_association(self, action: np.ndarray) -> int:
         """Index into :attr:`assocs` of the association whose scores, one per user and IRS
-        (``action[3:]``, user-major), sum highest: each user's highest-scoring IRS (C3 cannot bind;
-        ties: the first IRS, so the first association of highest sum)."""
+        (``action[3:]``, user-major), sum highest. While S^N <= 64
+        (:data:`aisle.config.scenario.AUTO_EXHAUSTIVE_MAX`) the sums of all associations are
+        compared, those within 1e-12 (relative) of the highest tied and the first of them taken;
+        past that, each user's highest-scoring IRS (its first among equals), the association of
+        highest sum without the S^N sums (C3 cannot bind), which differs only where two sums lie
+        within that band."""
         s = self.scenario
         scores = np.asarray(action, dtype=float)[3:].reshape(s.n_users, s.n_irs)
+        if len(self.assocs) <= AUTO_EXHAUSTIVE_MAX:
+            table = self.assocs.array()
+            return argmax_tied(scores[np.arange(s.n_users), table].sum(axis=1), 1e-12)
         return self.assocs.index(np.argmax(scores, axis=1))
 
     def encode_continuous(self, assoc_index: int, displacement: np.ndarray) -> np.ndarray:
@@ -433,6 +442,10 @@ class UavEnv(gym.Env):
         tried are counted in :attr:`candidates_evaluated`."""
         if move is not None and not 0 <= move < self.n_moves:
             raise ValueError(f"move: must be an integer in [0, {self.n_moves}) (got {move!r})")
+        if self.search == "local" and move is None and self.n_moves > 1:  # each move's ascent, the best kept
+            picks = [self.expert_action(m) for m in range(self.n_moves)]
+            recs = self.records_of(picks)
+            return picks[best_index([r.ee for r in recs], [r.min_rate_met for r in recs])]
         m = 0 if move is None else move
         if self.search == "exhaustive":
             if move is None:

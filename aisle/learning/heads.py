@@ -113,19 +113,6 @@ class Heads:
         """:meth:`argmax` of one state's values (n_outputs,) as numpy holds them."""
         return int(self.index([int(np.argmax(qh)) for qh in self._slices(q)]))
 
-    def soft_value(self, q: torch.Tensor, alpha: float) -> tuple[torch.Tensor, torch.Tensor]:
-        """V(s) = sum_h alpha logsumexp(Q_h / alpha), shape (...), and the soft policy's per-head
-        probabilities softmax(Q_h / alpha) side by side, shape (..., n_outputs): dV/dQ."""
-        values, probs = None, []
-        for qh in self._slices(q):
-            top = qh.amax(dim=-1, keepdim=True)
-            e = torch.exp((qh - top) / alpha)
-            total = e.sum(dim=-1, keepdim=True)
-            probs.append(e / total)
-            v = (top + alpha * torch.log(total)).squeeze(-1)
-            values = v if values is None else values + v
-        return values, probs[0] if len(probs) == 1 else torch.cat(probs, dim=-1)
-
     def sample(self, logits: np.ndarray, rng: np.random.Generator) -> int:
         """A joint action from the soft policy softmax(logits) over one state's outputs
         (n_outputs,): each head's digit drawn from its own softmax, in head order, with one uniform

@@ -226,7 +226,8 @@ def _if_better(scenario: Scenario, plan: Episode, assoc, order, powers) -> Episo
 
 def _local_association_step(scenario: Scenario, plan: Episode, stats: SolveStats, solver_mode: str | None) -> Episode:
     """:func:`association_step` by coordinate ascent (:func:`aisle.slot.traversal.coordinate_ascent`)
-    per slot: the slot's current association first among the starts (it wins ties), every
+    per slot: the slot's current association first among the starts (it wins ties, and its P3
+    starts from its current split at the last penalty level, as in :func:`association_step`), every
     candidate's P3 at the slot's position, by sum rate; a candidate whose capacity bound cannot beat
     the best found so far gets its bound (which loses) instead of a P3 solve."""
     pos = plan.positions[1:]
@@ -242,21 +243,30 @@ def _local_association_step(scenario: Scenario, plan: Episode, stats: SolveStats
             bound = np.log2(1.0 + gains.max(axis=1) * scenario.p_max_w / scenario.noise_w)
             out = []
             for a, g, b in zip(cands, gains, bound, strict=True):
-                if np.array_equal(a, plan.assoc[t]):
-                    out.append((float(cur_rates[t].sum()), True))
-                    continue
+                same = np.array_equal(a, plan.assoc[t])
                 if not better(b, best[0]):
-                    out.append((float(b), True))  # cannot beat the best found beyond the tie band
+                    # cannot beat the best found beyond the tie band (the slot's own: its current split)
+                    out.append((float(cur_rates[t].sum()) if same else float(b), True))
                     continue
-                p3 = solve_p3(scenario, g, None, init=None, zetas=ZETAS, solver_mode=solver_mode)
+                p3 = solve_p3(  # as association_step: the slot's own association from its current split
+                    scenario,
+                    g,
+                    None,
+                    init=(plan.order[t], plan.powers_w[t]) if same else None,
+                    zetas=ZETAS[-1:] if same else ZETAS,
+                    solver_mode=solver_mode,
+                )
                 stats.merge(p3.stats)
+                if same and not better(p3.sum_rate, float(cur_rates[t].sum()), TIE_RTOL):
+                    out.append((float(cur_rates[t].sum()), True))  # no gain: the slot keeps its split
+                    continue
                 found[a.tobytes()] = p3
                 best[0] = max(best[0], p3.sum_rate)
                 out.append((p3.sum_rate, True))
             return out
 
         got = coordinate_ascent(evaluate, scenario.n_irs, np.vstack([plan.assoc[t][None, :], singles]))
-        if not np.array_equal(got.assoc, plan.assoc[t]):
+        if not np.array_equal(got.assoc, plan.assoc[t]) or got.assoc.tobytes() in found:
             p3 = found.get(got.assoc.tobytes())
             if p3 is None:  # won on its bound within the tie band of the best: solve it now
                 g = composite_gain(scenario, pos[t], got.assoc)

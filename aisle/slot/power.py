@@ -508,41 +508,48 @@ def broadcast_optimum(gam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 FLOOR_ORDERS_EXHAUSTIVE_N = 6
 
 
-def _best_vertex(gam: np.ndarray, r_min: float, perm: np.ndarray):
-    """(sum rate in nats, q) of the best vertex of ``perm``'s floor polytope, or None if it is empty
-    (ties: the first vertex)."""
-    best = None
-    for v in _ordered_vertices(gam[perm], r_min):
-        q = np.empty_like(v)
-        q[perm] = v
-        val = _sum_rate_nats(gam, q, perm)
-        if best is None or better(val, best[0]):
-            best = (val, q)
-    return best
-
-
 def _floor_start(gam: np.ndarray, r_min: float):
     """Best (order, q) among the vertices that meet the floor, or None: over every order while
-    N <= :data:`FLOOR_ORDERS_EXHAUSTIVE_N`, else over the orders a swap search visits
-    (:func:`_swap_search`). The start of the penalty SCA, which then moves the order itself."""
-    n = gam.size
-    perms = (np.array(p) for p in itertools.permutations(range(n))) if n <= FLOOR_ORDERS_EXHAUSTIVE_N else None
-    if perms is None:
+    N <= :data:`FLOOR_ORDERS_EXHAUSTIVE_N` (each order's vertices against one running best, ties to
+    the first order and vertex), else the orders a swap search visits (:func:`_swap_search`). The
+    start of the penalty SCA, which then moves the order itself."""
+    if gam.size > FLOOR_ORDERS_EXHAUSTIVE_N:
         return _swap_search(gam, r_min)
     best = None
-    for perm in perms:
-        got = _best_vertex(gam, r_min, perm)
-        if got is not None and (best is None or better(got[0], best[0])):  # ties to the first order
-            best = (got[0], perm, got[1])
+    for perm in itertools.permutations(range(gam.size)):
+        perm = np.array(perm)
+        for v in _ordered_vertices(gam[perm], r_min):
+            q = np.empty_like(v)
+            q[perm] = v
+            val = _sum_rate_nats(gam, q, perm)
+            if best is None or better(val, best[0]):  # ties to the first order and vertex
+                best = (val, perm, q)
     return None if best is None else (best[1], best[2])
 
 
 def _min_power_point(gam: np.ndarray, r_min: float, perm: np.ndarray):
-    """(sum rate in nats, q) of the split that gives every user but the first in ``perm`` exactly
-    the floor and the first the rest, or None if it does not exist. Backwards along the order, user
-    k needs q_k = (2^r - 1)(S_{k+1} + 1/gamma_k) (its interference is the later users' tail sum
-    S_{k+1}); the first user's extra power interferes with no one. A vertex of ``perm``'s floor
-    polytope when it exists (q nonincreasing along the order, sum 1)."""
+    """The split of ``perm``'s floor polytope that gives every user but the first exactly the floor
+    and the first the rest (docs/model.md, P3 past 3 users).
+
+    Backwards along the order, user k needs q_k = (2^r - 1)(S_{k+1} + 1/gamma_k) (its rate, eq. (7)
+    with SIC in ``perm``, sees the later users' tail sum S_{k+1} as interference); the first user's
+    extra power interferes with no one. A vertex of the polytope when it exists.
+
+    Parameters
+    ----------
+    gam : ndarray, shape (N,)
+        SNRs at full power.
+    r_min : float
+        The floor (bit/s/Hz).
+    perm : int ndarray, shape (N,)
+        The decoding order.
+
+    Returns
+    -------
+    (float, ndarray of shape (N,)) or None
+        Sum rate (nats) and power fractions, or None where the floor or C9 (q nonincreasing along
+        the order) cannot hold this way.
+    """
     f = 2.0**r_min - 1.0
     g = gam[perm]
     q_o = np.zeros(g.size)
@@ -559,10 +566,18 @@ def _min_power_point(gam: np.ndarray, r_min: float, perm: np.ndarray):
 
 
 def _swap_search(gam: np.ndarray, r_min: float):
-    """The floor start past :data:`FLOOR_ORDERS_EXHAUSTIVE_N` users, polynomial in N: from the
-    descending- and the ascending-gain order, move to the best order one adjacent swap away while
-    that beats the incumbent beyond the tie band, each order worth its :func:`_min_power_point`
-    (-inf where there is none); N - 1 orders per move, O(N) each."""
+    """The floor start past :data:`FLOOR_ORDERS_EXHAUSTIVE_N` users, polynomial in N.
+
+    From the descending- and from the ascending-gain order: scan the N - 1 adjacent swaps in turn,
+    taking each that beats the current order beyond the tie band (first improvement), until a scan
+    takes none; each order is worth its :func:`_min_power_point` (-inf where there is none), O(N).
+    The better of the two ends wins (ties: the descending start's).
+
+    Returns
+    -------
+    (order, q) or None
+        As :func:`_floor_start`.
+    """
     seen: dict[bytes, tuple] = {}
 
     def value(perm):

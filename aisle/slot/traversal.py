@@ -22,11 +22,11 @@ import numpy as np
 
 from ..config import Scenario
 from ..config.scenario import AUTO_EXHAUSTIVE_MAX
-from ..model.associations import all_associations, associations, best_index
+from ..model.associations import all_associations, best_index
 from ..model.decide import better
 from .run import run_slot
 
-__all__ = ["traverse", "local_traverse", "Traversal", "search_kind", "coordinate_ascent", "Ascent", "single_irs_starts"]
+__all__ = ["traverse", "Traversal", "search_kind", "coordinate_ascent", "Ascent", "single_irs_starts"]
 
 
 def search_kind(scenario: Scenario) -> str:
@@ -172,27 +172,3 @@ def traverse(scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray 
     records = [run_slot(scenario, uav_xyz, prev_velocity, a, **slot_kwargs) for a in assocs]
     best = best_index([r.ee for r in records], [r.min_rate_met for r in records])
     return Traversal(best=best, assocs=assocs, records=records)
-
-
-def local_traverse(
-    scenario: Scenario, uav_xyz: np.ndarray, prev_velocity: np.ndarray | None, last_assoc=None, **slot_kwargs
-) -> tuple[Ascent, dict]:
-    """The local expert step at one state, without an environment: :func:`coordinate_ascent` from
-    ``last_assoc`` (if given) and the single-IRS starts, each candidate through
-    :func:`aisle.slot.run.run_slot`. Returns the ascent and the records it computed (by association
-    index)."""
-    index = associations(scenario).index
-    records: dict[int, object] = {}
-
-    def evaluate(cands):
-        out = []
-        for a in cands:
-            rec = run_slot(scenario, uav_xyz, prev_velocity, a, **slot_kwargs)
-            records[index(a)] = rec
-            out.append((rec.ee, rec.min_rate_met))
-        return out
-
-    starts = single_irs_starts(scenario.n_users, scenario.n_irs)
-    if last_assoc is not None:
-        starts = np.vstack([np.asarray(last_assoc, dtype=int)[None, :], starts])
-    return coordinate_ascent(evaluate, scenario.n_irs, starts), records
