@@ -150,3 +150,23 @@ def test_continuous_association_is_the_argmax_of_the_summed_scores(scenario, n_i
         total = scores[np.arange(sc.n_users), assocs].sum(axis=1)
         want = int(np.flatnonzero(total == total.max())[0])
         assert env.continuous_association(action) == want
+
+
+def test_the_local_upper_bound_at_eight_users_and_four_irss_holds_c1_c11_and_recomputes(scenario):
+    """Issue 27's done-when at N = 8, S = 4 (65,536 associations, so ``auto`` is local): an
+    upper-bound episode passes the verifier, and each slot's EE is the model's at its position,
+    association, order and powers (:meth:`Episode.evaluate`, eqs. 12-16, all slots at once)."""
+    from aisle.experiments.scale import scale_scenario
+    from aisle.model.episode import Episode
+
+    sc = scale_scenario(scenario, 8, 4, 0).replace(slots=6)
+    env = UavEnv(sc, warm_start=True)
+    env.reset()
+    assert env.search == "local" and env.action_space.n == 4**8
+    for _ in range(sc.slots):
+        env.step(env.expert_action())
+    assert env.candidates_evaluated < 6 * 60  # polynomial: about 1 + S + N (S - 1) a slot, not 65,536
+    ep = Episode.from_records(sc.start_xyz, env.records)
+    assert ep.verify(sc).ok
+    again = Episode.evaluate(sc, ep.positions, ep.assoc, ep.order, ep.powers_w)
+    np.testing.assert_allclose(again.ee, ep.ee, rtol=1e-9)
