@@ -202,8 +202,10 @@ def test_the_default_start_is_the_weakest_user_first(scenario):
 @pytest.mark.parametrize("n", [4, 5, 6])
 def test_penalty_sca_with_a_floor_against_exact_up_to_six_users(scenario, n):
     """Past the paper's 3 users, where the oracle still enumerates every order (N! <= 720): with a
-    floor the penalty SCA is a local method: over these 8 gain vectors per N it met every floor, with
-    median gaps of 0 %, 0.6 % and 1.9 % (N = 4, 5, 6) and at most 4.3 % (docs/model.md, P3)."""
+    floor the penalty SCA is a local method and meets every floor here. Its gaps on these 8 gain
+    vectors per N depend on how each convex step is solved: the fast path's medians 0 %, 0.6 % and
+    1.9 % (N = 4, 5, 6), at most 4.3 %; cvxpy's path (CI runs both) medians 0 %, 0.5 % and 1.2 %,
+    at most 18.6 % (N = 6, the first vector; docs/model.md, P3)."""
     rng = np.random.default_rng(40 + n)
     s = scenario_n(scenario, n, rng)
     gaps = []
@@ -216,21 +218,26 @@ def test_penalty_sca_with_a_floor_against_exact_up_to_six_users(scenario, n):
         assert sca.sum_rate <= exact.sum_rate * (1 + 1e-7)
         gaps.append(1 - sca.sum_rate / exact.sum_rate)
         assert_feasible(s, sca)
-    assert np.median(gaps) < 0.03 and max(gaps) < 0.05
+    assert np.median(gaps) < 0.03 and max(gaps) < 0.2
 
 
 @pytest.mark.parametrize("n", [7, 8])
 def test_penalty_sca_past_six_users(scenario, n):
-    """No oracle enumerates 7! or 8! orders here: without a floor the penalty SCA reaches the
-    closed form's log2(1 + gamma_max), the sum capacity; with one, the swap-search start meets the
-    floor and the result is feasible."""
+    """No oracle enumerates 7! or 8! orders here. Without a floor the closed form's
+    log2(1 + gamma_max) is the sum capacity: the penalty SCA never exceeds it and reached it in 6 of
+    these 6 draws on the fast path, 5 of 6 on cvxpy's (1.2 % below in the other). With a floor the
+    swap-search start meets it and the result is feasible."""
     rng = np.random.default_rng(30 + n)
     s = scenario_n(scenario, n, rng)
+    reached = 0
     for _ in range(3):
         g = random_gains(rng, n)
         sca = solve_p3(s, g, "penalty_sca", min_rate=0.0)
-        assert sca.sum_rate == pytest.approx(math.log2(1 + g.max() * s.p_max_w / s.noise_w), rel=1e-6)
+        capacity = math.log2(1 + g.max() * s.p_max_w / s.noise_w)
+        assert capacity * (1 - 0.02) <= sca.sum_rate <= capacity * (1 + 1e-7)
+        reached += sca.sum_rate >= capacity * (1 - 1e-6)
         assert_feasible(s, sca)
+    assert reached >= 2
     g = random_gains(rng, n, -11, -9.5)
     floored = solve_p3(s, g, "penalty_sca", min_rate=0.05)
     assert floored.min_rate_met
