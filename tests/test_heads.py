@@ -13,7 +13,7 @@ from aisle.config.learning import DQNConfig, IQConfig
 from aisle.learning.agents import DQN, IQLearn, iq_loss, td_loss
 from aisle.learning.env import UavEnv, move_set
 from aisle.learning.heads import Heads
-from tests.test_learning_core import _captured_gradients
+from tests.test_learning_core import _captured_gradients, _captured_update
 
 SIZES = (2, 3, 4)
 
@@ -148,18 +148,9 @@ def test_factored_iq_learn_is_the_joint_iq_loss(loss, target):
     is_expert = torch.tensor([True] * 4 + [False] * 4)
     want, _ = iq_loss(JointNet(net, (2, 3)), tgt, batch, is_expert, 0.9, 0.1, 0.5, loss, torch.tensor([[0.37]]))
     want.backward()
-    seen = {}
-    group = agent._solo_group()
-    real = group.apply
-
-    def capture(grads, grad_clip=None):
-        seen["grads"] = [g[0].clone() for g in grads]
-        real(grads, grad_clip)
-
-    group.apply = capture
-    info = agent.update(np.random.default_rng(3))
+    grads, info = _captured_update(agent, np.random.default_rng(3))
     assert info["loss"] == pytest.approx(float(want.detach()), rel=1e-5)
-    for g, p in zip(seen["grads"], net.parameters(), strict=True):
+    for g, p in zip(grads, net.parameters(), strict=True):
         np.testing.assert_allclose(g.numpy(), p.grad.numpy(), rtol=1e-4, atol=1e-6)
 
 

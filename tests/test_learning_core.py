@@ -358,8 +358,8 @@ def test_adam_is_torchs_adam(steps, fused):
     )  # it moved
 
 
-def _captured_gradients(agent, rng):
-    """The gradients an update hands the optimiser (computed by hand), and the batch it drew."""
+def _captured_update(agent, rng):
+    """The gradients an update hands the optimiser (computed by hand), and what the update returns."""
     seen = {}
     group = agent._solo_group()
     real = group.apply
@@ -369,8 +369,13 @@ def _captured_gradients(agent, rng):
         real(grads, grad_clip)
 
     group.apply = capture
-    agent.update(rng)
-    return seen["grads"]
+    info = agent.update(rng)
+    return seen["grads"], info
+
+
+def _captured_gradients(agent, rng):
+    """The gradients an update hands the optimiser (computed by hand)."""
+    return _captured_update(agent, rng)[0]
 
 
 @pytest.mark.parametrize(

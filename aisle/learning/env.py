@@ -447,12 +447,9 @@ class UavEnv(gym.Env):
             recs = self.records_of(picks)
             return picks[best_index([r.ee for r in recs], [r.min_rate_met for r in recs])]
         m = 0 if move is None else move
-        if self.search == "exhaustive":
-            if move is None:
-                recs = self.all_records()
-                self.candidates_evaluated += len(recs)
-                return best_index([r.ee for r in recs], [r.min_rate_met for r in recs])
-            actions = [k * self.n_moves + move for k in range(len(self.assocs))]
+        if self.search == "exhaustive":  # every action, or every association with the move
+            n = int(self.action_space.n)
+            actions = list(range(n)) if move is None else list(range(move, n, self.n_moves))
             recs = self.records_of(actions)
             self.candidates_evaluated += len(recs)
             return actions[best_index([r.ee for r in recs], [r.min_rate_met for r in recs])]

@@ -33,6 +33,7 @@ __all__ = [
     "argmax_tied",
     "argmin_tied",
     "better",
+    "better_met",
     "ascending",
     "step_outcome",
 ]
@@ -91,6 +92,14 @@ def better(a: float, b: float, rtol: float = TIE_RTOL) -> bool:
     if not np.isfinite(b):
         return bool(b < a)
     return bool(a > b + _band(a, b, rtol, 0.0))
+
+
+def better_met(key: tuple, incumbent: tuple) -> bool:
+    """Whether a candidate (meets the rate floor, value) beats the incumbent: meeting the floor
+    first, then the value beyond the tie band (:func:`better`; ties: the incumbent)."""
+    if key[0] != incumbent[0]:
+        return bool(key[0])
+    return better(key[1], incumbent[1])
 
 
 def ascending(values, rtol: float = TIE_RTOL, atol: float = 0.0) -> np.ndarray:

@@ -29,7 +29,7 @@ import cvxpy as cp
 import numpy as np
 
 from ..config import Scenario
-from ..model.decide import STEP_RTOL, TIE_RTOL, UP, argmax_tied, ascending, better, step_outcome
+from ..model.decide import STEP_RTOL, TIE_RTOL, UP, argmax_tied, ascending, better, better_met, step_outcome
 from ..model.noma import LN2, later_power, order_by_gain, order_to_w, rates
 from ..solvers.compiled import CompiledConic, SolveStats, solve
 
@@ -120,14 +120,6 @@ def project_to_order(q: np.ndarray, order: np.ndarray) -> np.ndarray:
 
 def _sum_rate_nats(gam: np.ndarray, q: np.ndarray, order: np.ndarray) -> float:
     return float(rates(gam, q, order, 1.0).sum() * LN2)
-
-
-def _beats(key: tuple, incumbent: tuple) -> bool:
-    """Whether a candidate (meets the floor, sum rate) beats the incumbent: meeting the floor
-    first, then the sum rate beyond the tie band (ties: the incumbent, the earlier one)."""
-    if key[0] != incumbent[0]:
-        return bool(key[0])
-    return better(key[1], incumbent[1])
 
 
 def _meets_min_rate(gam, q, order, r_min, slack=1e-7) -> bool:
@@ -441,7 +433,7 @@ def solve_p3(
             perm = np.array(perm)
             q_k, met_k, _ = _fixed_order(gam, perm, r_min, stats, solver_mode)
             key = (met_k, _sum_rate_nats(gam, q_k, perm))
-            if best is None or _beats(key, best[0]):
+            if best is None or better_met(key, best[0]):
                 best = (key, perm, q_k)
         (met, _), order, q = best
     elif method in ("penalty_sca", "optimal"):
@@ -464,7 +456,7 @@ def solve_p3(
         # the floor where the result does not, or beats it beyond the tie band
         result = (_meets_min_rate(gam, q, order, r_min), _sum_rate_nats(gam, q, order))
         start = (_meets_min_rate(gam, q0, order0, r_min), _sum_rate_nats(gam, q0, order0))
-        order, q, met = (order0, q0, start[0]) if _beats(start, result) else (order, q, result[0])
+        order, q, met = (order0, q0, start[0]) if better_met(start, result) else (order, q, result[0])
     else:
         raise ValueError(f"method: unknown P3 method {method!r}; choose optimal, penalty_sca, fixed_order or exact")
     r = rates(gam, q, order, 1.0)

@@ -23,7 +23,7 @@ import numpy as np
 from ..config import Scenario
 from ..config.scenario import AUTO_EXHAUSTIVE_MAX
 from ..model.associations import all_associations, best_index
-from ..model.decide import better
+from ..model.decide import better_met
 from .run import run_slot
 
 __all__ = ["traverse", "Traversal", "search_kind", "coordinate_ascent", "Ascent", "single_irs_starts"]
@@ -68,13 +68,6 @@ class Ascent:
     passes: int
 
 
-def _beats(cand: tuple[float, bool], inc: tuple[float, bool]) -> bool:
-    """Whether candidate (ee, met) beats the incumbent: the floor first, then the EE beyond the tie band."""
-    if cand[1] != inc[1]:
-        return bool(cand[1])
-    return better(cand[0], inc[0])
-
-
 def coordinate_ascent(
     evaluate: Callable[[np.ndarray], list[tuple[float, bool]]],
     n_irs: int,
@@ -101,13 +94,11 @@ def coordinate_ascent(
     seen: dict[bytes, tuple[float, bool]] = {}
 
     def values(cands: np.ndarray) -> list[tuple[float, bool]]:
-        todo, keys = [], [c.tobytes() for c in cands]
-        for c, k in zip(cands, keys, strict=True):
-            if k not in seen and all(k != t.tobytes() for t in todo):
-                todo.append(c)
+        keys = [c.tobytes() for c in cands]
+        todo = {k: c for k, c in zip(keys, cands, strict=True) if k not in seen}  # new ones, each once
         if todo:
-            for c, v in zip(todo, evaluate(np.array(todo)), strict=True):
-                seen[c.tobytes()] = (float(v[0]), bool(v[1]))
+            for k, v in zip(todo, evaluate(np.array(list(todo.values()))), strict=True):
+                seen[k] = (float(v[0]), bool(v[1]))
         return [seen[k] for k in keys]
 
     def pick(cands: np.ndarray) -> tuple[np.ndarray, tuple[float, bool]]:
@@ -129,7 +120,7 @@ def coordinate_ascent(
             cands = np.repeat(cur[None, :], len(others), axis=0)
             cands[:, i] = others
             best, best_v = pick(cands)
-            if _beats(best_v, cur_v):
+            if better_met(best_v[::-1], cur_v[::-1]):  # compared as (met, ee)
                 cur, cur_v, moved = best, best_v, True
     return Ascent(assoc=cur, ee=cur_v[0], met=cur_v[1], evaluated=len(seen), passes=passes)
 
