@@ -860,6 +860,155 @@ stages:
     metrics:
     - figures/calibration.json:
         cache: false
+  scale_expert:
+    cmd: aisle experiments expert --profile paper --study scale --out results/paper/scale_expert --quiet
+    deps: *id001
+    params:
+    - scenario
+    - channel
+    - energy
+    - noma
+    - metrics
+    - traversal
+    - learning
+    - planning
+    - experiments
+    - figures.scale
+    outs:
+    - results/paper/scale_expert:
+        persist: true
+  scale_runs:
+    cmd: aisle experiments runs --profile paper --study scale --expert results/paper/scale_expert --out results/paper/scale
+      --quiet
+    deps:
+    - results/paper/scale_expert
+    - aisle/__init__.py
+    - aisle/cli.py
+    - aisle/config
+    - aisle/experiments
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning
+    - aisle/model
+    - aisle/numeric.py
+    - aisle/planning
+    - aisle/results.py
+    - aisle/schemes.py
+    - aisle/slot
+    - aisle/solvers
+    - aisle/sources.py
+    params:
+    - scenario
+    - channel
+    - energy
+    - noma
+    - metrics
+    - traversal
+    - learning
+    - planning
+    - experiments
+    - figures.scale
+    outs:
+    - results/paper/scale:
+        persist: true
+  scale.as-printed:
+    cmd: python -m aisle.experiments.notebook scale results/paper/notebooks/scale.as-printed.ipynb -p params_path ../params.yaml
+      -p profile paper -p reading as-printed -p runs_dir ../results/paper/scale -p out_dir ../figures/as-printed
+    deps:
+    - notebooks/scale.py
+    - aisle/__init__.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning
+    - aisle/model
+    - aisle/numeric.py
+    - aisle/results.py
+    - aisle/slot
+    - aisle/solvers
+    - aisle/sources.py
+    - results/paper/scale
+    params:
+    - scenario
+    - channel
+    - energy
+    - noma
+    - metrics
+    - traversal
+    - learning
+    - planning
+    - experiments.profiles
+    - experiments.readings.as-printed
+    - figures.scale
+    outs:
+    - figures/as-printed/scale.png:
+        cache: false
+    - figures/as-printed/scale.pdf:
+        cache: false
+    - figures/as-printed/scale.csv:
+        cache: false
+    - figures/as-printed/scale_gap.csv:
+        cache: false
+    - figures/as-printed/scale_cost.csv:
+        cache: false
+    - figures/as-printed/scale_growth.csv:
+        cache: false
+    - figures/as-printed/scale_claims.csv:
+        cache: false
+    metrics:
+    - figures/as-printed/scale.json:
+        cache: false
+  scale.free-space:
+    cmd: python -m aisle.experiments.notebook scale results/paper/notebooks/scale.free-space.ipynb -p params_path ../params.yaml
+      -p profile paper -p reading free-space -p runs_dir ../results/paper/scale -p out_dir ../figures/free-space
+    deps:
+    - notebooks/scale.py
+    - aisle/__init__.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning
+    - aisle/model
+    - aisle/numeric.py
+    - aisle/results.py
+    - aisle/slot
+    - aisle/solvers
+    - aisle/sources.py
+    - results/paper/scale
+    params:
+    - scenario
+    - channel
+    - energy
+    - noma
+    - metrics
+    - traversal
+    - learning
+    - planning
+    - experiments.profiles
+    - experiments.readings.free-space
+    - figures.scale
+    outs:
+    - figures/free-space/scale.png:
+        cache: false
+    - figures/free-space/scale.pdf:
+        cache: false
+    - figures/free-space/scale.csv:
+        cache: false
+    - figures/free-space/scale_gap.csv:
+        cache: false
+    - figures/free-space/scale_cost.csv:
+        cache: false
+    - figures/free-space/scale_growth.csv:
+        cache: false
+    - figures/free-space/scale_claims.csv:
+        cache: false
+    metrics:
+    - figures/free-space/scale.json:
+        cache: false
   claims:
     cmd: python -m aisle.experiments.notebook claims results/paper/notebooks/claims.ipynb -p params_path ../params.yaml -p
       profile paper -p out_dir ../figures
@@ -917,6 +1066,12 @@ stages:
     - figures/free-space/layouts.json
     - figures/free-space/settling.csv
     - figures/free-space/settling.json
+    - figures/as-printed/scale.csv
+    - figures/as-printed/scale.json
+    - figures/as-printed/scale_claims.csv
+    - figures/free-space/scale.csv
+    - figures/free-space/scale.json
+    - figures/free-space/scale_claims.csv
     params:
     - experiments.readings
     outs:
@@ -965,3 +1120,5 @@ plots:
 - figures/free-space/layouts.png
 - figures/free-space/settling.png
 - figures/calibration.png
+- figures/as-printed/scale.png
+- figures/free-space/scale.png

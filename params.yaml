@@ -201,6 +201,17 @@ figures:                        # one section per figure: the schemes drawn, and
       trap_elements: [50, 100, 250]
       seeds: [0]
 
+  scale:                        # beyond the paper (issue 27; aisle/experiments/scale.py): N users x S IRSs (the documented
+    schemes: [aisle, upper_bound, planned, fsd, random]   # sites of S; traversal.search auto, learning.heads auto), each
+    paper:                      #   size over users_seeds layouts; a run store of its own (results/<profile>/scale/)
+      sizes: [[3, 2], [3, 3], [3, 4], [4, 2], [4, 3], [4, 4], [6, 2], [6, 3], [6, 4], [8, 2], [8, 3], [8, 4]]
+      users_seeds: [1, 2, 3]
+      seeds: [0]
+    quick:
+      sizes: [[3, 2], [8, 4]]
+      users_seeds: [1]
+      seeds: [0]
+
   tuning:                       # the tuning search (issue 25; aisle/experiments/tuning.py): `make tune`, tuning/dvc.yaml,
     reading: free-space         #   never part of `dvc repro`; every configuration at learning.episodes on the tuning
     search:                     #   layouts, scored by the greedy evaluation; the rule (fixed before the search ran): the

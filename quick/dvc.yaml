@@ -802,6 +802,159 @@ stages:
     - figures/quick/calibration.json:
         cache: false
     wdir: ..
+  scale_expert:
+    cmd: aisle experiments expert --profile quick --study scale --out results/quick/scale_expert --quiet
+    deps: *id001
+    params:
+    - scenario
+    - channel
+    - energy
+    - noma
+    - metrics
+    - traversal
+    - learning
+    - planning
+    - experiments
+    - figures.scale
+    outs:
+    - results/quick/scale_expert:
+        persist: true
+    wdir: ..
+  scale_runs:
+    cmd: aisle experiments runs --profile quick --study scale --expert results/quick/scale_expert --out results/quick/scale
+      --quiet
+    deps:
+    - results/quick/scale_expert
+    - aisle/__init__.py
+    - aisle/cli.py
+    - aisle/config
+    - aisle/experiments
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning
+    - aisle/model
+    - aisle/numeric.py
+    - aisle/planning
+    - aisle/results.py
+    - aisle/schemes.py
+    - aisle/slot
+    - aisle/solvers
+    - aisle/sources.py
+    params:
+    - scenario
+    - channel
+    - energy
+    - noma
+    - metrics
+    - traversal
+    - learning
+    - planning
+    - experiments
+    - figures.scale
+    outs:
+    - results/quick/scale:
+        persist: true
+    wdir: ..
+  scale.as-printed:
+    cmd: python -m aisle.experiments.notebook scale results/quick/notebooks/scale.as-printed.ipynb -p params_path ../params.yaml
+      -p profile quick -p reading as-printed -p runs_dir ../results/quick/scale -p out_dir ../figures/quick/as-printed
+    deps:
+    - notebooks/scale.py
+    - aisle/__init__.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning
+    - aisle/model
+    - aisle/numeric.py
+    - aisle/results.py
+    - aisle/slot
+    - aisle/solvers
+    - aisle/sources.py
+    - results/quick/scale
+    params:
+    - scenario
+    - channel
+    - energy
+    - noma
+    - metrics
+    - traversal
+    - learning
+    - planning
+    - experiments.profiles
+    - experiments.readings.as-printed
+    - figures.scale
+    outs:
+    - figures/quick/as-printed/scale.png:
+        cache: false
+    - figures/quick/as-printed/scale.pdf:
+        cache: false
+    - figures/quick/as-printed/scale.csv:
+        cache: false
+    - figures/quick/as-printed/scale_gap.csv:
+        cache: false
+    - figures/quick/as-printed/scale_cost.csv:
+        cache: false
+    - figures/quick/as-printed/scale_growth.csv:
+        cache: false
+    - figures/quick/as-printed/scale_claims.csv:
+        cache: false
+    metrics:
+    - figures/quick/as-printed/scale.json:
+        cache: false
+    wdir: ..
+  scale.free-space:
+    cmd: python -m aisle.experiments.notebook scale results/quick/notebooks/scale.free-space.ipynb -p params_path ../params.yaml
+      -p profile quick -p reading free-space -p runs_dir ../results/quick/scale -p out_dir ../figures/quick/free-space
+    deps:
+    - notebooks/scale.py
+    - aisle/__init__.py
+    - aisle/analysis
+    - aisle/config
+    - aisle/experiments
+    - aisle/files.py
+    - aisle/identity.py
+    - aisle/learning
+    - aisle/model
+    - aisle/numeric.py
+    - aisle/results.py
+    - aisle/slot
+    - aisle/solvers
+    - aisle/sources.py
+    - results/quick/scale
+    params:
+    - scenario
+    - channel
+    - energy
+    - noma
+    - metrics
+    - traversal
+    - learning
+    - planning
+    - experiments.profiles
+    - experiments.readings.free-space
+    - figures.scale
+    outs:
+    - figures/quick/free-space/scale.png:
+        cache: false
+    - figures/quick/free-space/scale.pdf:
+        cache: false
+    - figures/quick/free-space/scale.csv:
+        cache: false
+    - figures/quick/free-space/scale_gap.csv:
+        cache: false
+    - figures/quick/free-space/scale_cost.csv:
+        cache: false
+    - figures/quick/free-space/scale_growth.csv:
+        cache: false
+    - figures/quick/free-space/scale_claims.csv:
+        cache: false
+    metrics:
+    - figures/quick/free-space/scale.json:
+        cache: false
+    wdir: ..
   claims:
     cmd: python -m aisle.experiments.notebook claims results/quick/notebooks/claims.ipynb -p params_path ../params.yaml -p
       profile quick -p out_dir ../figures/quick
@@ -859,6 +1012,12 @@ stages:
     - figures/quick/free-space/layouts.json
     - figures/quick/free-space/settling.csv
     - figures/quick/free-space/settling.json
+    - figures/quick/as-printed/scale.csv
+    - figures/quick/as-printed/scale.json
+    - figures/quick/as-printed/scale_claims.csv
+    - figures/quick/free-space/scale.csv
+    - figures/quick/free-space/scale.json
+    - figures/quick/free-space/scale_claims.csv
     params:
     - experiments.readings
     outs:
@@ -905,3 +1064,5 @@ plots:
 - ../figures/quick/free-space/layouts.png
 - ../figures/quick/free-space/settling.png
 - ../figures/quick/calibration.png
+- ../figures/quick/as-printed/scale.png
+- ../figures/quick/free-space/scale.png

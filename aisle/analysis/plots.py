@@ -21,6 +21,7 @@ __all__ = [
     "near_field_figure",
     "layouts_figure",
     "settling_figure",
+    "scale_figure",
 ]
 
 
@@ -780,4 +781,103 @@ def tuning_figure(runs, table):
         ax.set(title=short_label(scheme), ylabel="total EE, greedy evaluation (bit/J/Hz)" if ax is axes[0, 0] else None)
         ax.grid(alpha=0.3, axis="y")
     fig.suptitle("Tuning search: each configuration's mean (bar; filled: the winner) and its runs (dots)", fontsize=10)
+    return fig
+
+
+def scale_figure(df, gap, cost, growth):
+    """Beyond the paper's 3 users and 2 IRSs: (a) each scheme's total EE per size [N, S] (its mean
+    over the layouts, a point per layout), (b) its ratio to the upper bound's at the same layout,
+    (c) the local search's gap to the exhaustive one per slot where S^N allowed both (the worst
+    marked), (d) what an expert slot and a training cost against N·S (counts), with the fitted
+    growth a · (N·S)^b of the local search's cells. ``df``, ``gap``, ``cost``, ``growth`` as
+    :mod:`aisle.experiments.scale` returns them."""
+    import matplotlib.pyplot as plt
+
+    sizes = list(dict.fromkeys(zip(df.n_users, df.n_irs, strict=True)))
+    where = {sz: k for k, sz in enumerate(sizes)}
+    ticks = [f"N={n}\nS={s}" for n, s in sizes]
+    fig, axes = plt.subplots(2, 2, figsize=(13, 8.6), constrained_layout=True)
+    (a, b), (c, d) = axes
+    for scheme in dict.fromkeys(df.scheme):
+        st = scheme_style(scheme)
+        g = df[df.scheme == scheme]
+        xs = np.array([where[(n, s)] for n, s in zip(g.n_users, g.n_irs, strict=True)])
+        for ax, col in ((a, "total_ee"), (b, "vs_upper_bound")):
+            ax.plot(xs, g[col], ls="none", marker=st["marker"], color=st["color"], alpha=0.35, ms=4)
+            mean = g.assign(k=xs).groupby("k")[col].mean()
+            ax.plot(mean.index, mean.values, **st)
+    for ax in (a, b):
+        ax.set_xticks(range(len(sizes)), ticks, fontsize=8)
+        ax.grid(alpha=0.3)
+    layouts = df.users_seed.nunique()
+    a.set(
+        ylabel="total EE (bit/J/Hz)",
+        title=f"(a) total EE per size (line: mean over {layouts} layout{'s' if layouts != 1 else ''})",
+    )
+    a.legend(fontsize=8)
+    b.axhline(1.0, color="0.4", lw=0.8, ls="--")
+    b.set(ylabel="total EE / the upper bound's (same layout)", title="(b) against the upper bound")
+    if len(gap):
+        gsz = list(dict.fromkeys(zip(gap.n_users, gap.n_irs, strict=True)))
+        for k, (n, s) in enumerate(gsz):
+            g = gap[(gap.n_users == n) & (gap.n_irs == s)]
+            jitter = (g.users_seed.rank(method="dense").values - 1) * 0.08
+            c.plot(k + jitter - 0.08, 100 * g.gap, ls="none", marker="o", color="tab:blue", alpha=0.5, ms=4)
+            c.plot([k - 0.3, k + 0.3], [100 * g.gap.max()] * 2, color="k", lw=1.5)
+            c.text(k, 100 * g.gap.max(), f"{100 * g.same.mean():.0f} % same", ha="center", va="bottom", fontsize=7)
+        c.set_xticks(range(len(gsz)), [f"N={n}\nS={s}\n({s**n})" for n, s in gsz], fontsize=8)
+        c.set_xlim(-0.6, len(gsz) - 0.4)
+        top = max(1.0, 1.25 * 100 * float(gap.gap.max()))
+        c.set_ylim(-0.05 * top, top)
+    c.grid(alpha=0.3, axis="y")
+    c.set(
+        ylabel="1 - EE(local) / EE(exhaustive) (%)",
+        title="(c) the local search's gap per slot (bar: worst; S^N in brackets)",
+    )
+    series = (
+        ("evaluated_per_slot", "associations evaluated / expert slot", "tab:blue", "o"),
+        ("p2_solves_per_slot", "P2 solves / expert slot", "tab:green", "s"),
+        ("p3_solves_per_slot", "P3 solves / expert slot", "tab:purple", "^"),
+        ("training_slot_evaluations", "slot evaluations / training", "tab:red", "D"),
+    )
+    means = cost.groupby(["n_users", "n_irs", "search"], sort=True)[["ns", *[s[0] for s in series]]].mean()
+    means = means.reset_index()
+    for col, label, color, marker in series:
+        if not (means[col] > 0).any():  # nothing to draw on a log axis (P3 in closed form: no solves)
+            d.plot([], [], ls="none", marker=marker, color=color, mfc="none", label=f"{label}: none")
+            continue
+        for search, filled in (("local", True), ("exhaustive", False)):
+            m = means[means.search == search]
+            if len(m):
+                d.plot(
+                    m.ns,
+                    m[col],
+                    ls="none",
+                    marker=marker,
+                    color=color,
+                    mfc=color if filled else "none",
+                    label=label if filled or not (means.search == "local").any() else "_",
+                )
+        fit = growth[(growth.search == "local") & (growth.cost == col)]
+        if len(fit) and np.isfinite(fit.b.iloc[0]):
+            ns = np.linspace(means.ns.min(), means.ns.max(), 50)
+            d.plot(ns, fit.a.iloc[0] * ns ** fit.b.iloc[0], color=color, lw=0.9, ls="--")
+            d.text(
+                ns[-1],
+                fit.a.iloc[0] * ns[-1] ** fit.b.iloc[0],
+                f" ∝ (N·S)^{fit.b.iloc[0]:.2f}",
+                fontsize=7,
+                color=color,
+            )
+    d.set_xscale("log")
+    d.set_yscale("log")
+    d.set_xticks(sorted(set(means.ns)), [f"{v:g}" for v in sorted(set(means.ns))])
+    d.minorticks_off()
+    d.grid(alpha=0.3, which="both")
+    d.legend(fontsize=7, loc="upper left")
+    d.set(
+        xlabel="N·S",
+        ylabel="count",
+        title="(d) cost (filled: local search, hollow: exhaustive; dashed: fitted growth)",
+    )
     return fig

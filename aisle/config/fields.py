@@ -27,6 +27,7 @@ __all__ = [
     "Point",
     "Points",
     "Integers",
+    "IntegerPairs",
     "Numbers",
     "Names",
     "AnyMapping",
@@ -176,6 +177,25 @@ class Integers(Kind):
         if not (isinstance(x, list) and x and all(is_int(v) and v >= self.min for v in x)):
             raise ParamError(key, f"must be a non-empty list of integers >= {self.min} (got {x!r})")
         return tuple(int(v) for v in x)
+
+
+class IntegerPairs(Kind):
+    """A non-empty list of distinct pairs [a, b] of integers >= 1, as a tuple of tuples (the scale
+    study's sizes [N, S])."""
+
+    def __call__(self, key, x):
+        ok = (
+            isinstance(x, list)
+            and len(x) > 0
+            and all(isinstance(p, list) and len(p) == 2 and all(is_int(v) and v >= 1 for v in p) for p in x)
+        )
+        if not ok:
+            raise ParamError(key, f"must be a non-empty list of [a, b] pairs of integers >= 1 (got {x!r})")
+        pairs = tuple((int(p[0]), int(p[1])) for p in x)
+        twice = sorted({p for p in pairs if pairs.count(p) > 1})
+        if twice:
+            raise ParamError(key, f"lists {[list(p) for p in twice]} more than once")
+        return pairs
 
 
 class Numbers(Kind):

@@ -485,6 +485,20 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
                 "trainings (one training seed); the test of each claim and its tolerance are in "
                 "aisle/experiments/layouts.py. A claim that holds in every layout of a few has a wide interval.",
             )
+    # beyond the paper's sizes (the scale figure): AISLE against the upper bound at each N x S
+    if (d / "scale_claims.csv").is_file():
+        for r in pd.read_csv(d / "scale_claims.csv").itertuples():
+            add(
+                f"{r.claim} (beyond the paper)",
+                "scale",
+                "-",
+                f"{r.holds} of {r.layouts} layouts (worst {100 * (1 - r.worst):.1f} % below, median "
+                f"{100 * (1 - r.median):.1f} %)",
+                "The scale study (figures.scale): N users drawn from each users seed, the documented sites of S "
+                "IRSs, the expert's association searched locally past S^N = 64 and the agents' heads factored "
+                "there; AISLE's total EE over the upper bound's at the same layout (seeds averaged), within "
+                "the tolerance fixed before the run (aisle/experiments/scale.py, WITHIN).",
+            )
     return pd.DataFrame(rows)
 
 

@@ -71,6 +71,9 @@ def metrics_tables(figures_dir: str | Path, readings: list[str]) -> dict[str, pd
                 ).T
             ),
         ),
+        "scale: total EE / the upper bound's, by size (mean over layouts)": block(
+            "scale", lambda d: pd.DataFrame(d["vs_upper_bound"]).T
+        ),
     }
     out.update({k: v for k, v in tables.items() if v is not None})
     cal = _read(root / "calibration.json")

@@ -30,7 +30,7 @@ from pathlib import Path
 import yaml
 
 from ..sources import ROOT, dependency_files
-from .points import load, readings
+from .points import experiments_config, load, readings
 
 __all__ = [
     "FIGURE_NOTEBOOKS",
@@ -63,6 +63,8 @@ _TABLES = {
     "settling": ("settling_curves.csv",),
     "near_field": ("near_field_slots.csv",),
 }
+#: the scale figure's tables beside its own CSV (scale_<key>.csv)
+SCALE_TABLES = ("gap", "cost", "growth", "claims")
 #: the params section a figure stage depends on, where it is not ``figures.<name>``
 _FIGURE_PARAMS = {"fading": "notebooks.fading", "near_field": "figures.trajectories"}
 _MODEL_SECTIONS = ["scenario", "channel", "energy", "noma", "metrics", "traversal", "learning", "planning"]
@@ -177,7 +179,50 @@ def _figure_stages(profile: str) -> dict:
         + [{f"{root_dir}/calibration_trap.csv": {"cache": False}}],
         "metrics": [{f"{root_dir}/calibration.json": {"cache": False}}],
     }
+    # the scale study (beyond the paper's sizes): its own expert data and run store, and a figure per reading
+    scale_outs = []
+    if experiments_config(load(ROOT / "params.yaml")).scale is not None:
+        study = ["experiments", "figures.scale"]
+        stages["scale_expert"] = {
+            "cmd": f"aisle experiments expert --profile {profile} --study scale --out {res}/scale_expert --quiet",
+            "deps": run_deps,
+            "params": _MODEL_SECTIONS + study,
+            "outs": [{f"{res}/scale_expert": {"persist": True}}],
+        }
+        stages["scale_runs"] = {
+            "cmd": f"aisle experiments runs --profile {profile} --study scale --expert {res}/scale_expert"
+            f" --out {res}/scale --quiet",
+            "deps": [f"{res}/scale_expert"] + run_deps,
+            "params": _MODEL_SECTIONS + study,
+            "outs": [{f"{res}/scale": {"persist": True}}],
+        }
+        for reading in names:
+            fig_dir = f"{root_dir}/{reading}"
+            tables = [f"{fig_dir}/scale_{key}.csv" for key in SCALE_TABLES]
+            scale_outs += [f"{fig_dir}/scale.csv", f"{fig_dir}/scale.json", f"{fig_dir}/scale_claims.csv"]
+            stages[f"scale.{reading}"] = {
+                "cmd": _notebook_cmd(
+                    "scale",
+                    profile,
+                    {
+                        "params_path": "../params.yaml",
+                        "profile": profile,
+                        "reading": reading,
+                        "runs_dir": f"../{res}/scale",
+                        "out_dir": f"../{fig_dir}",
+                    },
+                    suffix=f".{reading}",
+                ),
+                # its gap and cost tables come from the model itself: every model section, not only the store
+                "deps": _notebook_deps("scale") + [f"{res}/scale"],
+                "params": _MODEL_SECTIONS
+                + ["experiments.profiles", f"experiments.readings.{reading}", "figures.scale"],
+                "outs": [{f"{fig_dir}/scale.{ext}": {"cache": False}} for ext in ("png", "pdf", "csv")]
+                + [{t: {"cache": False}} for t in tables],
+                "metrics": [{f"{fig_dir}/scale.json": {"cache": False}}],
+            }
     claim_inputs = [f"{root_dir}/{r}/{n}.{ext}" for r in names for n in FIGURE_NOTEBOOKS for ext in ("csv", "json")]
+    claim_inputs += scale_outs
     stages["claims"] = {
         "cmd": _notebook_cmd(
             "claims", profile, {"params_path": "../params.yaml", "profile": profile, "out_dir": f"../{root_dir}"}
@@ -356,6 +401,9 @@ CAPTIONS = {
     "fixed count every other figure uses: the episodes each needed and what settling changes.",
     "tuning": "The tuning search (make tune, not part of dvc repro): each learned scheme's configurations, their "
     "mean total EE over the tuning layouts and seeds, and the winner by the rule fixed before the search.",
+    "scale": "Beyond the paper's 3 users and 2 IRSs: each scheme's total EE and its ratio to the upper bound over "
+    "N users x S IRSs (several layouts a size), the local search's gap to the exhaustive one, and the cost per "
+    "expert slot and per training against N·S (counts, with the fitted growth).",
     "calibration": "The upper bound's claims over beta x sigma^2 x Z_min against the paper's numbers, the distance "
     "that picks the headline reading, and the trap (planned over greedy) over beta x elements.",
 }

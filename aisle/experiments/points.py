@@ -24,6 +24,9 @@ settling            ``learning.settle_window`` = 5 (or params.yaml's), ``learnin
 calibration         x = {beta, noise_dbm, z_min_m, elements, p_max_dbm}: each its parameter
 tuning              x = {config, order, users_seed}: the configuration's ``learning`` overrides
                     and ``scenario.users_seed`` (the tuning search, :class:`TuningSpec`)
+scale               x = [N, S, users_seed]: ``scenario.n_users = N``, ``scenario.irs_xyz_m`` =
+                    the documented sites of S IRSs (``IRS_SITES``), ``scenario.users_seed``
+                    (beyond the paper's 3 users and 2 IRSs, :class:`ScaleSpec`)
 ==================  =====================================================================
 
 A scheme's ``learning.tuned`` values (the tuning search's winners) apply before all of these,
@@ -34,7 +37,9 @@ learning section itself).
 Its grid is β x σ² x Z_min; in every cell the upper bound runs at each element count (at the first
 power) and at each other power (at the default elements); the trap scheme (``planned``) runs over
 β x ``trap_elements`` at the default σ² and Z_min. It has a run store of its own
-(``results/<profile>/calibration/``), so that it is made without the figures' runs.
+(``results/<profile>/calibration/``), so that it is made without the figures' runs. So has the
+scale study (``results/<profile>/scale/``, every reading), whose sizes change the scenario itself:
+its runs and their expert data are made, and timed, apart from the figures'.
 
 Runs are identified by what decides their numbers (:func:`keys`), not by how a figure asks for
 them: the default point of Figs. 4-9 is one run, and Fig. 8's and Fig. 9's trained agents are
@@ -49,7 +54,20 @@ from pathlib import Path
 from typing import Any
 
 from ..config import SCHEMES, Configs, ParamError, load_configs, load_params, tuned_overrides
-from ..config.fields import AnyMapping, Integer, Integers, Names, Numbers, Optional, Points, Section, Text, param
+from ..config.fields import (
+    AnyMapping,
+    Integer,
+    IntegerPairs,
+    Integers,
+    Names,
+    Numbers,
+    Optional,
+    Points,
+    Section,
+    Text,
+    param,
+)
+from ..config.scenario import IRS_SITES
 from ..identity import evaluation_key, training_key
 
 __all__ = [
@@ -68,7 +86,9 @@ __all__ = [
     "readings",
     "reading_overrides",
     "calibration_points",
+    "scale_points",
     "CALIBRATION",
+    "SCALE",
 ]
 
 PROFILES = ("paper", "quick")
@@ -162,8 +182,10 @@ class FigureSpec:
 CALIBRATION = "calibration"
 #: the tuning search's (not in FIGURES: one reading, its own store and pipeline)
 TUNING = "tuning"
+#: the scale study's (not in FIGURES: a store of its own; made under every reading)
+SCALE = "scale"
 #: the studies of :func:`all_points`
-STUDIES = ("figures", CALIBRATION, TUNING)
+STUDIES = ("figures", CALIBRATION, TUNING, SCALE)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -248,6 +270,40 @@ class TuningSpec(Section):
 
 
 @dataclasses.dataclass(frozen=True)
+class ScaleBlock(Section):
+    """One profile's runs of ``figures.scale``: the sizes [N, S], the users seeds (layouts) of
+    each size and the training seeds."""
+
+    sizes: tuple = param(IntegerPairs())
+    users_seeds: tuple = param(Integers(0))
+    seeds: tuple = param(Integers(0))
+
+    def check(self, key: str) -> None:
+        odd = [list(p) for p in self.sizes if p[1] not in IRS_SITES]
+        if odd:
+            raise ParamError(f"{key}.sizes", f"S must be one of {sorted(IRS_SITES)} (documented sites); got {odd}")
+        if len(set(self.users_seeds)) < len(self.users_seeds):
+            raise ParamError(f"{key}.users_seeds", f"lists a users seed more than once (got {list(self.users_seeds)})")
+
+
+@dataclasses.dataclass(frozen=True)
+class ScaleSpec(Section):
+    """``figures.scale``: the schemes over N users x S IRSs beyond the paper (issue 27;
+    :mod:`aisle.experiments.scale`)."""
+
+    schemes: tuple = param(Names())
+    paper: ScaleBlock = param(ScaleBlock)
+    quick: ScaleBlock = param(ScaleBlock)
+
+    def check(self, key: str) -> None:
+        for s in self.schemes:
+            if s not in SCHEMES:
+                raise ParamError(f"{key}.schemes", f"unknown scheme {s!r}; known: {sorted(SCHEMES)}")
+        if "upper_bound" not in self.schemes:  # every ratio of the figure is to it
+            raise ParamError(f"{key}.schemes", "must hold upper_bound (the figure's ratios are to it)")
+
+
+@dataclasses.dataclass(frozen=True)
 class ExperimentsConfig:
     """The validated ``experiments`` and ``figures`` sections."""
 
@@ -255,6 +311,7 @@ class ExperimentsConfig:
     figures: dict  # name -> FigureSpec
     calibration: CalibrationSpec
     tuning: TuningSpec | None  # None: no tuning search declared
+    scale: ScaleSpec | None = None  # None: no scale study declared
 
 
 def experiments_config(raw: dict) -> ExperimentsConfig:
@@ -264,8 +321,9 @@ def experiments_config(raw: dict) -> ExperimentsConfig:
     if not isinstance(figs, dict):
         raise ParamError("figures", "missing section")
     for name in figs:
-        if name not in FIGURES and name not in (CALIBRATION, TUNING):
-            raise ParamError(f"figures.{name}", f"unknown figure; known: {sorted([*FIGURES, CALIBRATION, TUNING])}")
+        if name not in FIGURES and name not in (CALIBRATION, TUNING, SCALE):
+            known = sorted([*FIGURES, CALIBRATION, TUNING, SCALE])
+            raise ParamError(f"figures.{name}", f"unknown figure; known: {known}")
     for name, ov in ex.readings.items():  # every override names a parameter and gives it a valid value
         try:
             load_configs(raw, ov)
@@ -283,11 +341,17 @@ def experiments_config(raw: dict) -> ExperimentsConfig:
                 except ParamError as err:
                     where = f"figures.{TUNING}.search.{scheme}.{name}.{err.key.removeprefix('learning.')}"
                     raise ParamError(where, err.rule) from None
+    scale = None
+    if figs.get(SCALE) is not None:
+        scale = ScaleSpec.parse(figs[SCALE], f"figures.{SCALE}")
+        if (raw.get("scenario") or {}).get("users_xyz_m") is not None:
+            raise ParamError(f"figures.{SCALE}", "scenario.users_xyz_m lists the users: users_seed draws none")
     return ExperimentsConfig(
         ex,
         {name: FigureSpec.parse(name, figs.get(name)) for name in FIGURES},
         CalibrationSpec.parse(figs.get(CALIBRATION), f"figures.{CALIBRATION}"),
         tuning,
+        scale,
     )
 
 
@@ -473,10 +537,36 @@ def tuning_points(raw: dict, profile: str) -> list[Point]:
     return out
 
 
+def scale_overrides(n_users: int, n_irs: int, users_seed: int) -> dict:
+    """What a scale point [N, S, users_seed] changes (the table in the module docstring)."""
+    return {
+        "scenario.n_users": int(n_users),
+        "scenario.irs_xyz_m": [[float(v) for v in site] for site in IRS_SITES[n_irs]],
+        "scenario.users_seed": int(users_seed),
+    }
+
+
+def scale_points(raw: dict, profile: str) -> list[Point]:
+    """The scale study's points: under every reading, each size [N, S] x users seed x scheme x
+    training seed (x = [N, S, users_seed])."""
+    spec = experiments_config(raw).scale
+    if spec is None:
+        raise ParamError(f"figures.{SCALE}", "missing section (the scale study)")
+    grid = getattr(spec, profile)
+    out = []
+    for reading in readings(raw):
+        for n, s in grid.sizes:
+            for users_seed in grid.users_seeds:
+                ov = tuple(sorted(scale_overrides(n, s, users_seed).items()))
+                x = [int(n), int(s), int(users_seed)]
+                out += [Point(SCALE, x, sch, int(seed), ov, reading) for sch in spec.schemes for seed in grid.seeds]
+    return out
+
+
 def all_points(raw: dict, profile: str, study: str = "figures") -> list[Point]:
     """Every figure's points under every reading, reading by reading in figure order
-    (``study="figures"``), the calibration study's (``study="calibration"``) or the tuning
-    search's (``study="tuning"``)."""
+    (``study="figures"``), the calibration study's (``study="calibration"``), the tuning
+    search's (``study="tuning"``) or the scale study's (``study="scale"``)."""
     experiments_config(raw)
     if profile not in PROFILES:
         raise ParamError("--profile", f"unknown profile {profile!r}; choose one of {list(PROFILES)}")
@@ -484,6 +574,8 @@ def all_points(raw: dict, profile: str, study: str = "figures") -> list[Point]:
         return calibration_points(raw, profile)
     if study == TUNING:
         return tuning_points(raw, profile)
+    if study == SCALE:
+        return scale_points(raw, profile)
     if study != "figures":
         raise ParamError("--study", f"unknown study {study!r}; choose one of {list(STUDIES)}")
     return [p for rd in readings(raw) for fig in FIGURES for p in figure_points(raw, profile, fig, rd)]

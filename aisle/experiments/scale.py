@@ -1,5 +1,5 @@
-"""Beyond the paper's 3 users and 2 IRSs (issue 27): scenarios of N users and S IRSs, and the local
-traversal's gap to the exhaustive one.
+"""Beyond the paper's 3 users and 2 IRSs (issue 27): scenarios of N users and S IRSs, the local
+traversal's gap to the exhaustive one, and the scale figure's tables.
 
 A scale scenario is the base scenario with N users drawn as the paper's are (uniform over the
 area, from ``users_seed``) and the documented IRS sites of :data:`aisle.config.scenario.IRS_SITES`.
@@ -8,17 +8,61 @@ the local search (:func:`aisle.slot.traversal.coordinate_ascent`) from the same 
 the local search keeps against the exhaustive best, and the associations each evaluated. Both
 searches run on one record cache with the same warm starts, so a shared candidate is one solve and
 the two see the same numbers for it.
+
+The scale figure (``figures.scale``, ``notebooks/scale.py``) draws the scale study's run store
+(:func:`scale_data`: every scheme's total EE and its ratio to the upper bound's at each size and
+layout) beside two tables the notebook computes from the model, as deterministic counts so that a
+rerun writes the same bytes (wall times are in ``benchmarks/``): :func:`gap_table`, the local
+search's gap to the exhaustive one over :data:`GAP_SLOTS` slots wherever S^N is at most
+:data:`GAP_MAX_ASSOCIATIONS`, and :func:`cost_table`, the associations evaluated and the P2 / P3
+subproblems solved per expert slot over :data:`COST_SLOTS` slots, with each training's slot
+evaluations (its expert set's and its episodes'). :func:`fit_growth` fits their growth in N·S.
 """
 
 from __future__ import annotations
 
-import numpy as np
+import math
+from pathlib import Path
 
+import numpy as np
+import pandas as pd
+
+from ..analysis.style import short_label
 from ..config import Scenario
 from ..config.scenario import IRS_SITES
 from ..learning.env import UavEnv
+from ..slot.traversal import search_kind
+from .figures import Committed, load_index
+from .points import SCALE, load, resolve, scale_points
 
-__all__ = ["scale_scenario", "search_gap"]
+__all__ = [
+    "scale_scenario",
+    "search_gap",
+    "slot_cost",
+    "scale_data",
+    "cell_configs",
+    "gap_table",
+    "cost_table",
+    "fit_growth",
+    "growth_table",
+    "scale_claims",
+    "scale_tables",
+    "scale_metrics",
+    "GAP_MAX_ASSOCIATIONS",
+    "GAP_SLOTS",
+    "COST_SLOTS",
+    "WITHIN",
+]
+
+#: S^N up to which the figure runs the exhaustive traversal beside the local one (issue 27: 729)
+GAP_MAX_ASSOCIATIONS = 729
+#: slots of the exhaustive episode along which the gap is measured, per layout
+GAP_SLOTS = 5
+#: slots of the expert episode whose cost is counted, per layout
+COST_SLOTS = 5
+#: the claims' tolerance: AISLE "within" the upper bound when its total EE is at least 1 - WITHIN of it
+#: (fixed before the paper-size run)
+WITHIN = 0.10
 
 
 def scale_scenario(base: Scenario, n_users: int, n_irs: int, users_seed: int) -> Scenario:
@@ -72,3 +116,256 @@ def search_gap(scenario: Scenario, slots: int, warm_start: bool = True) -> dict:
         "local_evaluated": np.array(n_local),
         "exhaustive_evaluated": np.array(n_full),
     }
+
+
+def slot_cost(scenario: Scenario, slots: int, warm_start: bool = True) -> dict:
+    """What the expert's slots cost, as counts: the traversal (``scenario.traversal_search``) from
+    ``scenario.start_xyz`` for ``slots`` slots.
+
+    Returns
+    -------
+    dict
+        Per slot (arrays of shape (slots,)): ``evaluated``, the associations the traversal
+        evaluated; ``solved``, those it solved (not found in the slot memo); ``p2_solves``,
+        ``p3_solves``, the convex subproblems of those solves.
+    """
+    env = UavEnv(scenario.replace(slots=int(slots)), warm_start=warm_start)
+    env.reset()
+    out = {k: [] for k in ("evaluated", "solved", "p2_solves", "p3_solves")}
+    for _ in range(int(slots)):
+        before, n_before = set(env.cache), env.candidates_evaluated
+        action = env.expert_action()
+        new = [rec for key, rec in env.cache.items() if key not in before]
+        out["evaluated"].append(env.candidates_evaluated - n_before)
+        out["solved"].append(len(new))
+        out["p2_solves"].append(sum(r.p2_solves for r in new))
+        out["p3_solves"].append(sum(r.p3_solves for r in new))
+        env.step(action)
+    return {k: np.array(v, dtype=int) for k, v in out.items()}
+
+
+#: the scale table's columns, in order
+_COLUMNS = [
+    "reading",
+    "figure",
+    "scheme",
+    "n_users",
+    "n_irs",
+    "users_seed",
+    "seed",
+    "ns",
+    "size_label",
+    "total_ee",
+    "avg_effective_throughput",
+    "vs_upper_bound",
+    "slots",
+    "training_episodes",
+    "solver_failures",
+    "constraint_violations",
+]
+
+
+def _size_label(n: int, s: int) -> str:
+    return f"N={n}, S={s}"
+
+
+def scale_data(runs_dir: str | Path | Committed, reading: str | None = None) -> pd.DataFrame:
+    """Every scheme's total EE at every size [N, S] and layout (users seed) of the scale study's
+    store, and its ratio to the upper bound's at the same size and layout (``vs_upper_bound``).
+
+    Returns
+    -------
+    DataFrame
+        One row per run, the columns of ``_COLUMNS`` (``ns`` = N·S), ordered by N, S, users seed,
+        then the schemes as ``figures.scale`` lists them.
+    """
+    if isinstance(runs_dir, Committed):
+        return runs_dir.table("scale", reading)[_COLUMNS]
+    df = load_index(runs_dir, reading)
+    df = df[df.figure == SCALE].copy()
+    df["n_users"] = [int(x[0]) for x in df.x]
+    df["n_irs"] = [int(x[1]) for x in df.x]
+    df["users_seed"] = [int(x[2]) for x in df.x]
+    df["ns"] = df.n_users * df.n_irs
+    df["size_label"] = [_size_label(n, s) for n, s in zip(df.n_users, df.n_irs, strict=True)]
+    cell = ["n_users", "n_irs", "users_seed"]
+    bound = df[df.scheme == "upper_bound"].groupby(cell).total_ee.mean()
+    df["vs_upper_bound"] = df.total_ee.values / bound.reindex(pd.MultiIndex.from_frame(df[cell])).values
+    order = {s: k for k, s in enumerate(dict.fromkeys(df.scheme))}
+    df["_order"] = df.scheme.map(order)
+    df = df.sort_values([*cell, "_order", "seed"], kind="stable")
+    return df[_COLUMNS].reset_index(drop=True)
+
+
+def cell_configs(params_path: str | Path, profile: str, reading: str) -> dict:
+    """Each scale cell (N, S, users seed) of ``profile`` under ``reading``: its resolved point
+    (:class:`aisle.experiments.points.Resolved`; the upper bound's, whose scenario every scheme of
+    the cell shares)."""
+    raw = load(params_path)
+    out = {}
+    for p in scale_points(raw, profile):
+        if p.reading == reading and p.scheme == "upper_bound" and tuple(p.x) not in out:
+            out[tuple(p.x)] = resolve(raw, profile, p)
+    return out
+
+
+def gap_table(cells: dict, slots: int = GAP_SLOTS, max_associations: int = GAP_MAX_ASSOCIATIONS) -> pd.DataFrame:
+    """The local search's gap to the exhaustive one (:func:`search_gap`) along the exhaustive
+    episode's first ``slots`` slots, in every cell of ``cells`` (:func:`cell_configs`) whose S^N
+    is at most ``max_associations``: one row per cell and slot (``gap``: 1 - EE(local) /
+    EE(exhaustive); ``same``: the same association kept; the associations each evaluated)."""
+    rows = []
+    for (n, s, u), r in cells.items():
+        if s**n > max_associations:
+            continue
+        g = search_gap(r.scenario, slots, warm_start=r.lcfg.warm_start)
+        for t in range(slots):
+            rows.append(
+                {
+                    "n_users": n,
+                    "n_irs": s,
+                    "users_seed": u,
+                    "ns": n * s,
+                    "associations": s**n,
+                    "slot": t,
+                    "gap": float(g["gap"][t]),
+                    "same": bool(g["same"][t]),
+                    "local_evaluated": int(g["local_evaluated"][t]),
+                    "exhaustive_evaluated": int(g["exhaustive_evaluated"][t]),
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def cost_table(cells: dict, slots: int = COST_SLOTS) -> pd.DataFrame:
+    """What a cell costs, as counts, per layout: the expert's associations evaluated, solved, and
+    P2 / P3 subproblems per slot (means over the first ``slots`` slots of its traversal,
+    :func:`slot_cost`, with the scenario's own search), and each training's slot evaluations,
+    ``expert_pairs`` expert slots at that mean plus ``episodes`` x ``train_slots`` steps of one
+    slot each (``training_slot_evaluations``; memo hits count, the expert set is shared by every
+    training of the cell)."""
+    rows = []
+    for (n, s, u), r in cells.items():
+        c = slot_cost(r.scenario, slots, warm_start=r.lcfg.warm_start)
+        per_slot = float(np.mean(c["evaluated"]))
+        train_slots = r.lcfg.train_scenario(r.scenario).slots
+        rows.append(
+            {
+                "n_users": n,
+                "n_irs": s,
+                "users_seed": u,
+                "ns": n * s,
+                "associations": s**n,
+                "search": search_kind(r.scenario),
+                "evaluated_per_slot": per_slot,
+                "solved_per_slot": float(np.mean(c["solved"])),
+                "p2_solves_per_slot": float(np.mean(c["p2_solves"])),
+                "p3_solves_per_slot": float(np.mean(c["p3_solves"])),
+                "expert_pairs": int(r.lcfg.expert_pairs),
+                "training_slot_evaluations": r.lcfg.expert_pairs * per_slot + r.lcfg.episodes * train_slots,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def fit_growth(x, y) -> dict | None:
+    """y ≈ a · x^b by least squares on log y against log x: ``{"a", "b"}`` to 6 significant
+    digits (so that a rerun writes the same text), None with fewer than 3 distinct x or a y <= 0."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    if len(np.unique(x)) < 3 or np.any(y <= 0) or np.any(x <= 0):
+        return None
+    lx, ly = np.log(x), np.log(y)
+    b = float(np.sum((lx - lx.mean()) * (ly - ly.mean())) / np.sum((lx - lx.mean()) ** 2))
+    a = float(math.exp(ly.mean() - b * lx.mean()))
+    return {"a": float(f"{a:.6g}"), "b": float(f"{b:.6g}")}
+
+
+#: the cost columns whose growth in N·S the figure fits
+GROWTH = (
+    "evaluated_per_slot",
+    "solved_per_slot",
+    "p2_solves_per_slot",
+    "p3_solves_per_slot",
+    "training_slot_evaluations",
+)
+
+
+def growth_table(cost: pd.DataFrame, searches=("local",)) -> pd.DataFrame:
+    """The fitted growth a · (N·S)^b of each cost column over the cells of each search kind
+    (the layouts' means per size): one row per search and column (``a``, ``b`` NaN where fewer
+    than 3 sizes ran it)."""
+    rows = []
+    for search in searches:
+        c = cost[cost.search == search].groupby(["n_users", "n_irs"], sort=True)[["ns", *GROWTH]].mean()
+        for col in GROWTH:
+            fit = fit_growth(c.ns, c[col]) if len(c) else None
+            rows.append(
+                {
+                    "search": search,
+                    "cost": col,
+                    "sizes": len(c),
+                    "a": np.nan if fit is None else fit["a"],
+                    "b": np.nan if fit is None else fit["b"],
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def scale_claims(df: pd.DataFrame, scheme: str = "aisle", within: float = WITHIN) -> pd.DataFrame:
+    """At each size, the layouts in which ``scheme``'s total EE (its seeds' mean) is within
+    ``within`` of the upper bound's (ratio >= 1 - within), and its ratio's worst and median over
+    the layouts: one row per size."""
+    rows = []
+    d = df[df.scheme == scheme]
+    if d.empty:
+        return pd.DataFrame(columns=["claim", "n_users", "n_irs", "holds", "layouts", "worst", "median"])
+    per = d.groupby(["n_users", "n_irs", "users_seed"], sort=True).vs_upper_bound.mean()
+    for (n, s), g in per.groupby(level=["n_users", "n_irs"], sort=True):
+        rows.append(
+            {
+                "claim": f"{short_label(scheme)} within {100 * within:.0f} % of the upper bound at N = {n}, S = {s}",
+                "n_users": int(n),
+                "n_irs": int(s),
+                "holds": int((g >= 1.0 - within).sum()),
+                "layouts": int(len(g)),
+                "worst": float(g.min()),
+                "median": float(g.median()),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def scale_tables(runs_dir, params_path: str | Path, profile: str, reading: str) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The gap and cost tables of the figure: computed from the model (:func:`gap_table`,
+    :func:`cost_table` over :func:`cell_configs`), or, drawn from the committed tables
+    (:class:`aisle.experiments.figures.Committed`), read from them."""
+    if isinstance(runs_dir, Committed):
+        return runs_dir.table("scale", reading, "gap"), runs_dir.table("scale", reading, "cost")
+    cells = cell_configs(params_path, profile, reading)
+    return gap_table(cells), cost_table(cells)
+
+
+def scale_metrics(df: pd.DataFrame, gap: pd.DataFrame, cost: pd.DataFrame, growth: pd.DataFrame) -> dict:
+    """The figure's headline numbers: each scheme's mean ratio to the upper bound per size (over
+    layouts), the local search's gap (worst, and the share of slots with the same association),
+    the cost per slot and per training per size, and the fitted growth."""
+    ratio = df.groupby(["scheme", "size_label"], sort=False).vs_upper_bound.mean()
+    out = {"vs_upper_bound": {}, "gap": {}, "cost": {}, "growth": {}}
+    for (scheme, size), v in ratio.items():
+        out["vs_upper_bound"].setdefault(scheme, {})[size] = float(v)
+    for (n, s), g in gap.groupby(["n_users", "n_irs"], sort=True) if len(gap) else ():
+        out["gap"][_size_label(n, s)] = {
+            "worst": float(g.gap.max()),
+            "same_share": float(g.same.mean()),
+            "slots": int(len(g)),
+        }
+    for (n, s), g in cost.groupby(["n_users", "n_irs"], sort=True):
+        out["cost"][_size_label(n, s)] = {
+            "evaluated_per_slot": float(g.evaluated_per_slot.mean()),
+            "solved_per_slot": float(g.solved_per_slot.mean()),
+            "training_slot_evaluations": float(g.training_slot_evaluations.mean()),
+        }
+    for r in growth.itertuples():
+        if np.isfinite(r.b):
+            out["growth"].setdefault(r.search, {})[r.cost] = {"a": float(r.a), "b": float(r.b), "sizes": int(r.sizes)}
+    return out
