@@ -110,7 +110,7 @@ learning:
                                 #   (figures/tuning.csv and .json, `make tune`; the rule: docs/model.md, tuning);
                                 #   AISLE's and FSD's own default won (every configuration within 1 % of the best)
     tdq: {dqn.n_step: 20}
-    tdq_ddpg: {ddpg.noise_std: 0.2}
+    tdq_ddpg: {ddpg.hidden: [128, 128]}
     tps: {dqn.n_step: 20}
 
 planning:                       # the trajectory-level scheme `planned` (aisle/planning.py)

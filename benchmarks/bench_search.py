@@ -6,9 +6,12 @@
 2. Its speed at N = 8, S = 4 (the target: one expert slot <= 50 ms on this 2-core machine): the
    wall time per expert slot along a ``--episode-slots`` upper-bound episode, and the whole
    episode, checked by the C1-C11 verifier.
+3. AISLE at N = 8, S = 4 and the paper's sizes (the target: 100 training episodes <= 5 min): its
+   expert set (``learning.expert_pairs`` on ``learning.workers`` processes) and its training
+   (``learning.episodes``, factored heads), timed apart.
 
 Usage: python benchmarks/bench_search.py [--slots 5] [--layouts 3] [--episode-slots 200]
-           [--out benchmarks/search.json]
+           [--skip-gap] [--out benchmarks/search.json]
 Writes the JSON and prints a Markdown table.
 """
 
@@ -104,11 +107,43 @@ def speed(base: Scenario, slots: int) -> dict:
     }
 
 
+def training(base: Scenario) -> dict:
+    import tempfile
+
+    from aisle.config import load_configs
+    from aisle.learning.expert import load_or_generate
+    from aisle.schemes import train_scheme
+
+    lcfg = load_configs(ROOT / "params.yaml").learning
+    sc = scale_scenario(base, 8, 4, 0)
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        expert, _ = load_or_generate(
+            tmp, sc, lcfg.expert_seed, lcfg.expert_pairs, lcfg.workers, warm_start=lcfg.warm_start
+        )
+        expert_s = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        trained = train_scheme("aisle", sc, lcfg, 0, expert=expert)
+        train_s = time.perf_counter() - t0
+    return {
+        "n_users": 8,
+        "n_irs": 4,
+        "expert_pairs": len(expert),
+        "workers": lcfg.workers,
+        "expert_s": expert_s,
+        "episodes": lcfg.episodes,
+        "slots": sc.slots,
+        "heads": list(trained.heads) if trained.heads is not None else None,
+        "train_s": train_s,
+    }
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--slots", type=int, default=5)
     ap.add_argument("--layouts", type=int, default=3)
     ap.add_argument("--episode-slots", type=int, default=200)
+    ap.add_argument("--skip-gap", action="store_true", help="keep the file's gap rows (part 1) as they are")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "search.json"))
     args = ap.parse_args()
     base = Scenario.from_yaml(ROOT / "params.yaml")
@@ -119,8 +154,9 @@ def main() -> None:
             "machine": platform.platform(),
             "python": platform.python_version(),
         },
-        "gap": gaps(base, args.slots, args.layouts),
+        "gap": json.loads(Path(args.out).read_text())["gap"] if args.skip_gap else gaps(base, args.slots, args.layouts),
         "speed": speed(base, args.episode_slots),
+        "training": training(base),
     }
     Path(args.out).write_text(json.dumps(out, indent=2) + "\n")
     print(f"machine: {out['meta']['cpu']}, {out['meta']['cpus']} CPUs\n")
@@ -136,6 +172,11 @@ def main() -> None:
         f"\nN = 8, S = 4: {s['median_slot_ms']:.1f} ms per expert slot (median; max {s['max_slot_ms']:.1f}), "
         f"{s['mean_evaluated']:.1f} associations evaluated per slot, {s['slots']} slots in {s['episode_s']:.1f} s; "
         f"{s['verifier']}"
+    )
+    t = out["training"]
+    print(
+        f"AISLE at N = 8, S = 4: {t['expert_pairs']} expert pairs in {t['expert_s']:.1f} s on {t['workers']} workers, "
+        f"{t['episodes']} training episodes of {t['slots']} slots in {t['train_s']:.1f} s"
     )
 
 

@@ -46,7 +46,7 @@ df = S.scale_data(runs, reading)
 gap, cost = S.scale_tables(runs, params_path, profile, reading)
 growth = S.growth_table(cost)
 claims = S.scale_claims(df)
-fig = plots.scale_figure(df, gap, cost, growth)
+fig = plots.scale_figure(df, gap, cost, growth, within=S.WITHIN)
 metrics = {**S.scale_metrics(df, gap, cost, growth), "claims": claims.set_index("claim").to_dict("index")}
 tables = {"gap": gap, "cost": cost, "growth": growth, "claims": claims}
 F.write_outputs(out_dir, "scale", fig, df, metrics, tables, reading=reading, profile=F.store_profile(runs))

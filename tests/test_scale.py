@@ -15,6 +15,7 @@ from aisle.config.fields import ParamError
 from aisle.config.scenario import IRS_SITES
 from aisle.experiments import scale as S
 from aisle.experiments.points import experiments_config, load, resolve, scale_points
+from aisle.learning.env import UavEnv
 
 from .test_notebooks import READINGS, on_quick_outputs, quick_outputs  # noqa: F401 (a fixture)
 
@@ -33,6 +34,7 @@ def _with_scale(raw_params, profile="quick", **block):
         ({"sizes": [[3, 2, 1]]}, "figures.scale.quick.sizes", "pairs of integers"),
         ({"sizes": [[0, 2]]}, "figures.scale.quick.sizes", ">= 1"),
         ({"users_seeds": [1, 1]}, "figures.scale.quick.users_seeds", "more than once"),
+        ({"seeds": [0, 0]}, "figures.scale.quick.seeds", "more than once"),
     ],
 )
 def test_an_inconsistent_scale_study_is_refused_naming_its_key(raw_params, block, key, words):
@@ -47,10 +49,15 @@ def test_the_scale_study_needs_the_upper_bound_and_drawn_users(raw_params):
     with pytest.raises(ParamError, match="upper_bound") as err:
         experiments_config(raw)
     assert err.value.key == "figures.scale.schemes"
+    raw["figures"]["scale"]["schemes"] = ["aisle", "upper_bound", "aisle"]
+    with pytest.raises(ParamError, match="more than once") as err:
+        experiments_config(raw)
+    assert err.value.key == "figures.scale.schemes"
     raw = copy.deepcopy(raw_params)
     raw["scenario"]["users_xyz_m"] = [[1.0, 2.0, 0.0]] * 3
-    with pytest.raises(ParamError, match="users_seed draws none"):
+    with pytest.raises(ParamError, match="users_seeds draw none") as err:
         experiments_config(raw)
+    assert err.value.key == "scenario.users_xyz_m"
 
 
 def test_a_scale_point_is_the_scale_scenario_of_its_size_and_layout(raw_params, scenario):
@@ -96,10 +103,14 @@ def test_the_growth_table_fits_the_layout_means_of_each_size():
     for col in S.GROWTH:
         cost[col] = 2.0 * cost.ns.astype(float) ** 1.25
     cost.loc[1, "evaluated_per_slot"] = 3 * cost.loc[0, "evaluated_per_slot"]  # two layouts of one size: a mean
-    g = S.growth_table(cost).set_index("cost")
+    exhaustive = cost.iloc[[0]].assign(search="exhaustive", n_irs=2, ns=6, evaluated_per_slot=1e6)
+    g = S.growth_table(pd.concat([cost, exhaustive])).set_index("cost")  # the exhaustive row left out
     assert (g.sizes == 4).all()
     assert g.loc["solved_per_slot", "b"] == pytest.approx(1.25, rel=1e-6)
-    assert g.loc["evaluated_per_slot", "b"] != pytest.approx(1.25, rel=1e-3)  # the mean moved the first size
+    means = cost.groupby("n_users")[["ns", "evaluated_per_slot"]].mean()  # oracle: numpy's own fit of the means
+    b, log_a = np.polyfit(np.log(means.ns), np.log(means.evaluated_per_slot), 1)
+    assert g.loc["evaluated_per_slot", "b"] == pytest.approx(b, rel=1e-5)
+    assert g.loc["evaluated_per_slot", "a"] == pytest.approx(np.exp(log_a), rel=1e-5)
     few = S.growth_table(cost[cost.n_users <= 4])
     assert few.b.isna().all() and (few.sizes == 2).all()
 
@@ -125,13 +136,18 @@ def test_the_claims_count_the_layouts_within_the_tolerance():
 
 def test_an_exhaustive_cells_expert_slot_evaluates_every_association(scenario):
     """Oracle: S^N. Exhaustively every association is evaluated each slot (the first slot's all
-    solved); locally far fewer (about 1 + S + N (S - 1) a pass), and nothing is solved twice."""
+    solved); locally far fewer (about 1 + S + N (S - 1) a pass), and what it solved is what the memo holds."""
     sc = S.scale_scenario(scenario, 3, 3, 1).replace(traversal_search="exhaustive")
     c = S.slot_cost(sc, 3)
     assert (c["evaluated"] == 27).all() and c["solved"][0] == 27
     assert (c["solved"] <= c["evaluated"]).all() and (c["p2_solves"] >= c["solved"]).all()
     local = S.slot_cost(sc.replace(traversal_search="local"), 3)
     assert (local["evaluated"] < 27).all() and (local["solved"] <= local["evaluated"]).all()
+    env = UavEnv(sc.replace(traversal_search="local", slots=3), warm_start=True)  # oracle: the memo's size
+    env.reset()
+    for _ in range(3):
+        env.step(env.expert_action())
+    assert local["solved"].sum() == len(env.cache)
 
 
 def test_the_gap_table_measures_only_where_the_exhaustive_search_fits(raw_params):
@@ -146,6 +162,13 @@ def test_the_gap_table_measures_only_where_the_exhaustive_search_fits(raw_params
     assert set(zip(g.n_users, g.n_irs, strict=True)) == {(2, 2)}
     assert (g.exhaustive_evaluated == 4).all()
     assert (g.gap[g.same] == 0.0).all() and (g.gap >= -1e-9).all()
+    np.testing.assert_allclose(g.gap, 1.0 - g.local_ee / g.exhaustive_ee, rtol=0, atol=1e-15)
+    # oracle at the start: the best slot EE over every association, each solved on its own
+    r = cells[(2, 2, 1)]
+    env = UavEnv(r.scenario.replace(traversal_search="exhaustive"), warm_start=r.lcfg.warm_start)
+    env.reset()
+    assert g.exhaustive_ee.iloc[0] == max(rec.ee for rec in env.all_records())
+    assert S.gap_table(cells, slots=1, max_associations=2).columns.tolist() == S.GAP_COLUMNS  # none fits: empty
 
 
 # --- the quick pipeline's scale figure ---------------------------------------------------------
@@ -192,7 +215,7 @@ def test_the_scale_figure_redraws_from_its_committed_tables(reading, quick_outpu
     """Oracle: the scale store and the model. The committed tables read back equal what the data
     functions compute from them (a clone without the store draws the same numbers)."""
     from aisle.experiments import figures as F
-    from aisle.experiments.scale import scale_data, scale_tables
+    from aisle.experiments.scale import scale_claims, scale_data, scale_tables
 
     params, out, runs = quick_outputs
     store = runs.parent / "scale"
@@ -203,6 +226,9 @@ def test_the_scale_figure_redraws_from_its_committed_tables(reading, quick_outpu
         scale_tables(store, params, "quick", reading), scale_tables(committed, params, "quick", reading), strict=True
     ):
         same(a, b)
+    _, cost = scale_tables(committed, params, "quick", reading)
+    same(S.growth_table(cost), pd.read_csv(out / reading / "scale_growth.csv"))
+    same(scale_claims(scale_data(committed, reading)), pd.read_csv(out / reading / "scale_claims.csv"))
 
 
 def test_the_scale_points_of_the_params_file_load(raw_params):

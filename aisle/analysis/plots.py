@@ -784,100 +784,122 @@ def tuning_figure(runs, table):
     return fig
 
 
-def scale_figure(df, gap, cost, growth):
-    """Beyond the paper's 3 users and 2 IRSs: (a) each scheme's total EE per size [N, S] (its mean
-    over the layouts, a point per layout), (b) its ratio to the upper bound's at the same layout,
-    (c) the local search's gap to the exhaustive one per slot where S^N allowed both (the worst
-    marked), (d) what an expert slot and a training cost against N·S (counts), with the fitted
-    growth a · (N·S)^b of the local search's cells. ``df``, ``gap``, ``cost``, ``growth`` as
-    :mod:`aisle.experiments.scale` returns them."""
+def scale_figure(df, gap, cost, growth, within: float = 0.10):
+    """Beyond the paper's 3 users and 2 IRSs, against the size [N, S] (grouped by S, a line per S):
+    (a) each scheme's total EE (its mean over the layouts, a faint point per layout), (b) its
+    ratio to the upper bound's at the same layout (dotted: 1 - ``within``, the claims' band), (c)
+    the local search's gap to the exhaustive one at each slot where S^N allowed both (bar: the
+    worst), (d) what an expert slot costs and (e) what a training costs against N·S (counts; a
+    marker per S, dashed the fitted growth a · (N·S)^b of the local search's cells), (f) the
+    fitted exponents. ``df``, ``gap``, ``cost``, ``growth`` as :mod:`aisle.experiments.scale`
+    returns them."""
     import matplotlib.pyplot as plt
 
-    sizes = list(dict.fromkeys(zip(df.n_users, df.n_irs, strict=True)))
+    sizes = sorted(set(zip(df.n_users, df.n_irs, strict=True)), key=lambda p: (p[1], p[0]))
     where = {sz: k for k, sz in enumerate(sizes)}
-    ticks = [f"N={n}\nS={s}" for n, s in sizes]
-    fig, axes = plt.subplots(2, 2, figsize=(13, 8.6), constrained_layout=True)
-    (a, b), (c, d) = axes
+    fig, ax = plt.subplot_mosaic([["a", "b", "c"], ["d", "e", "f"]], figsize=(17, 9.4), constrained_layout=True)
     for scheme in dict.fromkeys(df.scheme):
         st = scheme_style(scheme)
         g = df[df.scheme == scheme]
         xs = np.array([where[(n, s)] for n, s in zip(g.n_users, g.n_irs, strict=True)])
-        for ax, col in ((a, "total_ee"), (b, "vs_upper_bound")):
-            ax.plot(xs, g[col], ls="none", marker=st["marker"], color=st["color"], alpha=0.35, ms=4)
-            mean = g.assign(k=xs).groupby("k")[col].mean()
-            ax.plot(mean.index, mean.values, **st)
-    for ax in (a, b):
-        ax.set_xticks(range(len(sizes)), ticks, fontsize=8)
-        ax.grid(alpha=0.3)
+        for key, col in (("a", "total_ee"), ("b", "vs_upper_bound")):
+            ax[key].plot(xs, g[col], ls="none", marker=st["marker"], color=st["color"], alpha=0.25, ms=4)
+            mean = g.assign(k=xs, s=g.n_irs.values).groupby(["s", "k"])[col].mean()
+            for j, s_irs in enumerate(dict.fromkeys(mean.index.get_level_values("s"))):  # a line per S
+                m = mean.loc[s_irs]
+                ax[key].plot(m.index, m.values, **{**st, "label": st["label"] if j == 0 else "_"})
+    groups = list(dict.fromkeys(s for _, s in sizes))
+    for key in ("a", "b"):
+        a = ax[key]
+        a.set_xticks(range(len(sizes)), [f"N={n}\nS={s}" for n, s in sizes], fontsize=8)
+        for s_irs in groups[1:]:  # a rule between the S groups
+            a.axvline(min(where[p] for p in sizes if p[1] == s_irs) - 0.5, color="0.7", lw=0.8)
+        a.grid(alpha=0.3)
     layouts = df.users_seed.nunique()
-    a.set(
+    ax["a"].set(
         ylabel="total EE (bit/J/Hz)",
-        title=f"(a) total EE per size (line: mean over {layouts} layout{'s' if layouts != 1 else ''})",
+        title=f"(a) total EE (line: mean over {layouts} layout{'s' if layouts != 1 else ''})",
     )
-    a.legend(fontsize=8)
-    b.axhline(1.0, color="0.4", lw=0.8, ls="--")
-    b.set(ylabel="total EE / the upper bound's (same layout)", title="(b) against the upper bound")
+    ax["a"].legend(fontsize=8)
+    ax["b"].axhline(1.0, color="0.4", lw=0.8, ls="--")
+    ax["b"].axhline(1.0 - within, color="0.4", lw=0.8, ls=":")
+    ax["b"].set(ylabel="total EE / the upper bound's (same layout)", title="(b) against the upper bound")
+    c = ax["c"]
     if len(gap):
-        gsz = list(dict.fromkeys(zip(gap.n_users, gap.n_irs, strict=True)))
+        gsz = sorted(set(zip(gap.n_users, gap.n_irs, strict=True)), key=lambda p: (p[1], p[0]))
         for k, (n, s) in enumerate(gsz):
             g = gap[(gap.n_users == n) & (gap.n_irs == s)]
-            jitter = (g.users_seed.rank(method="dense").values - 1) * 0.08
-            c.plot(k + jitter - 0.08, 100 * g.gap, ls="none", marker="o", color="tab:blue", alpha=0.5, ms=4)
-            c.plot([k - 0.3, k + 0.3], [100 * g.gap.max()] * 2, color="k", lw=1.5)
-            c.text(k, 100 * g.gap.max(), f"{100 * g.same.mean():.0f} % same", ha="center", va="bottom", fontsize=7)
+            li = g.users_seed.rank(method="dense").values - 1
+            slots = g.slot.values
+            x = k + (li - (li.max() / 2)) * 0.18 + (slots - slots.max() / 2) * 0.03
+            c.plot(x, 100 * g.gap, ls="none", marker="o", color="tab:blue", alpha=0.5, ms=4)
+            c.plot([k - 0.35, k + 0.35], [100 * g.gap.max()] * 2, color="k", lw=1.5)
+            c.text(k, 100 * g.gap.max(), f"{100 * g.same.mean():.0f} %\nsame", ha="center", va="bottom", fontsize=7)
         c.set_xticks(range(len(gsz)), [f"N={n}\nS={s}\n({s**n})" for n, s in gsz], fontsize=8)
         c.set_xlim(-0.6, len(gsz) - 0.4)
-        top = max(1.0, 1.25 * 100 * float(gap.gap.max()))
+        top = max(1.0, 1.3 * 100 * float(gap.gap.max()))
         c.set_ylim(-0.05 * top, top)
     c.grid(alpha=0.3, axis="y")
-    c.set(
-        ylabel="1 - EE(local) / EE(exhaustive) (%)",
-        title="(c) the local search's gap per slot (bar: worst; S^N in brackets)",
-    )
-    series = (
-        ("evaluated_per_slot", "associations evaluated / expert slot", "tab:blue", "o"),
-        ("p2_solves_per_slot", "P2 solves / expert slot", "tab:green", "s"),
-        ("p3_solves_per_slot", "P3 solves / expert slot", "tab:purple", "^"),
-        ("training_slot_evaluations", "slot evaluations / training", "tab:red", "D"),
-    )
-    means = cost.groupby(["n_users", "n_irs", "search"], sort=True)[["ns", *[s[0] for s in series]]].mean()
-    means = means.reset_index()
-    for col, label, color, marker in series:
-        if not (means[col] > 0).any():  # nothing to draw on a log axis (P3 in closed form: no solves)
-            d.plot([], [], ls="none", marker=marker, color=color, mfc="none", label=f"{label}: none")
-            continue
-        for search, filled in (("local", True), ("exhaustive", False)):
-            m = means[means.search == search]
-            if len(m):
-                d.plot(
+    c.set(ylabel="1 - EE(local) / EE(exhaustive) (%)", title="(c) the local search's gap per slot (S^N in brackets)")
+    markers = {s: m for s, m in zip(groups, "os^Dv", strict=False)}
+    means = cost.groupby(["n_users", "n_irs", "search"], sort=True).mean(numeric_only=True).reset_index()
+    fits = {r.cost: r for r in growth[growth.search == "local"].itertuples() if np.isfinite(r.b)}
+    panels = {
+        "d": (
+            ("evaluated_per_slot", "associations evaluated", "tab:blue"),
+            ("solved_per_slot", "associations solved", "tab:orange"),
+            ("p2_solves_per_slot", "P2 solves", "tab:green"),
+            ("p3_solves_per_slot", "P3 solves", "tab:purple"),
+        ),
+        "e": (
+            ("expert_slot_evaluations", "the expert set's slots", "tab:blue"),
+            ("training_slot_evaluations", "with the training's steps", "tab:red"),
+        ),
+    }
+    for key, series in panels.items():
+        a = ax[key]
+        for col, label, color in series:
+            fit = fits.get(col)
+            text = f"{label} (∝ (N·S)^{fit.b:.2f})" if fit is not None else label
+            if not (means[col] > 0).any():  # nothing on a log axis (P3 in closed form: no solves)
+                a.plot([], [], ls="none", marker="o", color=color, mfc="none", label=f"{label}: none")
+                continue
+            for j, (_, m) in enumerate(means[means[col] > 0].iterrows()):
+                a.plot(
                     m.ns,
                     m[col],
                     ls="none",
-                    marker=marker,
+                    marker=markers.get(m.n_irs, "o"),
                     color=color,
-                    mfc=color if filled else "none",
-                    label=label if filled or not (means.search == "local").any() else "_",
+                    mfc=color if m.search == "local" else "none",
+                    label=text if j == 0 else "_",
                 )
-        fit = growth[(growth.search == "local") & (growth.cost == col)]
-        if len(fit) and np.isfinite(fit.b.iloc[0]):
-            ns = np.linspace(means.ns.min(), means.ns.max(), 50)
-            d.plot(ns, fit.a.iloc[0] * ns ** fit.b.iloc[0], color=color, lw=0.9, ls="--")
-            d.text(
-                ns[-1],
-                fit.a.iloc[0] * ns[-1] ** fit.b.iloc[0],
-                f" ∝ (N·S)^{fit.b.iloc[0]:.2f}",
-                fontsize=7,
-                color=color,
-            )
-    d.set_xscale("log")
-    d.set_yscale("log")
-    d.set_xticks(sorted(set(means.ns)), [f"{v:g}" for v in sorted(set(means.ns))])
-    d.minorticks_off()
-    d.grid(alpha=0.3, which="both")
-    d.legend(fontsize=7, loc="upper left")
-    d.set(
-        xlabel="N·S",
-        ylabel="count",
-        title="(d) cost (filled: local search, hollow: exhaustive; dashed: fitted growth)",
-    )
+            if fit is not None:
+                ns = np.geomspace(means.ns.min(), means.ns.max(), 50)
+                a.plot(ns, fit.a * ns**fit.b, color=color, lw=0.9, ls="--")
+        a.set_xscale("log")
+        a.set_yscale("log")
+        ticks = sorted(set(means.ns))
+        a.set_xticks(ticks, [f"{v:g}" for v in ticks], fontsize=7)
+        a.minorticks_off()
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7, loc="upper left")
+        a.set_xlabel("N·S (marker: " + ", ".join(f"{markers[s]} S={s}" for s in groups) + ")")
+    ax["d"].set(ylabel="count per expert slot", title="(d) an expert slot (filled: local search, hollow: exhaustive)")
+    ax["e"].set(ylabel="slot evaluations per training", title="(e) a training (expert set, then its episodes)")
+    f = ax["f"]
+    f.axis("off")
+    rows = [
+        (r.cost.replace("_", " "), f"{r.sizes}", f"{r.a:.3g}", f"{r.b:.2f}")
+        for r in growth.itertuples()
+        if np.isfinite(r.b)
+    ]
+    if rows:
+        tab = f.table(cellText=rows, colLabels=["cost (local search)", "sizes", "a", "b"], loc="center")
+        tab.auto_set_font_size(False)
+        tab.set_fontsize(8)
+        tab.scale(1.0, 1.4)
+    else:
+        f.text(0.5, 0.5, "no fit: fewer than 3 sizes with the local search", ha="center", va="center", fontsize=9)
+    f.set_title("(f) the fitted growth a · (N·S)^b")
     return fig

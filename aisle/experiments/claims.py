@@ -492,8 +492,7 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
                 f"{r.claim} (beyond the paper)",
                 "scale",
                 "-",
-                f"{r.holds} of {r.layouts} layouts (worst {100 * (1 - r.worst):.1f} % below, median "
-                f"{100 * (1 - r.median):.1f} %)",
+                f"{r.holds} of {r.layouts} layouts (AISLE / upper bound: worst {r.worst:.3f}, median {r.median:.3f})",
                 "The scale study (figures.scale): N users drawn from each users seed, the documented sites of S "
                 "IRSs, the expert's association searched locally past S^N = 64 and the agents' heads factored "
                 "there; AISLE's total EE over the upper bound's at the same layout (seeds averaged), within "

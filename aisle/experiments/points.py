@@ -282,8 +282,10 @@ class ScaleBlock(Section):
         odd = [list(p) for p in self.sizes if p[1] not in IRS_SITES]
         if odd:
             raise ParamError(f"{key}.sizes", f"S must be one of {sorted(IRS_SITES)} (documented sites); got {odd}")
-        if len(set(self.users_seeds)) < len(self.users_seeds):
-            raise ParamError(f"{key}.users_seeds", f"lists a users seed more than once (got {list(self.users_seeds)})")
+        for field in ("users_seeds", "seeds"):
+            values = list(getattr(self, field))
+            if len(set(values)) < len(values):
+                raise ParamError(f"{key}.{field}", f"lists a seed more than once (got {values})")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -299,6 +301,8 @@ class ScaleSpec(Section):
         for s in self.schemes:
             if s not in SCHEMES:
                 raise ParamError(f"{key}.schemes", f"unknown scheme {s!r}; known: {sorted(SCHEMES)}")
+        if len(set(self.schemes)) < len(self.schemes):
+            raise ParamError(f"{key}.schemes", f"lists a scheme more than once (got {list(self.schemes)})")
         if "upper_bound" not in self.schemes:  # every ratio of the figure is to it
             raise ParamError(f"{key}.schemes", "must hold upper_bound (the figure's ratios are to it)")
 
@@ -344,8 +348,8 @@ def experiments_config(raw: dict) -> ExperimentsConfig:
     scale = None
     if figs.get(SCALE) is not None:
         scale = ScaleSpec.parse(figs[SCALE], f"figures.{SCALE}")
-        if (raw.get("scenario") or {}).get("users_xyz_m") is not None:
-            raise ParamError(f"figures.{SCALE}", "scenario.users_xyz_m lists the users: users_seed draws none")
+        if (raw.get("scenario") or {}).get("users_xyz_m") is not None:  # the scale study draws its users
+            raise ParamError("scenario.users_xyz_m", "lists the users, so figures.scale's users_seeds draw none")
     return ExperimentsConfig(
         ex,
         {name: FigureSpec.parse(name, figs.get(name)) for name in FIGURES},

@@ -28,12 +28,12 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.style import short_label
-from ..config import Scenario
+from ..config import SCHEMES, Scenario
 from ..config.scenario import IRS_SITES
 from ..learning.env import UavEnv
 from ..slot.traversal import search_kind
 from .figures import Committed, load_index
-from .points import SCALE, load, resolve, scale_points
+from .points import SCALE, experiments_config, load, resolve, scale_points
 
 __all__ = [
     "scale_scenario",
@@ -91,6 +91,7 @@ def search_gap(scenario: Scenario, slots: int, warm_start: bool = True) -> dict:
     -------
     dict
         ``gap`` (slots,): 1 - EE(local) / EE(exhaustive) at each state (>= 0 up to the tie band);
+        ``exhaustive_ee``, ``local_ee`` (slots,): the two slot EEs (bit/J/Hz);
         ``same`` (slots,): whether both kept the same association; ``local_evaluated``,
         ``exhaustive_evaluated`` (slots,): associations each search evaluated.
     """
@@ -98,7 +99,7 @@ def search_gap(scenario: Scenario, slots: int, warm_start: bool = True) -> dict:
     full = UavEnv(sc.replace(traversal_search="exhaustive"), warm_start=warm_start)
     local = UavEnv(sc.replace(traversal_search="local"), warm_start=warm_start, cache=full.cache)
     full.reset()
-    gap, same, n_local, n_full = [], [], [], []
+    gap, same, n_local, n_full, ees = [], [], [], [], []
     for _ in range(sc.slots):
         local.set_state(**full.state())
         c_full, c_local = full.candidates_evaluated, local.candidates_evaluated
@@ -106,12 +107,15 @@ def search_gap(scenario: Scenario, slots: int, warm_start: bool = True) -> dict:
         ee_full = full.records_of([a_full])[0].ee
         ee_local = local.records_of([a_local])[0].ee
         gap.append(1.0 - ee_local / ee_full)
+        ees.append((ee_full, ee_local))
         same.append(a_full == a_local)
         n_full.append(full.candidates_evaluated - c_full)
         n_local.append(local.candidates_evaluated - c_local)
         full.step(a_full)
     return {
         "gap": np.array(gap),
+        "exhaustive_ee": np.array([e[0] for e in ees]),
+        "local_ee": np.array([e[1] for e in ees]),
         "same": np.array(same),
         "local_evaluated": np.array(n_local),
         "exhaustive_evaluated": np.array(n_full),
@@ -177,7 +181,7 @@ def scale_data(runs_dir: str | Path | Committed, reading: str | None = None) -> 
     -------
     DataFrame
         One row per run, the columns of ``_COLUMNS`` (``ns`` = N·S), ordered by N, S, users seed,
-        then the schemes as ``figures.scale`` lists them.
+        then the schemes in the store's order (``figures.scale``'s), then the seed.
     """
     if isinstance(runs_dir, Committed):
         return runs_dir.table("scale", reading)[_COLUMNS]
@@ -198,15 +202,35 @@ def scale_data(runs_dir: str | Path | Committed, reading: str | None = None) -> 
 
 
 def cell_configs(params_path: str | Path, profile: str, reading: str) -> dict:
-    """Each scale cell (N, S, users seed) of ``profile`` under ``reading``: its resolved point
-    (:class:`aisle.experiments.points.Resolved`; the upper bound's, whose scenario every scheme of
-    the cell shares)."""
+    """Each scale cell (N, S, users seed) of ``profile`` under ``reading``: a resolved point
+    (:class:`aisle.experiments.points.Resolved`) of its first trained scheme (its scenario every
+    scheme of the cell shares; its learning values with that scheme's ``learning.tuned``), or of
+    its first scheme where none is trained."""
     raw = load(params_path)
+    schemes = experiments_config(raw).scale.schemes
+    first = next((s for s in schemes if SCHEMES[s].trained), schemes[0])
     out = {}
     for p in scale_points(raw, profile):
-        if p.reading == reading and p.scheme == "upper_bound" and tuple(p.x) not in out:
+        if p.reading == reading and p.scheme == first and tuple(p.x) not in out:
             out[tuple(p.x)] = resolve(raw, profile, p)
     return out
+
+
+#: the gap table's columns (an empty table keeps them, so that its CSV reads back)
+GAP_COLUMNS = [
+    "n_users",
+    "n_irs",
+    "users_seed",
+    "ns",
+    "associations",
+    "slot",
+    "exhaustive_ee",
+    "local_ee",
+    "gap",
+    "same",
+    "local_evaluated",
+    "exhaustive_evaluated",
+]
 
 
 def gap_table(cells: dict, slots: int = GAP_SLOTS, max_associations: int = GAP_MAX_ASSOCIATIONS) -> pd.DataFrame:
@@ -228,13 +252,15 @@ def gap_table(cells: dict, slots: int = GAP_SLOTS, max_associations: int = GAP_M
                     "ns": n * s,
                     "associations": s**n,
                     "slot": t,
+                    "exhaustive_ee": float(g["exhaustive_ee"][t]),
+                    "local_ee": float(g["local_ee"][t]),
                     "gap": float(g["gap"][t]),
                     "same": bool(g["same"][t]),
                     "local_evaluated": int(g["local_evaluated"][t]),
                     "exhaustive_evaluated": int(g["exhaustive_evaluated"][t]),
                 }
             )
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows, columns=GAP_COLUMNS)
 
 
 def cost_table(cells: dict, slots: int = COST_SLOTS) -> pd.DataFrame:
@@ -243,7 +269,9 @@ def cost_table(cells: dict, slots: int = COST_SLOTS) -> pd.DataFrame:
     :func:`slot_cost`, with the scenario's own search), and each training's slot evaluations,
     ``expert_pairs`` expert slots at that mean plus ``episodes`` x ``train_slots`` steps of one
     slot each (``training_slot_evaluations``; memo hits count, the expert set is shared by every
-    training of the cell)."""
+    training of the cell; ``learning.episodes`` is the count, ``settle_window`` being null in the
+    figures), and of those the expert set's alone (``expert_slot_evaluations``). The learning
+    values are those of the cell's first trained scheme (its ``learning.tuned``)."""
     rows = []
     for (n, s, u), r in cells.items():
         c = slot_cost(r.scenario, slots, warm_start=r.lcfg.warm_start)
@@ -262,6 +290,7 @@ def cost_table(cells: dict, slots: int = COST_SLOTS) -> pd.DataFrame:
                 "p2_solves_per_slot": float(np.mean(c["p2_solves"])),
                 "p3_solves_per_slot": float(np.mean(c["p3_solves"])),
                 "expert_pairs": int(r.lcfg.expert_pairs),
+                "expert_slot_evaluations": r.lcfg.expert_pairs * per_slot,
                 "training_slot_evaluations": r.lcfg.expert_pairs * per_slot + r.lcfg.episodes * train_slots,
             }
         )
@@ -280,13 +309,14 @@ def fit_growth(x, y) -> dict | None:
     return {"a": float(f"{a:.6g}"), "b": float(f"{b:.6g}")}
 
 
-#: the cost columns whose growth in N·S the figure fits
+#: the cost columns whose growth in N·S the figure fits (per-slot counts, and the expert set's: the
+#: training's total, a sum with the episodes' fixed steps, is drawn, not fitted)
 GROWTH = (
     "evaluated_per_slot",
     "solved_per_slot",
     "p2_solves_per_slot",
     "p3_solves_per_slot",
-    "training_slot_evaluations",
+    "expert_slot_evaluations",
 )
 
 
