@@ -872,6 +872,7 @@ def scale_figure(df, gap, cost, growth, within: float = 0.10):
                     marker=markers.get(m.n_irs, "o"),
                     color=color,
                     mfc=color if m.search == "local" else "none",
+                    ms=10 if col == "evaluated_per_slot" else 6,  # larger: "solved" often equals it
                     label=text if j == 0 else "_",
                 )
             if fit is not None:
