@@ -224,8 +224,8 @@ def test_dask_cluster_gives_the_serial_numbers(tmp_path):
 
     params = tiny_params(tmp_path / "params.yaml")
     raw = yaml.safe_load(params.read_text())
-    for fig in raw["figures"]:  # every other figure: only the cheap hover scheme (the tuning search: not run)
-        if fig not in ("fig7_power", "tuning"):
+    for fig in raw["figures"]:  # every other figure: only the cheap hover scheme (tuning and scale: studies not run)
+        if fig not in ("fig7_power", "tuning", "scale"):
             raw["figures"][fig]["schemes"] = ["hover"]
     raw["figures"]["fig4_dataset_size"]["line"] = "hover"
     params.write_text(yaml.safe_dump(raw, sort_keys=False))
