@@ -109,9 +109,9 @@ learning:
   tuned:                        # per learned scheme, dotted overrides of this section: the tuning search's winners
                                 #   (figures/tuning.csv and .json, `make tune`; the rule: docs/model.md, tuning);
                                 #   AISLE's and FSD's own default won (every configuration within 1 % of the best)
-    tdq: {dqn.n_step: 20}
-    tdq_ddpg: {ddpg.hidden: [128, 128]}
-    tps: {dqn.n_step: 20}
+    tdq: {dqn.n_step: 20, gamma: 0.95}
+    tdq_ddpg: {ddpg.hidden: [128, 128], gamma: 0.9}
+    tps: {dqn.n_step: 20, gamma: 0.9}
 
 planning:                       # the trajectory-level scheme `planned` (aisle/planning.py)
   radius_m: 32.0                # radius of the fly-to-a-user-and-circle starts
@@ -224,6 +224,8 @@ figures:                        # one section per figure: the schemes drawn, and
         temperature-0.1: {iq.temperature: 0.1}
         temperature-0.001: {iq.temperature: 0.001}
         wide: {hidden: [128, 128]}
+        gamma-0.9: {gamma: 0.9}            # round 2 (docs/model.md, tuning): the round-1 winner, a shorter horizon
+        gamma-0.95: {gamma: 0.95}
       fsd:
         default: {}
         lr-3e-4: {iq.lr: 3.0e-4}
@@ -233,6 +235,8 @@ figures:                        # one section per figure: the schemes drawn, and
         temperature-0.1: {iq.temperature: 0.1}
         temperature-0.001: {iq.temperature: 0.001}
         wide: {hidden: [128, 128]}
+        gamma-0.9: {gamma: 0.9}
+        gamma-0.95: {gamma: 0.95}
       tdq:
         default: {}
         n10: {dqn.n_step: 10}
@@ -242,6 +246,8 @@ figures:                        # one section per figure: the schemes drawn, and
         n10-wide: {dqn.n_step: 10, hidden: [128, 128]}
         n5-mse: {dqn.n_step: 5, dqn.loss: mse}
         n20: {dqn.n_step: 20}
+        n20-gamma-0.9: {dqn.n_step: 20, gamma: 0.9}
+        n20-gamma-0.95: {dqn.n_step: 20, gamma: 0.95}
       tdq_ddpg:
         default: {}
         lr-1e-4: {ddpg.lr_actor: 1.0e-4, ddpg.lr_critic: 1.0e-4}
@@ -251,6 +257,8 @@ figures:                        # one section per figure: the schemes drawn, and
         noise-0.05: {ddpg.noise_std: 0.05}
         every-update: {ddpg.policy_frequency: 1}
         wide: {ddpg.hidden: [128, 128]}
+        wide-gamma-0.9: {ddpg.hidden: [128, 128], gamma: 0.9}
+        wide-gamma-0.95: {ddpg.hidden: [128, 128], gamma: 0.95}
       tps:
         default: {}
         n10: {dqn.n_step: 10}
@@ -260,7 +268,9 @@ figures:                        # one section per figure: the schemes drawn, and
         n10-wide: {dqn.n_step: 10, hidden: [128, 128]}
         n5-mse: {dqn.n_step: 5, dqn.loss: mse}
         n20: {dqn.n_step: 20}
-    paper: {users_seeds: [11, 12], seeds: [0, 1], configs: null}   # 5 schemes x 8 configurations x 2 layouts x 2 seeds
+        n20-gamma-0.9: {dqn.n_step: 20, gamma: 0.9}
+        n20-gamma-0.95: {dqn.n_step: 20, gamma: 0.95}
+    paper: {users_seeds: [11, 12], seeds: [0, 1], configs: null}   # 5 schemes x 10 configurations x 2 layouts x 2 seeds
     quick: {users_seeds: [11], seeds: [0], configs: 2}             # the tests' tiny search
 
 notebooks:
