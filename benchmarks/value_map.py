@@ -12,7 +12,8 @@ reward r*(s) (the joint action's reward, reward_scale x slot EE, P3 at the move'
 8 associations and the 8 level headings at the power-minimising speed, and r*/(1 - gamma), the
 value of staying there at that reward forever (what V approximates where the UAV should stay).
 Reported: where r* is highest, its range, and the rank correlation (Spearman) of V with r* over
-the 121 points of each network.
+the 121 points of each network. And for every seed of TDQ, TDQ-DDPG and TPS there, how its greedy
+path ends (:func:`path_end`): how far from every user and IRS, whether in a loop, at the edge.
 
 Reads a run store (``results/paper/runs``: the paper profile's); writes
 ``benchmarks/value_map.json`` (under ``--label``, default the reading). Run by hand:
@@ -43,6 +44,24 @@ HERE = Path(__file__).resolve().parent
 PARAMS = HERE.parent / "params.yaml"
 OUT = HERE / "value_map.json"
 SCHEMES_MAPPED = ("tdq", "tps")
+SCHEMES_PATHS = ("tdq", "tdq_ddpg", "tps")
+
+
+def path_end(xyz: np.ndarray, sc) -> dict:
+    """How a greedy episode's path (T, 3) ends: its horizontal distance to the nearest user or IRS,
+    the smallest period k <= 8 with which its last 60 slots (but the final 10) repeat (within
+    1e-6 m; None: no such loop), and whether it ends within 1 m of the area's edge."""
+    sites = np.vstack([sc.users_xyz[:, :2], sc.irs_xyz[:, :2]])
+    period = next(
+        (k for k in range(1, 9) if np.allclose(xyz[-60:-10], xyz[-60 - k : -10 - k], rtol=0.0, atol=1e-6)), None
+    )
+    area = np.asarray(sc.area_m, float)
+    return {
+        "end_to_nearest_site_m": float(np.min(np.linalg.norm(sites - xyz[-1, :2], axis=1))),
+        "end_xy_m": xyz[-1, :2].tolist(),
+        "loop_period": period,
+        "ends_at_edge": bool(np.min(np.concatenate([xyz[-1, :2], area - xyz[-1, :2]])) < 1.0),
+    }
 
 
 def load_q(path: Path) -> QNetwork:
@@ -79,8 +98,8 @@ def main() -> int:
     args = parser.parse_args()
     runs = Path(args.runs)
     df = load_index(runs, args.reading)
-    rows = df[(df.figure == "fig5_6_elements") & df.scheme.isin(SCHEMES_MAPPED)]
-    rows = rows[rows.x.astype(float) == 100.0]
+    rows = df[(df.figure == "fig5_6_elements") & df.scheme.isin(SCHEMES_PATHS)]
+    rows = rows[rows.x.astype(float) == 100.0].sort_values(["scheme", "seed"])
     if rows.empty:
         raise SystemExit(f"value_map: no TDQ or TPS runs at 100² elements in {runs} ({args.reading})")
     c = load_configs(PARAMS, reading_overrides(load(PARAMS), args.reading))
@@ -105,12 +124,16 @@ def main() -> int:
         },
         "users_xy_m": sc.users_xyz[:, :2].tolist(),
         "networks": [],
+        "paths": [],
     }
 
     def obs_of(x, y):
         return torch.tensor(normalise_position(sc, np.stack([x, y, np.full_like(x, z)], -1)), dtype=torch.float32)
 
-    for r in rows.sort_values(["scheme", "seed"]).itertuples():
+    for r in rows.itertuples():
+        t = np.loadtxt(runs / "eval" / r.eval_key / "slots.csv", delimiter=",", skiprows=1, usecols=(1, 2, 3))
+        out["paths"].append({"scheme": r.scheme, "seed": int(r.seed), "total_ee": float(r.total_ee), **path_end(t, sc)})
+    for r in rows[rows.scheme.isin(SCHEMES_MAPPED)].itertuples():
         net = load_q(runs / "train" / r.train_key / "q.pt")
         with torch.no_grad():
             v_fine = net(obs_of(fx.ravel(), fy.ravel())).max(1).values.numpy().reshape(fx.shape)
