@@ -115,7 +115,7 @@ def main() -> int:
     best = cxy[int(np.argmax(r_star))]
     out: dict = {
         "reading": args.reading,
-        "runs": str(runs),
+        "runs": "/".join(runs.resolve().parts[-3:]),  # the store, as the profile names it (no machine path)
         "z_m": z,
         "reward_star": {
             "min": float(r_star.min()),
