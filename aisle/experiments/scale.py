@@ -216,6 +216,11 @@ def cell_configs(params_path: str | Path, profile: str, reading: str) -> dict:
     return out
 
 
+def _cell_key(n: int, s: int, u: int) -> dict:
+    """The columns that name a cell in the gap and cost tables: its size, layout, N·S and S^N."""
+    return {"n_users": n, "n_irs": s, "users_seed": u, "ns": n * s, "associations": s**n}
+
+
 #: the gap table's columns (an empty table keeps them, so that its CSV reads back)
 GAP_COLUMNS = [
     "n_users",
@@ -246,11 +251,7 @@ def gap_table(cells: dict, slots: int = GAP_SLOTS, max_associations: int = GAP_M
         for t in range(slots):
             rows.append(
                 {
-                    "n_users": n,
-                    "n_irs": s,
-                    "users_seed": u,
-                    "ns": n * s,
-                    "associations": s**n,
+                    **_cell_key(n, s, u),
                     "slot": t,
                     "exhaustive_ee": float(g["exhaustive_ee"][t]),
                     "local_ee": float(g["local_ee"][t]),
@@ -279,11 +280,7 @@ def cost_table(cells: dict, slots: int = COST_SLOTS) -> pd.DataFrame:
         train_slots = r.lcfg.train_scenario(r.scenario).slots
         rows.append(
             {
-                "n_users": n,
-                "n_irs": s,
-                "users_seed": u,
-                "ns": n * s,
-                "associations": s**n,
+                **_cell_key(n, s, u),
                 "search": search_kind(r.scenario),
                 "evaluated_per_slot": per_slot,
                 "solved_per_slot": float(np.mean(c["solved"])),
