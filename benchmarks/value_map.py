@@ -34,7 +34,7 @@ import numpy as np
 import torch
 
 from aisle.config import load_configs
-from aisle.experiments.figures import load_index
+from aisle.experiments.figures import load_index, nearest_site_m
 from aisle.experiments.points import load, reading_overrides
 from aisle.learning.env import normalise_position
 from aisle.learning.networks import QNetwork
@@ -51,13 +51,12 @@ def path_end(xyz: np.ndarray, sc) -> dict:
     """How a greedy episode's path (T, 3) ends: its horizontal distance to the nearest user or IRS,
     the smallest period k <= 8 with which its last 60 slots (but the final 10) repeat (within
     1e-6 m; None: no such loop), and whether it ends within 1 m of the area's edge."""
-    sites = np.vstack([sc.users_xyz[:, :2], sc.irs_xyz[:, :2]])
     period = next(
         (k for k in range(1, 9) if np.allclose(xyz[-60:-10], xyz[-60 - k : -10 - k], rtol=0.0, atol=1e-6)), None
     )
     area = np.asarray(sc.area_m, float)
     return {
-        "end_to_nearest_site_m": float(np.min(np.linalg.norm(sites - xyz[-1, :2], axis=1))),
+        "end_to_nearest_site_m": nearest_site_m(sc, xyz[-1]),
         "end_xy_m": xyz[-1, :2].tolist(),
         "loop_period": period,
         "ends_at_edge": bool(np.min(np.concatenate([xyz[-1, :2], area - xyz[-1, :2]])) < 1.0),
