@@ -105,6 +105,8 @@ learning:
     learn_start: 0              # uniform random steps before learning (replay holds the expert's)
     policy_frequency: 2         # critic updates per actor update
     hidden: [64, 64]            # actor and critic hidden widths (ReLU)
+    motion: cartesian           # the actor's step: cartesian (tau V_max a, in the ball) | polar (heading pi a0, speed,
+                                #   climb; west at both ends of a0): docs/model.md, TDQ-DDPG
 
   tuned:                        # per learned scheme, dotted overrides of this section: the tuning search's winners
                                 #   (figures/tuning.csv and .json, `make tune`; the rule: docs/model.md, tuning);

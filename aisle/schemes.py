@@ -81,6 +81,7 @@ def make_env(spec: SchemeSpec, scenario: Scenario, lcfg: LearningConfig, cache=N
         cache=cache,
         warm_start=lcfg.warm_start,
         continuous=spec.motion == "continuous",
+        motion=lcfg.ddpg.motion,
     )
 
 

@@ -151,9 +151,45 @@ def test_a_checkpoint_resumes_to_the_same_bits():
 # ---------------------------------------------------------------------- the continuous env
 
 
-@pytest.fixture(scope="module")
-def env(scenario):
-    return UavEnv(scenario.replace(slots=6), continuous=True)
+@pytest.fixture(scope="module", params=["cartesian", "polar"])
+def env(scenario, request):
+    return UavEnv(scenario.replace(slots=6), continuous=True, motion=request.param)
+
+
+def test_a_cartesian_step_is_the_action_times_the_step_shrunk_into_the_ball(scenario):
+    """Oracle by hand: inside the unit ball the step is tau V_max a; outside, the point of length
+    tau V_max in a's direction (away from the area's edges, so no clip)."""
+    e = UavEnv(scenario, continuous=True, motion="cartesian")
+    step = scenario.max_step_m
+    uav = np.array([250.0, 250.0, 100.0])
+    a = np.zeros(e.action_space.shape[0])
+    a[:3] = [0.3, -0.4, 0.0]  # length 0.5
+    assert np.allclose(e.continuous_target(a, uav) - uav, [0.3 * step, -0.4 * step, 0.0])
+    a[:3] = [1.0, 1.0, -1.0]  # a corner: length sqrt(3)
+    assert np.allclose(e.continuous_target(a, uav) - uav, step * np.array([1.0, 1.0, -1.0]) / np.sqrt(3))
+
+
+def test_polar_west_lies_at_both_ends_of_the_heading_and_cartesian_west_at_one(scenario):
+    """Why the Cartesian motion (docs/model.md, TDQ-DDPG): with heading pi a0, a0 = -1 and +1 fly
+    the same way (west), so the actor's two saturated ends coincide; in Cartesian, they are west
+    and east."""
+    uav = np.array([250.0, 250.0, 100.0])
+    ends = {}
+    for motion in ("polar", "cartesian"):
+        e = UavEnv(scenario, continuous=True, motion=motion)
+        a = np.zeros(e.action_space.shape[0])
+        a[1], a[2] = 1.0, 0.0  # polar: full speed, level; cartesian: north at full step
+        a[0] = -1.0
+        west = e.continuous_target(a, uav)
+        a[0] = 1.0
+        ends[motion] = (west, e.continuous_target(a, uav))
+    assert np.allclose(*ends["polar"]) and ends["polar"][0][0] < uav[0]
+    assert ends["cartesian"][0][0] < uav[0] < ends["cartesian"][1][0]
+
+
+def test_an_unknown_motion_is_refused(scenario):
+    with pytest.raises(ValueError, match="motion"):
+        UavEnv(scenario, continuous=True, motion="spherical")
 
 
 def test_random_actions_keep_c4_to_c6(env):

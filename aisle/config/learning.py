@@ -132,6 +132,10 @@ class DDPGConfig(Section):
         with the actor only).
     hidden : tuple of int
         Hidden widths of the actor and of the critic (ReLU).
+    motion : {"cartesian", "polar"}
+        How the actor's first three outputs give the step (:meth:`aisle.learning.env.UavEnv.continuous_target`):
+        a Cartesian step in the ball of radius tau V_max, or heading, speed and climb (docs/model.md,
+        TDQ-DDPG).
     """
 
     lr_actor: float = param(POSITIVE)
@@ -141,6 +145,7 @@ class DDPGConfig(Section):
     learn_start: int = param(Integer(0))
     policy_frequency: int = param(Integer(1))
     hidden: tuple = param(Integers(1))
+    motion: str = param(Choice("continuous motion", ("cartesian", "polar")), default="cartesian")
 
 
 @dataclasses.dataclass(frozen=True)

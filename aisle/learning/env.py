@@ -12,8 +12,9 @@ Two kinds of motion share one class:
   index ``assoc * M + move``; the position is the move (clipped to the area and to C6), P3 alone
   runs there (:func:`aisle.slot.run.run_fixed_slot`).
 - ``continuous=True`` (TDQ's DDPG, ``tdq_ddpg``): an action is a vector in [-1, 1]^(3 + N S):
-  heading, horizontal speed and climb (within C4-C6, :meth:`UavEnv.continuous_target`), then one
-  score per user and IRS; the association is the allowed one of the highest total score (each
+  the step (within C4-C6, :meth:`UavEnv.continuous_target`; ``motion`` says how its first three
+  components read: a Cartesian step, or heading, horizontal speed and climb), then one score per
+  user and IRS; the association is the allowed one of the highest total score (each
   user's highest-scoring IRS when C3 does not bind; :meth:`UavEnv.continuous_association`). P3
   alone runs at the position, as with moves.
 
@@ -126,6 +127,11 @@ class UavEnv(gym.Env):
         from the solution taken.
     continuous : bool
         Continuous actions (see the module docstring); ``moves`` must then be None.
+    motion : {"cartesian", "polar"}
+        How a continuous action's first three components give the step
+        (:meth:`continuous_target`): ``cartesian`` (tau V_max (a0, a1, a2), radially shrunk into
+        the ball of radius tau V_max) or ``polar`` (heading pi a0, speed, climb; west lies at both
+        ends of a0, so a tanh actor reaches it only by saturating: docs/model.md, TDQ-DDPG).
     """
 
     metadata = {"render_modes": []}
@@ -144,12 +150,16 @@ class UavEnv(gym.Env):
         pool=None,
         warm_start: bool = False,
         continuous: bool = False,
+        motion: str = "cartesian",
     ):
         if reward not in ("ee", "sum_rate"):
             raise ValueError(f"reward: must be 'ee' or 'sum_rate' (got {reward!r})")
         if continuous and moves is not None:
             raise ValueError("moves: must be None with continuous actions")
+        if motion not in ("cartesian", "polar"):
+            raise ValueError(f"motion: must be 'cartesian' or 'polar' (got {motion!r})")
         self.continuous = continuous
+        self.motion = motion
         self.scenario = scenario
         self.assocs = associations(scenario)
         self.search = search_kind(scenario)
@@ -296,17 +306,28 @@ class UavEnv(gym.Env):
     # ------------------------------------------------------------------ continuous actions
     def continuous_target(self, action: np.ndarray, uav: np.ndarray | None = None) -> np.ndarray:
         """Where a continuous action's first three components take the UAV from ``uav`` (default:
-        now): heading pi a0, climb dz = tau V_max a2 (|dz| <= tau V_max), horizontal step
-        min(tau V_max (a1 + 1) / 2, sqrt((tau V_max)^2 - dz^2)) (so the whole step keeps C4), then
-        clipped to the area and to [Z_min, Z_max] (C5, C6; a clip only shortens the step)."""
+        now), then clipped to the area and to [Z_min, Z_max] (C5, C6; a clip only shortens the step).
+
+        - ``cartesian``: the step tau V_max (a0, a1, a2), shrunk radially to length tau V_max where
+          it is longer (C4); every step of the ball is the image of itself / (tau V_max).
+        - ``polar``: heading pi a0, climb dz = tau V_max a2 (|dz| <= tau V_max), horizontal step
+          min(tau V_max (a1 + 1) / 2, sqrt((tau V_max)^2 - dz^2)) (so the whole step keeps C4).
+        """
         s = self.scenario
         uav = self.uav if uav is None else np.asarray(uav, dtype=float)
         a = np.clip(np.asarray(action, dtype=float)[:3], -1.0, 1.0)
         step = s.max_step_m
-        dz = step * a[2]
-        rho = min(step * (a[1] + 1.0) / 2.0, math.sqrt(max(step**2 - dz**2, 0.0)))
-        theta = math.pi * a[0]
-        p = uav + np.array([rho * math.cos(theta), rho * math.sin(theta), dz])
+        if self.motion == "cartesian":
+            d = step * a
+            length = math.sqrt(float(d @ d))
+            if length > step:
+                d = d * (step / length)
+        else:
+            dz = step * a[2]
+            rho = min(step * (a[1] + 1.0) / 2.0, math.sqrt(max(step**2 - dz**2, 0.0)))
+            theta = math.pi * a[0]
+            d = np.array([rho * math.cos(theta), rho * math.sin(theta), dz])
+        p = uav + d
         return np.array(
             [min(max(p[0], 0.0), s.area_m[0]), min(max(p[1], 0.0), s.area_m[1]), min(max(p[2], s.z_min_m), s.z_max_m)]
         )
@@ -334,9 +355,12 @@ class UavEnv(gym.Env):
         d = np.asarray(displacement, dtype=float)
         step = s.max_step_m
         out = np.full(3 + s.n_users * s.n_irs, -1.0)
-        out[0] = math.atan2(d[1], d[0]) / math.pi
-        out[1] = min(2.0 * math.hypot(d[0], d[1]) / step - 1.0, 1.0)
-        out[2] = min(max(d[2] / step, -1.0), 1.0)
+        if self.motion == "cartesian":
+            out[:3] = np.clip(d / step, -1.0, 1.0)
+        else:
+            out[0] = math.atan2(d[1], d[0]) / math.pi
+            out[1] = min(2.0 * math.hypot(d[0], d[1]) / step - 1.0, 1.0)
+            out[2] = min(max(d[2] / step, -1.0), 1.0)
         onehot = np.full((s.n_users, s.n_irs), -1.0)
         onehot[np.arange(s.n_users), self.assocs[assoc_index]] = 1.0
         out[3:] = onehot.ravel()
