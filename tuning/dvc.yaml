@@ -28,7 +28,29 @@ stages:
     - noma
     - metrics
     - traversal
-    - learning
+    - learning.expert_sizes
+    - learning.expert_pairs
+    - learning.expert_seed
+    - learning.expert_dir
+    - learning.workers
+    - learning.episodes
+    - learning.settle_window
+    - learning.settle_every
+    - learning.settle_tol
+    - learning.max_episodes
+    - learning.train_slots
+    - learning.train_start_xyz_m
+    - learning.time_feature
+    - learning.warm_start
+    - learning.gamma
+    - learning.batch
+    - learning.hidden
+    - learning.heads
+    - learning.reward_scale
+    - learning.checkpoint_every
+    - learning.iq
+    - learning.dqn
+    - learning.ddpg
     - planning
     - experiments
     - figures.tuning
@@ -63,7 +85,29 @@ stages:
     - noma
     - metrics
     - traversal
-    - learning
+    - learning.expert_sizes
+    - learning.expert_pairs
+    - learning.expert_seed
+    - learning.expert_dir
+    - learning.workers
+    - learning.episodes
+    - learning.settle_window
+    - learning.settle_every
+    - learning.settle_tol
+    - learning.max_episodes
+    - learning.train_slots
+    - learning.train_start_xyz_m
+    - learning.time_feature
+    - learning.warm_start
+    - learning.gamma
+    - learning.batch
+    - learning.hidden
+    - learning.heads
+    - learning.reward_scale
+    - learning.checkpoint_every
+    - learning.iq
+    - learning.dqn
+    - learning.ddpg
     - planning
     - experiments
     - figures.tuning

@@ -321,19 +321,24 @@ def tuning_pipeline() -> dict:
     table, into ``figures/tuning.*``. Not part of ``dvc repro``: ``make tune`` runs it."""
     res = "results/paper"
     run_deps = code_deps(["aisle.experiments.runner", "aisle.cli"])
+    # every learning key but `tuned`: the search never applies the winners it writes there, so
+    # writing them must not make its own lock stale (run keys leave `tuned` out too)
+    learning = [f"learning.{k}" for k in load(ROOT / "params.yaml")["learning"] if k != "tuned"]
+    sections = [learning if s == "learning" else [s] for s in _MODEL_SECTIONS]
+    model = [k for part in sections for k in part]
     study = ["experiments", "figures.tuning"]
     stages = {
         "tuning_expert": {
             "cmd": f"aisle experiments expert --profile paper --study tuning --out {res}/tuning_expert --quiet",
             "deps": run_deps,
-            "params": _MODEL_SECTIONS + study,
+            "params": model + study,
             "outs": [{f"{res}/tuning_expert": {"persist": True}}],
         },
         "tuning_runs": {
             "cmd": f"aisle experiments runs --profile paper --study tuning --expert {res}/tuning_expert"
             f" --out {res}/tuning --quiet",
             "deps": [f"{res}/tuning_expert"] + run_deps,
-            "params": _MODEL_SECTIONS + study,
+            "params": model + study,
             "outs": [{f"{res}/tuning": {"persist": True}}],
         },
         "tuning": {
