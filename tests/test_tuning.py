@@ -172,3 +172,16 @@ def test_params_yaml_holds_the_committed_search_s_winners():
     search = raw["figures"]["tuning"]["search"]
     want = {s: search[s][w["winner"]] for s, w in won.items() if search[s][w["winner"]]}
     assert raw["learning"]["tuned"] == want
+
+
+def test_the_search_stages_depend_on_every_learning_key_but_the_winners():
+    """The search never applies ``learning.tuned`` (test above), so writing the winners there must
+    not make its own stages stale, while any other learning key must: the stages list each
+    learning key of params.yaml but ``tuned``, and not the whole section."""
+    from aisle.experiments.pipeline import tuning_pipeline
+
+    wanted = {f"learning.{k}" for k in load(PARAMS)["learning"]} - {"learning.tuned"}
+    for name in ("tuning_expert", "tuning_runs"):
+        params = tuning_pipeline()["stages"][name]["params"]
+        assert "learning" not in params and "learning.tuned" not in params
+        assert {p for p in params if p.startswith("learning.")} == wanted
