@@ -10,6 +10,7 @@ stages:
     - aisle/analysis
     - aisle/config
     - aisle/experiments
+    - aisle/identity.py
     - aisle/model
     - aisle/numeric.py
     - aisle/sources.py
@@ -33,6 +34,7 @@ stages:
     - aisle/analysis
     - aisle/config
     - aisle/experiments
+    - aisle/identity.py
     - aisle/model
     - aisle/numeric.py
     - aisle/slot

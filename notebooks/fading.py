@@ -39,13 +39,14 @@ from aisle.experiments import figures as F
 from aisle.experiments.points import load
 
 runs = F.runs_path(params_path, profile, runs_dir)
-cfg = load(params_path)["notebooks"]["fading"]
+raw = load(params_path)
+cfg = raw["notebooks"]["fading"]
 print(F.describe(runs, reading))
 
 # %%
 df = F.fading_data(runs, reading, draws=cfg["draws"], seed=cfg["seed"])
 print(f"{sorted(set(df.draws))} draws per design")  # the committed tables' own, when drawn from them
-fig = plots.fading_figure(df)
+fig = plots.fading_figure(df, r_min_bps_hz=raw["metrics"]["r_min_bps_hz"])
 metrics = {
     s: {str(r.x): {"los_total_ee": r.los_total_ee, "faded_mean_total_ee": r.faded_mean_total_ee,
                    "faded_p05_total_ee": r.faded_p05_total_ee, "faded_p95_total_ee": r.faded_p95_total_ee,

@@ -41,8 +41,9 @@ import pandas as pd
 
 from aisle.analysis.plots import trajectories_figure
 from aisle.analysis.style import save_figure
-from aisle.config import load_configs
+from aisle.config import load_configs, load_params
 from aisle.experiments import figures as F
+from aisle.experiments.points import reading_of
 from aisle.schemes import run_scheme
 
 configs = load_configs(params_path, overrides)
@@ -76,7 +77,7 @@ totals
 table = F.episode_table(episodes)
 totals = {name: ep.total_ee for name, ep in episodes.items()}
 fig = trajectories_figure(scenario, table, totals, "Per-slot greedy (the paper's upper bound) and the planned trajectory")
-save_figure(fig, out_png, "planning, reading as-printed", table, out_csv)
+save_figure(fig, out_png, "planning", table, out_csv, stamp=f"reading {reading_of(load_params(params_path, overrides))}")
 
 # %% [markdown]
 # ## What it means for the paper's upper bound

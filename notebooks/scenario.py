@@ -42,6 +42,7 @@ from aisle.analysis.maps import best_association_map
 from aisle.analysis.plots import scenario_figure
 from aisle.analysis.style import save_figure
 from aisle.config import load_params
+from aisle.experiments.points import reading_of
 from aisle.model.associations import all_associations
 from aisle.model.channel import gain_parts
 from aisle.model.energy import flight_power, min_power_speed
@@ -85,7 +86,7 @@ pd.DataFrame(rows).round(3)
 # %%
 amap = best_association_map(scenario, grid_n, altitude_m)
 fig = scenario_figure(scenario, amap)
-save_figure(fig, out_png, "scenario")
+save_figure(fig, out_png, "scenario", stamp=f"reading {reading_of(load_params(params_path))}")
 i_best = np.unravel_index(np.argmax(amap.sum_rate), amap.sum_rate.shape)
 print(f"best sum rate {amap.sum_rate.max():.3f} bit/s/Hz at {amap.positions[i_best].tolist()} m, "
       f"worst {amap.sum_rate.min():.3f}; IRS share {amap.irs_share.min():.2f}-{amap.irs_share.max():.2f}")

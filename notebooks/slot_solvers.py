@@ -51,6 +51,7 @@ from aisle.analysis.plots import slot_solvers_figure
 from aisle.analysis.studies import min_rate_sweep, p2_gap_study, p2_trace, p3_gap_study
 from aisle.analysis.style import save_figure
 from aisle.config import load_params
+from aisle.experiments.points import reading_of
 from aisle.model.channel import composite_gain
 from aisle.model.noma import order_by_gain, rates
 from aisle.slot.power import solve_p3
@@ -119,4 +120,4 @@ for name, d in (("P2 vs dense search", p2_gaps), ("P3 SCA vs exact", p3_gaps)):
 print(f"P3 SCA solutions with a single served user: {p3_gaps.sca_degenerate.mean():.0%}")
 table = pd.concat([p2_gaps.assign(study="p2_vs_dense"), p3_gaps.assign(study="p3_sca_vs_exact")], ignore_index=True)
 fig = slot_solvers_figure(traces, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
-save_figure(fig, out_png, "slot_solvers", table, out_csv)
+save_figure(fig, out_png, "slot_solvers", table, out_csv, stamp=f"reading {reading_of(load_params(params_path))}")

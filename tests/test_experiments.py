@@ -443,3 +443,47 @@ def test_the_default_point_runs_every_default_seed_once():
     for seed in (1, 2):  # each extra seed of a trained scheme: one run shared by every figure
         runs = [figs_ for (s, sd, _), figs_ in by_key.items() if s == "aisle" and sd == seed]
         assert len(runs) == 1 and runs[0] == set(figs)
+
+
+def test_a_figure_drawn_from_params_yaml_names_the_reading_it_holds():
+    """params.yaml's own β is one reading's; set to the other's, the other is named; set to
+    neither's, none is (the stamp of the scenario, slot-solver and planning figures)."""
+    import copy
+
+    from aisle.experiments.points import reading_of
+
+    raw = load(PARAMS)
+    named = readings(raw)
+    assert len(named) >= 2
+    for name, ov in named.items():
+        tree = copy.deepcopy(raw)
+        for key, value in ov.items():
+            section, leaf = key.split(".")
+            tree[section][leaf] = value
+        assert reading_of(tree) == name
+    tree = copy.deepcopy(raw)
+    tree["channel"]["beta"] = 3.3e-7  # no reading's
+    assert reading_of(tree) == "params.yaml's own"
+
+
+def test_notes_under_a_figure_are_wrapped_to_its_width():
+    """A note twice as long as the figure's width holds is cut into lines each within it, every
+    word kept in order."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from aisle.analysis.style import notes_below
+
+    fig, _ax = plt.subplots(figsize=(4.0, 3.0), constrained_layout=True)
+    width = int(4.0 * 72.0 / (0.55 * 7.5))
+    note = " ".join(f"word{k}" for k in range(2 * width // 6))
+    notes_below(fig, [note])
+    lines = [t.get_text() for t in fig.texts]
+    assert len(lines) >= 2 and all(len(t) <= width for t in lines)
+    assert (
+        " ".join(t.strip() for t in reversed(lines)).split() == note.split()
+        or " ".join(t.strip() for t in lines).split() == note.split()
+    )
+    plt.close(fig)

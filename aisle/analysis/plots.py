@@ -213,7 +213,7 @@ def slot_solvers_figure(traces: dict, p3_run, p3_exact, sweep, p2_gaps, p3_gaps)
                 label="no split meets the floor: reported, best split without it",
             )
     ax.set(
-        xlabel="rate floor R_min per user (bit/s/Hz)",
+        xlabel="rate floor per user (bit/s/Hz)",
         ylabel="sum rate (bit/s/Hz)",
         title="What a per-user rate floor costs",
     )
@@ -397,7 +397,17 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
     return fig
 
 
-def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),), title: str = ""):
+def _x_ticks(ax, x_format: str | None) -> None:
+    """Tick labels by ``x_format`` (e.g. ``"{:g}²"`` for elements per side), or matplotlib's."""
+    if x_format:
+        from matplotlib.ticker import FuncFormatter
+
+        ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _pos: x_format.format(v)))
+
+
+def sweep_figure(
+    df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),), title: str = "", x_format: str | None = None
+):
     """Each scheme's mean (over seeds) of each panel's column against the sweep value; a
     categorical sweep (starts) is drawn as grouped bars. The legend sits beside the panels; under
     them, what the lines cannot show (:func:`aisle.analysis.style.sweep_notes`, for the first
@@ -435,9 +445,14 @@ def sweep_figure(df, x_label: str, panels=(("total_ee", "total EE (bit/J/Hz)"),)
             if many.any():  # min to max over the training seeds (the default point)
                 err = np.vstack([(g - lo).to_numpy()[many], (hi - g).to_numpy()[many]])
                 ecolor = "k" if categorical else st["color"]
+                if not categorical:  # side by side, so that each scheme's seed spread stays its own
+                    span = float(np.ptp(df.x.astype(float))) or 1.0
+                    pos = pos + (k - (len(schemes) - 1) / 2) * 0.006 * span
                 ax.errorbar(pos[many], g.to_numpy()[many], yerr=err, fmt="none", ecolor=ecolor, capsize=3, lw=0.9)
         if categorical:
             ax.set_xticks(np.arange(len(labels)), labels)
+        else:
+            _x_ticks(ax, x_format)
         ax.set(xlabel=x_label, ylabel=ylabel)
         ax.grid(alpha=0.3)
     legend_outside(fig, axes, where="right")
@@ -564,7 +579,9 @@ def _pow10(value: float) -> str:
     return f"$10^{{{exp}}}$" if abs(mant - 1) < 1e-6 else f"${mant:.2g}\\cdot10^{{{exp}}}$"
 
 
-def fading_figure(df, x_label: str = "reflecting elements (J_b = J_I)"):
+def fading_figure(
+    df, x_label: str = "elements per IRS, J_b x J_I (J_b = J_I)", r_min_bps_hz: float = 1.0, x_format: str = "{:g}²"
+):
     """Each scheme's designed episode under Rician NLoS draws against the sweep value: (a) the
     faded mean total EE; (b) the same over the LoS design's (1: fading costs nothing), with the
     5-95 % band of the draws, on an axis where a band of a few per cent is visible; (c) the share
@@ -589,16 +606,19 @@ def fading_figure(df, x_label: str = "reflecting elements (J_b = J_I)"):
     axes[0].set(xlabel=x_label, ylabel="total EE (bit/J/Hz)", title="(a) the mean over the Rician draws")
     axes[1].axhline(1.0, color="0.4", lw=0.8)
     axes[1].set(
-        xlabel=x_label, ylabel="faded total EE / the LoS design's", title="(b) what fading costs: mean, 5-95 % of draws"
+        xlabel=x_label,
+        ylabel="faded total EE / the LoS design's",
+        title="(b) faded over LoS (below 1: fading costs): mean, 5-95 % of draws",
     )
     axes[2].set(
         xlabel=x_label,
-        ylabel="share of served user-slots below R_min",
+        ylabel=f"share of served user-slots below R_min = {r_min_bps_hz:g} bit/s/Hz",
         ylim=(-0.03, 1.03),
         title="(c) outage: faded (solid), the design's (dotted)",
     )
     for ax in axes:
         ax.grid(alpha=0.3)
+        _x_ticks(ax, x_format)
     legend_outside(fig, axes)
     notes_below(fig, sweep_notes(pd.DataFrame(means), reference="") if means else [])
     return fig
@@ -744,8 +764,8 @@ def settling_figure(curves, points, fixed_episodes: int):
     ax.set_xticks(range(len(schemes)), ticks)
     ax.set(
         ylabel="total EE, greedy evaluation (bit/J/Hz)",
-        title=f"({chr(97 + len(schemes))}) after the fixed count (open) and settled (filled); under each pair: "
-        "the episodes each trained",
+        title=f"({chr(97 + len(schemes))}) after the fixed count (open) and after settling or the cap (filled); "
+        "under each pair: the episodes each trained",
     )
     ax.grid(alpha=0.3, axis="y")
     from matplotlib.patches import Patch

@@ -10,6 +10,7 @@ trajectories and in the planning study.
 from __future__ import annotations
 
 import dataclasses
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -47,7 +48,7 @@ SCHEME_STYLE = {
     "upper_bound": Style("k", "s", "upper bound (per-slot greedy)", "upper bound", hollow=True),
     "fsd": Style("tab:blue", "^", "FSD", "FSD"),
     "tdq": Style("tab:green", "v", "TDQ", "TDQ"),
-    "tdq_ddpg": Style("tab:pink", "<", "TDQ (DDPG)", "TDQ-DDPG"),
+    "tdq_ddpg": Style("tab:pink", "<", "TDQ-DDPG", "TDQ-DDPG"),
     "tps": Style("tab:cyan", "D", "TPS", "TPS"),
     "random": Style("tab:gray", "x", "random association", "random"),
     "hover": Style("tab:brown", "+", "hover", "hover", hollow=True),
@@ -127,20 +128,32 @@ def sweep_notes(
 
 
 def notes_below(fig, notes, fontsize: float = 7.5) -> None:
-    """Write ``notes`` (one line each) under the panels of a constrained-layout figure, with room
-    kept for them and for the reading's stamp on the last line (:func:`aisle.experiments.figures.write_outputs`)."""
-    notes = [n for n in notes if n]
+    """Write ``notes`` (one line each, wrapped where one is wider than the figure) under the panels
+    of a constrained-layout figure, with room kept for them and for the reading's stamp on the last
+    line (:func:`aisle.experiments.figures.write_outputs`)."""
+    width = int(fig.get_figwidth() * 72.0 / (0.55 * fontsize))  # characters a line holds, about
+    notes = [part for n in notes if n for part in textwrap.wrap(n, width, subsequent_indent="  ")]
     line = 1.35 * fontsize / 72.0 / fig.get_figheight()  # one text line, as a fraction of the height
     fig.get_layout_engine().set(rect=(0.0, line * (len(notes) + 1), 1.0, 1.0 - line * (len(notes) + 1)))
     for k, note in enumerate(reversed(notes)):
         fig.text(0.005, line * (k + 1.2), note, fontsize=fontsize, color="0.3", va="bottom", ha="left")
 
 
-def save_figure(fig, out_png, title: str, table=None, out_csv=None) -> None:
+def stamp_figure(fig, stamp: str) -> None:
+    """``stamp`` (whose runs, which reading) in the figure's bottom right corner, legible at half
+    width."""
+    fig.text(0.998, 0.002, stamp, ha="right", va="bottom", fontsize=9, color="0.1", weight="bold")
+
+
+def save_figure(fig, out_png, title: str, table=None, out_csv=None, stamp: str | None = None) -> None:
     """A figure as every figure of the project is written: ``out_png`` and the PDF beside it, both
-    with ``title`` in their metadata and without a date or a software version (so a rerun writes the
-    same bytes), and ``table`` (every number it plots) to ``out_csv``. Refused outside the numeric
-    mode, before anything is written; nothing for paths that are None (an interactive run)."""
+    with ``title`` (and ``stamp``, which :func:`stamp_figure` also writes on the figure) in their
+    metadata and without a date or a software version (so a rerun writes the same bytes), and
+    ``table`` (every number it plots) to ``out_csv``. Refused outside the numeric mode, before
+    anything is written; nothing for paths that are None (an interactive run)."""
+    if stamp:
+        stamp_figure(fig, stamp)
+        title = f"{title}, {stamp}"
     if out_png is None and out_csv is None:
         return
     require(f"the figure {title}")

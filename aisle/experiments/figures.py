@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 
 from ..analysis import plots
-from ..analysis.style import save_figure
+from ..analysis.style import save_figure, stamp_figure
 from ..config import Scenario
 from ..files import read_record
 from ..model.decide import argmax_tied
@@ -49,10 +49,13 @@ __all__ = [
     "X_LABEL",
 ]
 
+#: Tick labels of a sweep's x where its numbers are not what they count (elements: per side).
+X_FORMAT = {"fig5_6_elements": "{:g}²"}
+
 #: The x-axis of each sweep figure.
 X_LABEL = {
     "fig4_dataset_size": "expert dataset size (pairs)",
-    "fig5_6_elements": "reflecting elements (J_b = J_I)",
+    "fig5_6_elements": "elements per IRS, J_b x J_I (J_b = J_I)",
     "fig7_power": "p_max (dBm)",
     "fig8_slots": "slots T",
     "fig9_start": "UAV start (x, y) (m)",
@@ -556,7 +559,9 @@ def sweep_outputs(
     the sweep's x, and metrics for total EE and effective throughput; written by
     :func:`write_outputs`. Returns the tidy table."""
     df = sweep_data(runs_dir, figure, reading)
-    fig = plots.sweep_figure(df, X_LABEL[figure], tuple((c, SWEEP_PANELS[c]) for c in panels))
+    fig = plots.sweep_figure(
+        df, X_LABEL[figure], tuple((c, SWEEP_PANELS[c]) for c in panels), x_format=X_FORMAT.get(figure)
+    )
     metrics = {c: figure_metrics(df, c) for c in SWEEP_METRICS}
     reading = df.reading.iloc[0] if len(df) else reading
     write_outputs(out_dir, figure, fig, df, metrics, reading=reading, profile=store_profile(runs_dir))
@@ -608,7 +613,7 @@ def write_outputs(
     stamp = [f"{profile} profile"] if profile else []
     stamp += [f"reading {reading}"] if reading else []
     if stamp:
-        fig.text(0.998, 0.002, ", ".join(stamp), ha="right", va="bottom", fontsize=7, color="0.35")
+        stamp_figure(fig, ", ".join(stamp))
     if out_dir is None:
         return []
     require(f"the figure {name}")

@@ -30,7 +30,7 @@ from pathlib import Path
 import yaml
 
 from ..sources import ROOT, dependency_files
-from .points import experiments_config, load, readings
+from .points import experiments_config, load, reading_of, readings
 
 __all__ = [
     "FIGURE_NOTEBOOKS",
@@ -414,6 +414,18 @@ CAPTIONS = {
 }
 
 
+def _stage_reading(name: str, raw: dict) -> str:
+    """The reading a stage's figure shows: its own (``<figure>.<reading>``), the tuning search's, the
+    calibration's every β, or the one params.yaml itself holds (the exploration notebooks)."""
+    if "." in name:
+        return name.split(".", 1)[1]
+    if name == "tuning":
+        return raw["figures"]["tuning"]["reading"]
+    if name == "calibration":
+        return "every β of its grid"
+    return f"{reading_of(raw)} (params.yaml's own)"
+
+
 def figure_index() -> str:
     """``figures/README.md``: every figure of the paper profile with the notebook, the params
     sections, the reading and the tables behind it (the quick profile's sit at the same names
@@ -431,6 +443,7 @@ def figure_index() -> str:
         "| figure | reading | what it shows | notebook | params | tables |",
         "|---|---|---|---|---|---|",
     ]
+    raw = load(ROOT / "params.yaml")
     for name, st in {**pipeline("paper")["stages"], **tuning_pipeline()["stages"]}.items():
         outs = [next(iter(o)) for o in st.get("outs", [])]
         png = [o for o in outs if o.endswith(".png")]
@@ -438,7 +451,7 @@ def figure_index() -> str:
             continue
         rel = lambda path: path.removeprefix("figures/")  # noqa: E731
         notebook = next(d for d in st["deps"] if d.startswith("notebooks/"))
-        reading = name.split(".", 1)[1] if "." in name else "-"
+        reading = _stage_reading(name, raw)
         params = ", ".join(f"`{p}`" for p in st.get("params", [])) or "the model sections"
         tables = ", ".join(f"[{rel(o).rsplit('/', 1)[-1]}]({rel(o)})" for o in outs if o.endswith(".csv"))
         image = rel(png[0])

@@ -364,6 +364,25 @@ def readings(raw: dict) -> dict[str, dict]:
     return {name: dict(ov or {}) for name, ov in experiments_config(raw).experiments.readings.items()}
 
 
+def reading_of(raw: dict) -> str:
+    """The reading whose overrides ``raw`` already holds (every key the same value; the first such
+    in order), else ``"params.yaml's own"``: what a figure drawn from params.yaml as it stands
+    (with any overrides applied to ``raw``) shows, to write on it."""
+    for name, ov in readings(raw).items():
+        if all(_dotted(raw, key) == value for key, value in ov.items()):
+            return name
+    return "params.yaml's own"
+
+
+def _dotted(tree: dict, key: str):
+    node = tree
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return None
+        node = node[part]
+    return node
+
+
 def reading_overrides(raw: dict, reading: str) -> dict:
     """The overrides of one reading (ParamError naming ``--reading`` for an unknown one). Reads the
     tree as :func:`load` validated it."""
