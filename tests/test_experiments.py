@@ -482,8 +482,6 @@ def test_notes_under_a_figure_are_wrapped_to_its_width():
     notes_below(fig, [note])
     lines = [t.get_text() for t in fig.texts]
     assert len(lines) >= 2 and all(len(t) <= width for t in lines)
-    assert (
-        " ".join(t.strip() for t in reversed(lines)).split() == note.split()
-        or " ".join(t.strip() for t in lines).split() == note.split()
-    )
+    # drawn bottom line first
+    assert " ".join(t.strip() for t in reversed(lines)).split() == note.split()
     plt.close(fig)
