@@ -430,6 +430,7 @@ stages:
     - aisle/config
     - aisle/experiments
     - aisle/files.py
+    - aisle/identity.py
     - aisle/learning
     - aisle/model
     - aisle/numeric.py
@@ -759,6 +760,7 @@ stages:
     - aisle/config
     - aisle/experiments
     - aisle/files.py
+    - aisle/identity.py
     - aisle/learning
     - aisle/model
     - aisle/numeric.py

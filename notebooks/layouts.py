@@ -34,6 +34,7 @@ out_dir = None  # where to write layouts.png/.pdf/.csv/.json; None: write nothin
 from aisle.analysis import plots
 from aisle.experiments import figures as F
 from aisle.experiments import layouts as L
+from aisle.experiments.points import load
 
 runs = F.runs_path(params_path, profile, runs_dir)
 print(F.describe(runs, reading))
@@ -41,7 +42,7 @@ print(F.describe(runs, reading))
 # %%
 df = F.sweep_data(runs, "layouts", reading)
 claims = L.layout_claims(df)
-fig = plots.layouts_figure(df)
+fig = plots.layouts_figure(df, default_x=load(params_path)["scenario"]["users_seed"])
 metrics = {
     "total_ee": F.figure_metrics(df),
     "claims": {

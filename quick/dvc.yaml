@@ -355,6 +355,7 @@ stages:
     - aisle/config
     - aisle/experiments
     - aisle/files.py
+    - aisle/identity.py
     - aisle/learning
     - aisle/model
     - aisle/numeric.py
@@ -695,6 +696,7 @@ stages:
     - aisle/config
     - aisle/experiments
     - aisle/files.py
+    - aisle/identity.py
     - aisle/learning
     - aisle/model
     - aisle/numeric.py

@@ -347,7 +347,7 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
     for k, size in enumerate(sizes):
         ax = axes[k]
         if line_ee is not None:  # under the curves: a curve that reaches it stays visible on it
-            ax.axhline(line_ee, color="0.45", ls=(0, (4, 3)), lw=0.9, zorder=1, label=SCHEME_LABEL.get(line, line))
+            ax.axhline(line_ee, color="k", ls=(0, (4, 3)), lw=0.9, zorder=1, label=SCHEME_LABEL.get(line, line))
         for scheme, g in curves[curves.expert_pairs == size].groupby("scheme", sort=False):
             seeds = g.seed.nunique()
             g = g.groupby("episode").total_ee
@@ -674,29 +674,32 @@ def near_field_figure(totals, slots):
     return fig
 
 
-def layouts_figure(df, reference: str = "planned"):
-    """Each scheme's total EE over the user layouts (a point per layout, the median marked), and
-    its ratio to ``reference`` at the same layout. ``df``: scheme, x (users seed), total_ee."""
+def layouts_figure(df, reference: str = "planned", default_x: int | None = None):
+    """Each scheme's total EE over the user layouts (a point per layout, spread sideways by layout so
+    that equal values stay apart; the median a purple bar; ``default_x``, the figures' default
+    layout, ringed), and its ratio to ``reference`` at the same layout. ``df``: scheme, x (users
+    seed), total_ee."""
     import matplotlib.pyplot as plt
 
     ee = df.groupby(["x", "scheme"]).total_ee.mean().unstack("scheme")
     schemes = [s for s in dict.fromkeys(df.scheme) if s in ee]
+    offset = {x: (k - (len(ee) - 1) / 2) * 0.5 / max(len(ee), 1) for k, x in enumerate(sorted(ee.index))}
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.4), constrained_layout=True)
+    columns = [(axes[0], ee)] + ([(axes[1], ee.div(ee[reference], axis=0))] if reference in ee else [])
     for k, scheme in enumerate(schemes):
         st = scheme_style(scheme)
-        vals = ee[scheme].dropna()
-        axes[0].plot(np.full(len(vals), k), vals.values, ls="none", marker=st["marker"], color=st["color"], alpha=0.7)
-        axes[0].plot([k - 0.3, k + 0.3], [vals.median()] * 2, color="k", lw=1.5)
-        if reference in ee:
-            ratio = (ee[scheme] / ee[reference]).dropna()
-            axes[1].plot(
-                np.full(len(ratio), k), ratio.values, ls="none", marker=st["marker"], color=st["color"], alpha=0.7
-            )
-            axes[1].plot([k - 0.3, k + 0.3], [ratio.median()] * 2, color="k", lw=1.5)
+        for ax, table in columns:
+            vals = table[scheme].dropna()
+            xs = k + np.array([offset[x] for x in vals.index])
+            ax.plot(xs, vals.values, ls="none", marker=st["marker"], color=st["color"], alpha=0.7)
+            ax.plot([k - 0.32, k + 0.32], [vals.median()] * 2, color="tab:purple", lw=2.0, zorder=3)
+            if default_x in vals.index:
+                ax.plot(k + offset[default_x], vals[default_x], ls="none", marker="o", ms=11, mfc="none", mec="0.2")
     for ax in axes:
         ax.set_xticks(range(len(schemes)), [short_label(s) for s in schemes], rotation=30, ha="right")
         ax.grid(alpha=0.3, axis="y")
-    axes[0].set(ylabel="total EE (bit/J/Hz)", title=f"the default point over {len(ee)} user layouts (bar: median)")
+    ring = f"; ring: seed {default_x}, the default" if default_x in ee.index else ""
+    axes[0].set(ylabel="total EE (bit/J/Hz)", title=f"over {len(ee)} user layouts (bar: median{ring})")
     axes[1].axhline(1.0, color="0.4", lw=0.8, ls="--")
     axes[1].set(ylabel=f"total EE / {reference}'s at the same layout", title=f"against {reference}")
     return fig
@@ -814,6 +817,7 @@ def scale_figure(df, gap, cost, growth, within: float = 0.10):
     fitted exponents. ``df``, ``gap``, ``cost``, ``growth`` as :mod:`aisle.experiments.scale`
     returns them."""
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import FuncFormatter, LogLocator
 
     sizes = sorted(set(zip(df.n_users, df.n_irs, strict=True)), key=lambda p: (p[1], p[0]))
     where = {sz: k for k, sz in enumerate(sizes)}
@@ -840,7 +844,6 @@ def scale_figure(df, gap, cost, growth, within: float = 0.10):
         ylabel="total EE (bit/J/Hz)",
         title=f"(a) total EE (line: mean over {layouts} layout{'s' if layouts != 1 else ''})",
     )
-    ax["a"].legend(fontsize=8)
     ax["b"].axhline(1.0, color="0.4", lw=0.8, ls="--")
     ax["b"].axhline(1.0 - within, color="0.4", lw=0.8, ls=":")
     ax["b"].set(ylabel="total EE / the upper bound's (same layout)", title="(b) against the upper bound")
@@ -860,7 +863,10 @@ def scale_figure(df, gap, cost, growth, within: float = 0.10):
         top = max(1.0, 1.3 * 100 * float(gap.gap.max()))
         c.set_ylim(-0.05 * top, top)
     c.grid(alpha=0.3, axis="y")
-    c.set(ylabel="1 - EE(local) / EE(exhaustive) (%)", title="(c) the local search's gap per slot (S^N in brackets)")
+    c.set(
+        ylabel="1 - EE(local) / EE(exhaustive) (%)",
+        title="(c) the local search's gap per slot (bar: the worst; S^N in brackets)",
+    )
     markers = {s: m for s, m in zip(groups, "os^Dv", strict=False)}
     means = cost.groupby(["n_users", "n_irs", "search"], sort=True).mean(numeric_only=True).reset_index()
     fits = {r.cost: r for r in growth[growth.search == "local"].itertuples() if np.isfinite(r.b)}
@@ -882,7 +888,7 @@ def scale_figure(df, gap, cost, growth, within: float = 0.10):
             fit = fits.get(col)
             text = f"{label} (∝ (N·S)^{fit.b:.2f})" if fit is not None else label
             if not (means[col] > 0).any():  # nothing on a log axis (P3 in closed form: no solves)
-                a.plot([], [], ls="none", marker="o", color=color, mfc="none", label=f"{label}: none")
+                a.plot([], [], ls="none", marker="o", color=color, mfc="none", label=f"{label}: none (not drawn)")
                 continue
             for j, (_, m) in enumerate(means[means[col] > 0].iterrows()):
                 a.plot(
@@ -903,20 +909,26 @@ def scale_figure(df, gap, cost, growth, within: float = 0.10):
         ticks = sorted(set(means.ns))
         a.set_xticks(ticks, [f"{v:g}" for v in ticks], fontsize=7)
         a.minorticks_off()
+        a.yaxis.set_major_locator(LogLocator(base=10.0, subs=(1.0, 2.0, 5.0)))  # labels within one decade too
+        a.yaxis.set_major_formatter(FuncFormatter(lambda v, _pos: f"{v:,.0f}"))
         a.grid(alpha=0.3)
+        for s_irs in groups:  # the markers' key, drawn as the markers themselves
+            a.plot([], [], ls="none", marker=markers[s_irs], color="0.3", label=f"S={s_irs}")
         a.legend(fontsize=7, loc="upper left")
-        a.set_xlabel("N·S (marker: " + ", ".join(f"{markers[s]} S={s}" for s in groups) + ")")
+        a.set_xlabel("N·S")
     ax["d"].set(ylabel="count per expert slot", title="(d) an expert slot (filled: local search, hollow: exhaustive)")
     ax["e"].set(ylabel="slot evaluations per training", title="(e) a training (expert set, then its episodes)")
     f = ax["f"]
     f.axis("off")
+    handles, labels = ax["a"].get_legend_handles_labels()  # the schemes' key, here: not over (a)'s data
+    f.legend(handles, labels, loc="upper center", ncol=3, fontsize=8, title="(a), (b): schemes", frameon=False)
     rows = [
         (r.cost.replace("_", " "), f"{r.sizes}", f"{r.a:.3g}", f"{r.b:.2f}")
         for r in growth.itertuples()
         if np.isfinite(r.b)
     ]
     if rows:
-        tab = f.table(cellText=rows, colLabels=["cost (local search)", "sizes", "a", "b"], loc="center")
+        tab = f.table(cellText=rows, colLabels=["cost (local search)", "sizes", "a", "b"], loc="lower center")
         tab.auto_set_font_size(False)
         tab.set_fontsize(8)
         tab.scale(1.0, 1.4)
