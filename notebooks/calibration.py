@@ -66,7 +66,13 @@ print(
 ranked
 
 # %%
-fig = plots.calibration_figure(claims, trap, C.PAPER, {n: r["beta"] for n, r in ranked["readings"].items()})
+fig = plots.calibration_figure(
+    claims,
+    trap,
+    C.PAPER,
+    {n: r["beta"] for n, r in ranked["readings"].items()},
+    own=(defaults["noise_dbm"], defaults["z_min_m"]),
+)
 metrics = {
     "rule": "distance = RMS over the claims of (ours - paper) / paper",
     "paper": C.PAPER,

@@ -510,12 +510,13 @@ def qos_figure(df):
     return fig
 
 
-def calibration_figure(claims, trap, paper: dict, readings: dict | None = None):
+def calibration_figure(claims, trap, paper: dict, readings: dict | None = None, own: tuple | None = None):
     """The calibration study: per claim, the upper bound's number against β (a line per σ² and
     Z_min, the paper's number dashed), the distance of every cell, and the trap's ratio over β x
     elements. ``claims``: one row per cell (beta, noise_dbm, z_min_m, a column per claim,
     distance); ``trap``: beta, elements, ratio; ``paper``: claim -> the paper's number;
-    ``readings``: name -> beta, marked on the distance panel."""
+    ``readings``: name -> beta, marked on the distance panel; ``own``: the (σ² dBm, Z_min m) the
+    readings share (params.yaml's), whose line is drawn bold."""
     import matplotlib.pyplot as plt
 
     panels = [
@@ -532,7 +533,7 @@ def calibration_figure(claims, trap, paper: dict, readings: dict | None = None):
     ]
     fig, axes = plt.subplots(2, 3, figsize=(15, 8.4), constrained_layout=True)
     cells = claims.groupby(["noise_dbm", "z_min_m"], sort=True)
-    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    colors = ["#332288", "#AA4499", "#999933", "#44AA99", "#882255"]  # none of the schemes' colours
     marks = [(0, (1, 1.5)), (0, (5, 2, 1, 2)), (0, (2, 2)), (0, (6, 2))]  # one line style per reading
     for ax, (col, label, ref, title) in zip(axes.ravel(), panels, strict=False):
         if col not in claims:
@@ -540,7 +541,16 @@ def calibration_figure(claims, trap, paper: dict, readings: dict | None = None):
             continue
         for k, ((noise, zmin), g) in enumerate(cells):
             g = g.sort_values("beta")
-            ax.plot(g.beta, g[col], "o-", color=colors[k % len(colors)], label=f"σ² {noise:g} dBm, Z_min {zmin:g} m")
+            mine = own is not None and (float(noise), float(zmin)) == tuple(map(float, own))
+            ax.plot(
+                g.beta,
+                g[col],
+                "o-",
+                color=colors[k % len(colors)],
+                lw=3.0 if mine else 1.2,
+                ms=6 if mine else 4,
+                label=f"σ² {noise:g} dBm, Z_min {zmin:g} m" + (" (the readings', bold)" if mine else ""),
+            )
         if ref is not None:
             ax.axhline(paper[ref], color="k", ls="--", lw=1, label="the paper's number (dashed)")
             title = f"{title} (paper: {paper[ref]:.3g})"
@@ -559,12 +569,13 @@ def calibration_figure(claims, trap, paper: dict, readings: dict | None = None):
         im = ax.imshow(pivot.values, origin="lower", aspect="auto", cmap="viridis")
         ax.set_xticks(range(len(pivot.columns)), [_pow10(b) for b in pivot.columns])
         ax.set_yticks(range(len(pivot.index)), [f"{e}²" for e in pivot.index])
-        for (i, j), v in np.ndenumerate(pivot.values):
-            ax.text(j, i, f"{v:.2f}", ha="center", va="center", color="w", fontsize=8)
+        middle = (np.nanmin(pivot.values) + np.nanmax(pivot.values)) / 2
+        for (i, j), v in np.ndenumerate(pivot.values):  # dark on the colormap's light half
+            ax.text(j, i, f"{v:.2f}", ha="center", va="center", color="k" if v > middle else "w", fontsize=8)
         fig.colorbar(im, ax=ax, label="planned / upper bound")
         ax.set(
             xlabel="β (path gain at 1 m)",
-            ylabel="elements (J_b = J_I)",
+            ylabel="elements per IRS (J_b x J_I)",
             title="(f) the trap: whole-trajectory plan over per-slot greedy",
         )
     else:
