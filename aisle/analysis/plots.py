@@ -9,6 +9,9 @@ from ..model.energy import flight_power, min_power_speed
 from .maps import AltitudeMap
 from .style import SCHEME_LABEL, legend_outside, notes_below, scheme_style, short_label, sweep_notes
 
+#: One colour per user where users are told apart (served-user panels): none of the schemes'.
+USER_COLOURS = ("#332288", "#DDCC77", "#CC6677", "#88CCEE", "#AA4499", "#44AA99", "#882255", "#999933")
+
 __all__ = [
     "scenario_figure",
     "slot_solvers_figure",
@@ -294,7 +297,8 @@ def trajectories_figure(scenario: Scenario, table, totals: dict, title: str = ""
         xlabel="slot", ylabel="altitude (m)", title="Altitude", ylim=(scenario.z_min_m - 5, scenario.z_max_m + 5)
     )
     ax = axes[1, 0]  # one row per scheme, one colour per user: who is served in each slot
-    users = ListedColormap([plt.get_cmap("tab10")(i % 10) for i in range(scenario.n_users)])
+    palette = USER_COLOURS
+    users = ListedColormap([palette[i % len(palette)] for i in range(scenario.n_users)])
     img = ax.imshow(
         np.ma.masked_invalid(served),
         aspect="auto",
