@@ -1,0 +1,86 @@
+"""How saturated a trained TDQ-DDPG actor is (issue 25): its pre-tanh step outputs over the area.
+
+DDPG's actor ends in a tanh (:class:`aisle.learning.networks.Actor`); where the layer before it
+gives a large magnitude the action sits at ±1 and the tanh's gradient 1 - tanh² vanishes, so the
+actor's update (through -Q(s, mu(s))) cannot turn it. This reads the actor of one or more
+``aisle run --scheme tdq_ddpg`` output directories (their ``checkpoint.pt``) and evaluates it on
+an 11 x 11 grid of the area at two normalised altitudes (0: Z_min, 0.5: halfway to Z_max), for
+the step's three components (a0, a1, a2: the Cartesian step, docs/model.md, DDPG): the median and
+largest |pre-tanh| of each, the share of the 242 states x 3 components with |a| > 0.99, and the
+step at the start corner (0, 0, 0) and at the area's centre.
+
+Writes ``benchmarks/actor_saturation.json`` (one entry per directory, under its name). Run by hand:
+
+    .venv/bin/aisle run --scheme tdq_ddpg --reading free-space --seed 0 --out /tmp/ddpg0
+    .venv/bin/python benchmarks/actor_saturation.py /tmp/ddpg0 [more directories]
+"""
+
+from __future__ import annotations
+
+import aisle  # noqa: F401  (first: the numeric mode)
+
+# isort: split
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from aisle.learning.networks import Actor
+
+OUT = Path(__file__).resolve().parent / "actor_saturation.json"
+STEP = 3  # the step's components come first in the action (then one score per user and IRS)
+
+
+def load_actor(run_dir: Path) -> Actor:
+    """The actor of a run directory's checkpoint, its widths read off the saved weights."""
+    path = run_dir / "checkpoint.pt"
+    if not path.exists():
+        raise SystemExit(f"actor_saturation: no checkpoint.pt in {run_dir}")
+    state = torch.load(path, weights_only=False)["agent"]["actor"]
+    weights = [k for k in state if k.endswith("weight")]
+    obs_dim, act_dim = state[weights[0]].shape[1], state[weights[-1]].shape[0]
+    hidden = [state[k].shape[0] for k in weights[:-1]]
+    actor = Actor(obs_dim, act_dim, hidden, torch.Generator().manual_seed(0))
+    actor.load_state_dict(state)
+    return actor
+
+
+def saturation(actor: Actor) -> dict:
+    """Pre-tanh statistics of the step over the grid (observations normalised to [0, 1]^3)."""
+    g = np.linspace(0.0, 1.0, 11)
+    obs = np.stack(np.meshgrid(g, g, [0.0, 0.5], indexing="ij"), -1).reshape(-1, 3)
+    with torch.inference_mode():
+        pre = actor.net(torch.as_tensor(obs, dtype=torch.float32))[:, :STEP].numpy().astype(np.float64)
+        probe = actor.net(torch.tensor([[0.0, 0.0, 0.0], [0.5, 0.5, 0.0]]))[:, :STEP].numpy().astype(np.float64)
+    mag = np.abs(pre)
+    return {
+        "states": int(len(obs)),
+        "median_abs_pre_tanh": np.median(mag, 0).tolist(),
+        "max_abs_pre_tanh": mag.max(0).tolist(),
+        "share_saturated": float(np.mean(np.abs(np.tanh(pre)) > 0.99)),
+        "step_at_start_corner": np.tanh(probe[0]).tolist(),
+        "step_at_centre": np.tanh(probe[1]).tolist(),
+    }
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("runs", nargs="+", type=Path, help="aisle run output directories (tdq_ddpg)")
+    args = parser.parse_args()
+    out = json.loads(OUT.read_text()) if OUT.exists() else {}
+    for run_dir in args.runs:
+        entry = saturation(load_actor(run_dir))
+        summary = run_dir / "summary.json"
+        if summary.exists():
+            s = json.loads(summary.read_text())
+            entry.update(total_ee=s["total_ee"], seed=s["seed"], overrides=s["overrides"])
+        out[run_dir.name] = entry
+        print(run_dir.name, json.dumps(entry))
+    OUT.write_text(json.dumps(out, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
