@@ -34,6 +34,7 @@ import pandas as pd
 import torch
 
 from aisle.experiments.points import load, reading_of
+from aisle.learning.ddpg import GreedyActor
 from aisle.learning.env import normalise_position
 from aisle.learning.networks import Actor
 
@@ -54,9 +55,7 @@ def load_actor(run_dir: Path) -> Actor:
     if obs_dim != 3:
         raise SystemExit(f"actor_saturation: {run_dir}: a state of {obs_dim} (the grid is the position's 3)")
     hidden = [state[k].shape[0] for k in weights[:-1]]
-    actor = Actor(obs_dim, act_dim, hidden, torch.Generator().manual_seed(0))
-    actor.load_state_dict(state)
-    return actor
+    return GreedyActor.from_state(obs_dim, act_dim, hidden, state).actor  # as evaluation loads it
 
 
 def _pre(actor: Actor, obs: np.ndarray) -> np.ndarray:
