@@ -217,3 +217,48 @@ def test_the_end_of_a_path_is_measured_to_the_nearest_user_or_irs(scenario):
     assert nearest_site_m(sc, [253.0, 254.0, 80.0]) == pytest.approx(5.0)  # IRS 0: 3-4-5, altitude aside
     assert nearest_site_m(sc, [0.0, 0.0, 100.0]) == pytest.approx(100.0)  # user 0
     assert nearest_site_m(sc, [500.0, 500.0, 50.0]) == pytest.approx(np.hypot(100.0, 100.0))  # user 1
+
+
+def test_a_within_bound_is_rounded_up_never_below_the_value():
+    """Oracle: hand-rounded values; "within x %" must not read below the share it bounds."""
+    from aisle.experiments.claims import _pct_up
+
+    assert _pct_up(0.00128) == "0.13"  # 0.128 %: "0.1" would understate it
+    assert _pct_up(0.001) == "0.10"  # exact: not lifted
+    assert _pct_up(0.0) == "0.00"
+    for share in np.linspace(0.0, 0.02, 57):
+        assert float(_pct_up(share)) >= 100 * share - 1e-9
+
+
+def test_the_planned_note_says_which_start_won():
+    """Oracle: the planner keeps the start best after its first round; hand-made starts."""
+    from aisle.experiments.claims import _planned_note
+
+    greedy_won = {"greedy": {"first_round": 9.0}, "circle_user1": {"first_round": 8.5}}
+    note = _planned_note({"starts": greedy_won, "end_to_nearest_site_m": 4.3}, 1.02)
+    assert "refines it in place" in note and "4 m" in note and "user" not in note.split("nearest")[0]
+    circle_won = {"greedy": {"first_round": 1.7}, "circle_user1": {"first_round": 3.8}}
+    note = _planned_note({"starts": circle_won, "end_to_nearest_site_m": 4.1}, 2.4)
+    assert "start over user 1" in note and "leaves the IRS" in note
+    assert "does not beat" in _planned_note({"starts": circle_won, "end_to_nearest_site_m": 4.1}, 0.99)
+
+
+def test_fig4_convergence_panel_uses_the_seeds_every_size_has():
+    """Oracle: the JSON's rule (the seeds every size has, here seed 0): the default size's extra
+    seeds, one of which never settled, must not move its marker or make it a mean of the others."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from aisle.analysis.plots import fig4_figure
+
+    rows = [("aisle", 2000, s, 8.0, c) for s, c in zip(range(3), (92.0, 96.0, np.nan), strict=True)]
+    rows += [("aisle", 3000, 0, 8.5, 22.0)]
+    points = pd.DataFrame(rows, columns=["scheme", "expert_pairs", "seed", "total_ee", "converge_episode"])
+    points["training_episodes"] = 100
+    curves = pd.DataFrame(
+        {"scheme": "aisle", "expert_pairs": [2000, 2000, 3000], "seed": 0, "episode": [0, 1, 0], "total_ee": 8.0}
+    )
+    fig = fig4_figure(curves, points, line="upper_bound")
+    panel = [ax for ax in fig.axes if ax.get_title().startswith("(c)")][0]
+    ys = sorted(float(y) for line in panel.get_lines() for y in np.atleast_1d(line.get_ydata()) if np.isfinite(y))
+    assert ys == [22.0, 92.0]  # seed 0 at both sizes (all seeds at 2000 would give 94.0)

@@ -130,7 +130,8 @@ def test_the_claims_count_the_layouts_within_the_tolerance():
     big = c.loc[(8, 4)]
     assert (big.holds, big.layouts) == (1, 3)  # layout 1's mean 0.85 and layout 3's 0.89 miss 0.90
     assert big["worst"] == pytest.approx(0.85) and big["median"] == pytest.approx(0.89)
-    assert "within 10 % of the upper bound at N = 8, S = 4" in big.claim
+    assert big["best"] == pytest.approx(0.92)
+    assert "at least 90 % of the upper bound at N = 8, S = 4" in big.claim
     assert c.loc[(3, 2)].holds == 1
 
 

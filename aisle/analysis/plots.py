@@ -55,7 +55,7 @@ def _draw_sites(ax, scenario: Scenario, labels: bool = False, irs_altitude: bool
         [scenario.start_xyz[1]],
         marker="^",
         s=90,
-        c="tab:green",
+        c="white",  # neutral: no scheme's colour (TDQ's is green)
         edgecolors="k",
         label="UAV start",
         zorder=3,
@@ -364,7 +364,11 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
     ax = axes[len(sizes)]
     trained = list(dict.fromkeys(points[points.expert_pairs.notna()].scheme))
     step = 0.012 * (max(sizes) - min(sizes) if len(sizes) > 1 else max(sizes))
-    for scheme, g in points[points.expert_pairs.notna()].groupby("scheme", sort=False):
+    # the seeds every size has, as the figure's JSON and claims.md report (the default size's extra
+    # seeds are its band in (a), not a different mean here)
+    sized = common_seeds(points[points.expert_pairs.notna()], "expert_pairs")
+    shared = sorted(set(sized.seed))
+    for scheme, g in sized.groupby("scheme", sort=False):
         g = g.astype({"converge_episode": float}).groupby("expert_pairs")
         g = g.agg(conv=("converge_episode", "mean"), episodes=("training_episodes", "mean"))
         st = scheme_style(scheme)
@@ -395,7 +399,9 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
     legend_outside(fig, axes[:n], where="right")
     notes = [f"({p}): the mean of {n_seeds} training seeds, the band min to max" for p, n_seeds in dict(banded).items()]
     notes.append(
-        f"({chr(97 + len(sizes))}): each scheme's markers shifted a little sideways so that none hides another"
+        f"({chr(97 + len(sizes))}): training seed{'s' if len(shared) != 1 else ''} "
+        f"{', '.join(str(int(v)) for v in shared)} (the seeds every size has); each scheme's markers shifted "
+        "a little sideways so that none hides another"
     )
     notes_below(fig, notes)
     return fig
@@ -468,8 +474,11 @@ def sweep_figure(
     notes = sweep_notes(pd.DataFrame(means), hidden=hidden) if means else []
     seeds = int(df.groupby(["scheme", "x_label"]).seed.nunique().max()) if len(df) else 1
     if seeds > 1:
+        shared = sorted(set(common_seeds(df).seed)) if len(df) else []
+        named = ", ".join(str(int(v)) for v in shared)
         notes.append(
-            f"{'bars' if categorical else 'lines'}: the seeds every point has; "
+            f"{'bars' if categorical else 'lines'}: the seeds every point has "
+            f"(training seed{'s' if len(shared) != 1 else ''} {named}); "
             f"error bars: min to max over {seeds} training seeds"
         )
     notes_below(fig, notes)
@@ -623,13 +632,13 @@ def fading_figure(
     axes[1].set(
         xlabel=x_label,
         ylabel="faded total EE / the LoS design's",
-        title="(b) faded over LoS (below 1: fading costs): mean, 5-95 % of draws",
+        title="(b) faded over LoS: mean, 5-95 % of draws",
     )
     axes[2].set(
         xlabel=x_label,
-        ylabel=f"share of served user-slots below R_min = {r_min_bps_hz:g} bit/s/Hz",
+        ylabel="share of served user-slots",
         ylim=(-0.03, 1.03),
-        title="(c) outage: faded (solid), the design's (dotted)",
+        title=f"(c) below R_min = {r_min_bps_hz:g} bit/s/Hz (dotted: the design)",
     )
     for ax in axes:
         ax.grid(alpha=0.3)
@@ -880,7 +889,8 @@ def scale_figure(df, gap, cost, growth, within: float = 0.10):
     c.grid(alpha=0.3, axis="y")
     c.set(
         ylabel="1 - EE(local) / EE(exhaustive) (%)",
-        title="(c) the local search's gap per slot (bar: the worst; S^N in brackets)",
+        title="(c) the local search's gap per slot (bar: the worst; S^N in brackets;\n"
+        "% same: the slots where it picks the exhaustive search's association)",
     )
     markers = {s: m for s, m in zip(groups, "os^Dv", strict=False)}
     means = cost.groupby(["n_users", "n_irs", "search"], sort=True).mean(numeric_only=True).reset_index()
@@ -929,25 +939,40 @@ def scale_figure(df, gap, cost, growth, within: float = 0.10):
         a.grid(alpha=0.3)
         for s_irs in groups:  # the markers' key, drawn as the markers themselves
             a.plot([], [], ls="none", marker=markers[s_irs], color="0.3", label=f"S={s_irs}")
-        a.legend(fontsize=7, loc="upper left")
+        # under the panel, where no marker lies (inside, the key hid the exhaustive cells' markers)
+        a.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3, frameon=False)
         a.set_xlabel("N·S")
     ax["d"].set(ylabel="count per expert slot", title="(d) an expert slot (filled: local search, hollow: exhaustive)")
     ax["e"].set(ylabel="slot evaluations per training", title="(e) a training (expert set, then its episodes)")
     f = ax["f"]
     f.axis("off")
     handles, labels = ax["a"].get_legend_handles_labels()  # the schemes' key, here: not over (a)'s data
-    f.legend(handles, labels, loc="upper center", ncol=3, fontsize=8, title="(a), (b): schemes", frameon=False)
+    f.legend(handles, labels, loc="upper center", ncol=3, fontsize=8, title="the schemes of (a) and (b)", frameon=False)
     rows = [
         (r.cost.replace("_", " "), f"{r.sizes}", f"{r.a:.3g}", f"{r.b:.2f}")
         for r in growth.itertuples()
         if np.isfinite(r.b)
     ]
     if rows:
-        tab = f.table(cellText=rows, colLabels=["cost (local search)", "sizes", "a", "b"], loc="lower center")
+        tab = f.table(
+            cellText=rows,
+            colLabels=["cost (local search)", "sizes", "a", "b"],
+            colWidths=[0.46, 0.14, 0.2, 0.2],
+            loc="lower center",
+        )
         tab.auto_set_font_size(False)
         tab.set_fontsize(8)
         tab.scale(1.0, 1.4)
     else:
         f.text(0.5, 0.5, "no fit: fewer than 3 sizes with the local search", ha="center", va="center", fontsize=9)
-    f.set_title("(f) the fitted growth a · (N·S)^b")
+    # the panel's title above its table, not above the schemes' key (which belongs to (a) and (b))
+    f.text(
+        0.5,
+        0.44,
+        "(f) the fitted growth a · (N·S)^b",
+        transform=f.transAxes,
+        ha="center",
+        va="bottom",
+        fontsize=plt.rcParams["axes.titlesize"],
+    )
     return fig

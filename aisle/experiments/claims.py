@@ -11,6 +11,7 @@ with a column per reading (``figures/claims.md``, :func:`readings_table`).
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -379,10 +380,7 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             "4-9, trajectories",
             "an upper bound",
             f"planned {tj['planned']['total_ee']:.3g} = {ratio:.2f} × upper bound {tj['upper_bound']['total_ee']:.3g}",
-            "The paper's upper bound is the per-slot greedy optimum: planning all slots at once (aisle/planning/) "
-            "flies past the IRS that holds it and serves the user from above."
-            if ratio > 1
-            else "The trajectory-level plan does not beat the per-slot greedy run here.",
+            _planned_note(tj["planned"], ratio),
         )
     # the floors: the fixed circle plan and hover, against every seed of each learned scheme
     f5_all = pd.read_csv(d / "fig5_6_elements.csv")
@@ -453,10 +451,10 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             + ". "
         )
         note += (
-            f"With per-element focusing every scheme's total EE stays within {100 * focus:.1f} % of its design: "
+            f"With per-element focusing every scheme's total EE stays within {_pct_up(focus)} % of its design: "
             "the figures hold for an IRS that focuses each element, not for eq. (10)'s phases."
             if focus < 0.02
-            else f"Even per-element focusing moves a total EE by up to {100 * focus:.1f} %."
+            else f"Even per-element focusing moves a total EE by up to {_pct_up(focus)} %."
         )
         if behind:
             note += (
@@ -468,7 +466,7 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
             "near_field",
             "-",
             f"eq. (10)'s phases keep {min(kept.values()):.2f}-{max(kept.values()):.2f}; focusing within "
-            f"{100 * focus:.1f} %",
+            f"{_pct_up(focus)} %",
             note,
         )
     # the orderings across user layouts (the layouts figure), k of K with a 95 % interval
@@ -492,13 +490,40 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
                 f"{r.claim} (beyond the paper)",
                 "scale",
                 "-",
-                f"{r.holds} of {r.layouts} layouts (AISLE / upper bound: worst {r.worst:.3f}, median {r.median:.3f})",
+                f"{r.holds} of {r.layouts} layouts (AISLE / upper bound: worst {r.worst:.3f}, median {r.median:.3f}, "
+                f"best {r.best:.3f})",
                 "The scale study (figures.scale): N users drawn from each users seed, the documented sites of S "
                 "IRSs, the expert's association searched locally past S^N = 64 and the agents' heads factored "
-                "there; AISLE's total EE over the upper bound's at the same layout (seeds averaged), within "
-                "the tolerance fixed before the run (aisle/experiments/scale.py, WITHIN).",
+                "there; AISLE's total EE over the upper bound's at the same layout (seeds averaged), against "
+                "the one-sided tolerance fixed before the run (aisle/experiments/scale.py, WITHIN); above 1 AISLE "
+                "beats the per-slot bound.",
             )
     return pd.DataFrame(rows)
+
+
+def _pct_up(share: float) -> str:
+    """``share`` (a fraction) as a percentage with two decimals, rounded up: a bound stated as
+    "within x %" never reads below the value it bounds (0.00128 -> "0.13")."""
+    return f"{math.ceil(100 * share * 100 - 1e-9) / 100:.2f}"
+
+
+def _planned_note(planned: dict, ratio: float) -> str:
+    """What the trajectory-level plan did against the per-slot greedy upper bound, read from its
+    starts (the planner keeps the start best after its first round, aisle/planning/planner.py)."""
+    if ratio <= 1:
+        return "The trajectory-level plan does not beat the per-slot greedy run here."
+    starts = planned.get("starts") or {}
+    best = max(starts, key=lambda k: starts[k]["first_round"]) if starts else None
+    head = "The paper's upper bound is the per-slot greedy optimum; planning all slots at once (aisle/planning/) "
+    end = f"{planned['end_to_nearest_site_m']:.0f} m from the nearest user or IRS"
+    if best == "greedy":
+        return head + f"does best from that greedy path itself and refines it in place, ending {end}."
+    if best is not None and best.startswith("circle_user"):
+        return (
+            head + f"does best from its start over user {best.removeprefix('circle_user')} (fly there and circle): "
+            f"it leaves the IRS that holds the greedy path and ends {end}."
+        )
+    return head + f"ends {end}."
 
 
 def claims_markdown(table: pd.DataFrame, profile: str, reading: str | None = None) -> str:

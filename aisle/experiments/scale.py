@@ -60,7 +60,7 @@ GAP_MAX_ASSOCIATIONS = 729
 GAP_SLOTS = 5
 #: slots of the expert episode whose cost is counted, per layout
 COST_SLOTS = 5
-#: the claims' tolerance: AISLE "within" the upper bound when its total EE is at least 1 - WITHIN of it
+#: the claims' tolerance: AISLE holds when its total EE is at least 1 - WITHIN of the upper bound's
 #: (fixed before the paper-size run)
 WITHIN = 0.10
 
@@ -339,24 +339,27 @@ def growth_table(cost: pd.DataFrame, searches=("local",)) -> pd.DataFrame:
 
 
 def scale_claims(df: pd.DataFrame, scheme: str = "aisle", within: float = WITHIN) -> pd.DataFrame:
-    """At each size, the layouts in which ``scheme``'s total EE (its seeds' mean) is within
-    ``within`` of the upper bound's (ratio >= 1 - within), and its ratio's worst and median over
-    the layouts: one row per size."""
+    """At each size, the layouts in which ``scheme``'s total EE (its seeds' mean) is at least
+    1 - ``within`` of the upper bound's (a one-sided test, as fixed before the run: a scheme may
+    beat the per-slot bound, docs/model.md), and its ratio's worst, median and best over the
+    layouts: one row per size."""
     rows = []
     d = df[df.scheme == scheme]
     if d.empty:
-        return pd.DataFrame(columns=["claim", "n_users", "n_irs", "holds", "layouts", "worst", "median"])
+        return pd.DataFrame(columns=["claim", "n_users", "n_irs", "holds", "layouts", "worst", "median", "best"])
     per = d.groupby(["n_users", "n_irs", "users_seed"], sort=True).vs_upper_bound.mean()
     for (n, s), g in per.groupby(level=["n_users", "n_irs"], sort=True):
         rows.append(
             {
-                "claim": f"{short_label(scheme)} within {100 * within:.0f} % of the upper bound at N = {n}, S = {s}",
+                "claim": f"{short_label(scheme)} at least {100 * (1 - within):.0f} % of the upper bound "
+                f"at N = {n}, S = {s}",
                 "n_users": int(n),
                 "n_irs": int(s),
                 "holds": int((g >= 1.0 - within).sum()),
                 "layouts": int(len(g)),
                 "worst": float(g.min()),
                 "median": float(g.median()),
+                "best": float(g.max()),
             }
         )
     return pd.DataFrame(rows)
