@@ -226,6 +226,7 @@ def test_a_within_bound_is_rounded_up_never_below_the_value():
     assert _pct_up(0.00128) == "0.13"  # 0.128 %: "0.1" would understate it
     assert _pct_up(0.001) == "0.10"  # exact: not lifted
     assert _pct_up(0.0) == "0.00"
+    assert _pct_up(float("nan")) == "nan"
     for share in np.linspace(0.0, 0.02, 57):
         assert float(_pct_up(share)) >= 100 * share - 1e-9
 
@@ -241,6 +242,10 @@ def test_the_planned_note_says_which_start_won():
     note = _planned_note({"starts": circle_won, "end_to_nearest_site_m": 4.1}, 2.4)
     assert "start over user 1" in note and "leaves the IRS" in note
     assert "does not beat" in _planned_note({"starts": circle_won, "end_to_nearest_site_m": 4.1}, 0.99)
+    # the planner's own choice wins over the first-round maximum (it keeps the earlier start on a near tie)
+    tie = {"starts": circle_won, "best_start": "greedy", "end_to_nearest_site_m": 4.1}
+    assert "refines it in place" in _planned_note(tie, 1.5)
+    assert _planned_note({"starts": circle_won}, 1.5).endswith("does better.")  # no end recorded
 
 
 def test_fig4_convergence_panel_uses_the_seeds_every_size_has():

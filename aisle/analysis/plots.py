@@ -319,6 +319,14 @@ def trajectories_figure(scenario: Scenario, table, totals: dict, title: str = ""
     return fig
 
 
+def _shared_seeds(df) -> list[int]:
+    """The training seeds every scheme of ``df`` has (what a note may name for all lines)."""
+    if df.empty or "seed" not in df:
+        return []
+    per = [set(int(v) for v in g.seed) for _, g in df.groupby("scheme", sort=False)]
+    return sorted(set.intersection(*per)) if per else []
+
+
 def common_seeds(df, x: str = "x_label"):
     """The rows of the seeds every sweep value of a scheme has (``default_seeds`` give the default
     point more): lines, metrics and claims compare points on the same seeds, the spread shows the
@@ -367,7 +375,7 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
     # the seeds every size has, as the figure's JSON and claims.md report (the default size's extra
     # seeds are its band in (a), not a different mean here)
     sized = common_seeds(points[points.expert_pairs.notna()], "expert_pairs")
-    shared = sorted(set(sized.seed))
+    shared = _shared_seeds(sized)
     for scheme, g in sized.groupby("scheme", sort=False):
         g = g.astype({"converge_episode": float}).groupby("expert_pairs")
         g = g.agg(conv=("converge_episode", "mean"), episodes=("training_episodes", "mean"))
@@ -398,10 +406,14 @@ def fig4_figure(curves, points, line: str = "upper_bound"):
         ax.set_visible(False)
     legend_outside(fig, axes[:n], where="right")
     notes = [f"({p}): the mean of {n_seeds} training seeds, the band min to max" for p, n_seeds in dict(banded).items()]
+    seeds_note = (
+        f"training seed{'s' if len(shared) != 1 else ''} {', '.join(map(str, shared))} (the seeds every size has); "
+        if shared
+        else ""
+    )
     notes.append(
-        f"({chr(97 + len(sizes))}): training seed{'s' if len(shared) != 1 else ''} "
-        f"{', '.join(str(int(v)) for v in shared)} (the seeds every size has); each scheme's markers shifted "
-        "a little sideways so that none hides another"
+        f"({chr(97 + len(sizes))}): {seeds_note}each scheme's markers shifted a little sideways so that none hides "
+        "another"
     )
     notes_below(fig, notes)
     return fig
@@ -474,11 +486,10 @@ def sweep_figure(
     notes = sweep_notes(pd.DataFrame(means), hidden=hidden) if means else []
     seeds = int(df.groupby(["scheme", "x_label"]).seed.nunique().max()) if len(df) else 1
     if seeds > 1:
-        shared = sorted(set(common_seeds(df).seed)) if len(df) else []
-        named = ", ".join(str(int(v)) for v in shared)
+        shared = _shared_seeds(common_seeds(df))
+        named = f" (training seed{'s' if len(shared) != 1 else ''} {', '.join(map(str, shared))})" if shared else ""
         notes.append(
-            f"{'bars' if categorical else 'lines'}: the seeds every point has "
-            f"(training seed{'s' if len(shared) != 1 else ''} {named}); "
+            f"{'bars' if categorical else 'lines'}: the seeds every point has{named}; "
             f"error bars: min to max over {seeds} training seeds"
         )
     notes_below(fig, notes)
@@ -964,7 +975,7 @@ def scale_figure(df, gap, cost, growth, within: float = 0.10):
         tab.set_fontsize(8)
         tab.scale(1.0, 1.4)
     else:
-        f.text(0.5, 0.5, "no fit: fewer than 3 sizes with the local search", ha="center", va="center", fontsize=9)
+        f.text(0.5, 0.3, "no fit: fewer than 3 sizes with the local search", ha="center", va="center", fontsize=9)
     # the panel's title above its table, not above the schemes' key (which belongs to (a) and (b))
     f.text(
         0.5,

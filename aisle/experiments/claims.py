@@ -504,6 +504,8 @@ def claims_table(figures_dir: str | Path) -> pd.DataFrame:
 def _pct_up(share: float) -> str:
     """``share`` (a fraction) as a percentage with two decimals, rounded up: a bound stated as
     "within x %" never reads below the value it bounds (0.00128 -> "0.13")."""
+    if not math.isfinite(share):
+        return "nan"
     return f"{math.ceil(100 * share * 100 - 1e-9) / 100:.2f}"
 
 
@@ -513,8 +515,12 @@ def _planned_note(planned: dict, ratio: float) -> str:
     if ratio <= 1:
         return "The trajectory-level plan does not beat the per-slot greedy run here."
     starts = planned.get("starts") or {}
-    best = max(starts, key=lambda k: starts[k]["first_round"]) if starts else None
+    best = planned.get("best_start")  # the planner's own choice (it keeps the earlier start on a near tie)
+    if best is None and starts:
+        best = max(starts, key=lambda k: starts[k]["first_round"])
     head = "The paper's upper bound is the per-slot greedy optimum; planning all slots at once (aisle/planning/) "
+    if "end_to_nearest_site_m" not in planned:
+        return head + "does better."
     end = f"{planned['end_to_nearest_site_m']:.0f} m from the nearest user or IRS"
     if best == "greedy":
         return head + f"does best from that greedy path itself and refines it in place, ending {end}."

@@ -371,19 +371,24 @@ def trajectories_data(runs_dir: str | Path, start_xyz, reading: str | None = Non
     return out
 
 
-def planning_starts(runs_dir: str | Path, reading: str | None = None) -> dict:
-    """The trajectories figure's ``planned`` run (seed 0 or the first): each of the planner's
-    starts' total EE as made (the greedy run, and each user's continuous circle start with its
-    initial allocation) and after its first round; empty without one."""
+def _planning_record(runs_dir: str | Path, reading: str | None = None) -> dict:
+    """The ``planning`` section of the trajectories figure's ``planned`` run (seed 0 or the
+    first); empty without one."""
     runs_dir = Path(runs_dir)
     df = load_index(runs_dir, reading)
     df = df[(df.figure == "trajectories") & (df.scheme == "planned")].sort_values("seed")
     if df.empty:
         return {}
-    summary = read_record(runs_dir / "eval" / df.eval_key.iloc[0] / "summary.json")
+    return read_record(runs_dir / "eval" / df.eval_key.iloc[0] / "summary.json").get("planning") or {}
+
+
+def planning_starts(runs_dir: str | Path, reading: str | None = None) -> dict:
+    """The trajectories figure's ``planned`` run (seed 0 or the first): each of the planner's
+    starts' total EE as made (the greedy run, and each user's continuous circle start with its
+    initial allocation) and after its first round; empty without one."""
     return {
         name: {"start": v[0], "first_round": v[1]}
-        for name, v in (summary.get("planning") or {}).get("starts", {}).items()
+        for name, v in _planning_record(runs_dir, reading).get("starts", {}).items()
     }
 
 
@@ -407,6 +412,7 @@ def trajectories_view(runs_dir: str | Path | Committed, scenario, reading: str |
         "planned" in metrics
     ):  # the planner's starts (its continuous circle starts among them), as made and after a round
         metrics["planned"]["starts"] = planning_starts(runs_dir, reading)
+        metrics["planned"]["best_start"] = _planning_record(runs_dir, reading).get("best_start")  # the one it kept
     return episode_table(episodes), metrics
 
 
