@@ -140,21 +140,3 @@ def test_the_settling_figures_large_marker_is_the_value_of_its_settled_bar():
         assert marker.get_xdata()[0] == row.training_episodes - 1, scheme
         assert marker.get_ydata()[0] == pytest.approx(row.total_ee, rel=1e-12), scheme
     plt.close(fig)
-
-
-def test_the_stamp_never_lies_over_an_axis_label():
-    """Oracle: the drawn extents. A constrained-layout figure with a bottom x label and no notes
-    under it (where the stamp once printed over the label): after the stamp, the label's box and
-    the stamp's box do not overlap."""
-    from aisle.analysis.style import stamp_figure
-
-    fig, ax = plt.subplots(figsize=(6, 3), constrained_layout=True)
-    ax.plot([0, 1], [0, 1])
-    label = ax.set_xlabel("a long x label that runs all the way across to the right " * 2)
-    stamp_figure(fig, "paper profile, reading as-printed")
-    fig.canvas.draw()
-    renderer = fig.canvas.get_renderer()
-    stamp = next(t for t in fig.texts if t.get_text().startswith("paper profile"))
-    a, b = label.get_window_extent(renderer), stamp.get_window_extent(renderer)
-    assert a.y0 >= b.y1 - 0.5, (a, b)  # the label wholly above the stamp's line
-    plt.close(fig)

@@ -139,19 +139,10 @@ def notes_below(fig, notes, fontsize: float = 7.5) -> None:
         fig.text(0.005, line * (k + 1.2), note, fontsize=fontsize, color="0.3", va="bottom", ha="left")
 
 
-def stamp_figure(fig, stamp: str, fontsize: float = 9) -> None:
+def stamp_figure(fig, stamp: str) -> None:
     """``stamp`` (whose runs, which reading) in the figure's bottom right corner, legible at half
-    width. A constrained-layout figure keeps a line free for it at the bottom when nothing else
-    has (:func:`notes_below` does), so that it never lies over an axis label."""
-    from matplotlib.layout_engine import ConstrainedLayoutEngine
-
-    engine = fig.get_layout_engine()
-    if isinstance(engine, ConstrainedLayoutEngine):
-        x0, y0, w, h = engine.get().get("rect", (0.0, 0.0, 1.0, 1.0))
-        line = 1.35 * fontsize / 72.0 / fig.get_figheight()
-        if y0 < line:
-            engine.set(rect=(x0, line, w, h - (line - y0)))
-    fig.text(0.998, 0.002, stamp, ha="right", va="bottom", fontsize=fontsize, color="0.1", weight="bold")
+    width."""
+    fig.text(0.998, 0.002, stamp, ha="right", va="bottom", fontsize=9, color="0.1", weight="bold")
 
 
 def save_figure(fig, out_png, title: str, table=None, out_csv=None, stamp: str | None = None) -> None:
